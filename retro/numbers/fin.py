@@ -89,18 +89,15 @@ def _fin(text: str, pos: int, double: bool):
     if c == "&":
         v, end = _octcns(text, i + 1)
         return v, "int", end, False
-    neg = False
+    neg = c == "-"
     if c and c in "+-":
-        neg = c == "-"
         i += 1
     end = i
     kind = "dbl" if double else "int"
     v = Fraction(0) if double else 0
     point = False
     after = 0                       # digits after the point (8-bit counter)
-    exp = 0
-    force_int = False
-    overflow = False
+    exp, force_int, overflow = 0, False, False
     while True:
         i = _skip(text, i)
         c = _char(text, i)
@@ -109,20 +106,8 @@ def _fin(text: str, pos: int, double: bool):
             i = end = i + 1
             if point:
                 after = (after + 1) & 0xFF
-            if kind == "int":
-                if v < 3277 and v * 10 + d <= 32767:
-                    v = v * 10 + d
-                    continue
-                v, kind = float(v), "sng"
-            if kind == "sng":
-                if v < 1000000.0:
-                    v = v * 10.0 + d  # exact: below 2**24
-                    continue
-                v, kind = s2d(v), "dbl"
-            try:
-                v = dadd(dmul10(v), Fraction(d))
-            except Overflow:
-                v, overflow = MAX_D, True
+            v, kind, over = _digit(v, kind, d)
+            overflow = overflow or over
             continue
         if c == ".":
             if point:
@@ -141,43 +126,35 @@ def _fin(text: str, pos: int, double: bool):
                     v, kind = float(v), "sng"
             elif kind != "dbl":
                 v, kind = s2d(v), "dbl"
-            i = end = i + 1
-            j = _skip(text, i)
-            sign = _char(text, j)
-            eneg = sign == "-"
-            if sign and sign in "+-":
-                i = end = j + 1
-            while True:
-                j = _skip(text, i)
-                c = _char(text, j)
-                if not c or c not in _DIGITS:
-                    break
-                exp = 127 if exp >= 10 else exp * 10 + ord(c) - 48
-                i = end = j + 1
-            if eneg:
-                exp = -exp
+            exp, end = _exponent(text, i + 1)
             break
         if c == "%":
             end = i + 1
             force_int = True
             break
-        if c == "#":
+        if c and c in "#!":
             end = i + 1
-            if kind != "dbl":
-                v, kind = s2d(float(v)), "dbl"
-            break
-        if c == "!":
-            end = i + 1
-            if kind == "int":
-                v, kind = float(v), "sng"
-            elif kind == "dbl":
-                v, kind = d2s(v), "sng"
-            break
+            v, kind = _forced(v, kind, c)
         break
     count = ((exp - after + 128) & 0xFF) - 128
     if count:
         v, over = _scale(v, kind, count)
         overflow = overflow or over
+    v, kind = _signed(v, kind, neg, force_int)
+    return v, kind, end, overflow
+
+
+def _forced(v, kind: str, suffix: str):
+    """The type suffix ``#`` or ``!`` at the end of the digits."""
+    if suffix == "#":
+        return (v, kind) if kind == "dbl" else (s2d(float(v)), "dbl")
+    if kind == "int":
+        return float(v), "sng"
+    return (d2s(v), "sng") if kind == "dbl" else (v, kind)
+
+
+def _signed(v, kind: str, neg: bool, force_int: bool):
+    """The sign applied; a single -32768 made an integer; ``%``'s CINT."""
     if neg and v:
         v = -v                      # (never -0.0)
     if kind == "sng" and v == -32768.0:
@@ -188,7 +165,44 @@ def _fin(text: str, pos: int, double: bool):
         elif kind == "dbl":
             v = cint_d(v)
         kind = "int"
-    return v, kind, end, overflow
+    return v, kind
+
+
+def _digit(v, kind: str, d: int):
+    """One more digit ``d`` into ``v``, promoting its kind as FIN does.
+
+    Returns (value, kind, overflowed)."""
+    if kind == "int":
+        if v < 3277 and v * 10 + d <= 32767:
+            return v * 10 + d, kind, False
+        v, kind = float(v), "sng"
+    if kind == "sng":
+        if v < 1000000.0:
+            return v * 10.0 + d, kind, False    # exact: below 2**24
+        v, kind = s2d(v), "dbl"
+    try:
+        return dadd(dmul10(v), Fraction(d)), kind, False
+    except Overflow:
+        return MAX_D, kind, True
+
+
+def _exponent(text: str, i: int):
+    """The exponent after ``E``/``D`` (``i`` just past it): its sign and digits, blanks
+    skipped, held at 127 once it passes two digits.  Returns (exponent, endpos)."""
+    end = i
+    j = _skip(text, i)
+    sign = _char(text, j)
+    if sign and sign in "+-":
+        i = end = j + 1
+    exp = 0
+    while True:
+        j = _skip(text, i)
+        c = _char(text, j)
+        if not c or c not in _DIGITS:
+            break
+        exp = 127 if exp >= 10 else exp * 10 + ord(c) - 48
+        i = end = j + 1
+    return (-exp if sign == "-" else exp), end
 
 
 def _scale(v, kind, count):
