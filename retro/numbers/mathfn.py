@@ -30,6 +30,9 @@ from __future__ import annotations
 import math
 
 from . import errors, mbf
+from .sng import _HI2, _LO2, _SPLIT, _SPLIT25, _tie
+from .sng import sadd as _sadd
+from .sng import smul as _smul
 
 
 def _sng(lo: int, mo: int, ho: int, ex: int) -> float:
@@ -193,10 +196,30 @@ def _evaluate(body, *args) -> float:
 
 def _poly(run: _Run, x: float, coeffs: tuple[float, ...]) -> float:
     # POLY: Horner, acc = x*acc (x in the registers), then acc = c + acc
+    if run is _FAST:
+        return _poly_fast(x, coeffs)
     add, mul = run.add, run.mul
     acc = coeffs[0]
     for c in coeffs[1:]:
         acc = add(c, mul(x, acc))
+    return acc
+
+
+def _poly_fast(x: float, coeffs: tuple[float, ...]) -> float:
+    """POLY with ``sng.smul`` and ``sng.sadd``'s first paths written out (most of the
+    math functions' time is spent here); anything else goes to the functions."""
+    acc = coeffs[0]
+    for c in coeffs[1:]:
+        r = x * acc                      # smul(x, acc)
+        if _LO2 <= r * r < _HI2:
+            k = r * _SPLIT
+            hi = k - (k - r)
+            if hi != r:
+                k = r * _SPLIT25
+                r = hi if k - (k - r) != r else _tie(r, hi)
+        else:
+            r = _smul(x, acc)
+        acc = _sadd(c, r)
     return acc
 
 

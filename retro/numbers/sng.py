@@ -45,6 +45,7 @@ from .errors import DivisionByZero, Overflow
 MAX_S = ldexp(0xFFFFFF, 127 - 24)   # 1.70141E+38, what overflow continues with
 
 _SPLIT = 536870913.0                # 2**29 + 1: Veltkamp split leaves 24 high bits
+_SPLIT25 = 268435457.0              # 2**28 + 1: 25 high bits
 _LO2 = 2.0 ** -252                  # (2**-126)**2
 _HI2 = 2.0 ** 252                   # (2**126)**2
 _TWO24 = 16777216.0
@@ -76,18 +77,26 @@ def _ovf(neg: bool):
 def _rnd24(r: float) -> float:
     """Round a float (2**-900 < |r| < 2**900) half away from zero to 24 bits.
 
-    The Veltkamp split gives ``hi``, a nearest 24-bit value, and the exact rest
-    ``lo``; on a tie the two neighbours are ``hi`` and ``hi + 2*lo`` (both 24-bit,
-    which happens only on a tie), and MBASIC wants the one farther from zero.
+    The Veltkamp split gives ``hi``, a nearest 24-bit value.  It is the only one unless
+    ``r`` is a tie, and a tie has exactly 25 significant bits (a second split, to 25
+    bits, gives ``r`` back only then); on a tie the two neighbours are ``hi`` and
+    ``2*r - hi`` (exact: both are 24-bit), and MBASIC wants the one farther from zero.
     """
     c = r * _SPLIT
     hi = c - (c - r)
-    lo = r - hi
-    h2 = hi + lo + lo
-    c = h2 * _SPLIT
-    if lo and c - (c - h2) == h2 and (h2 > hi) == (r > 0):
-        return h2
-    return hi
+    if hi == r:
+        return r
+    c = r * _SPLIT25
+    if c - (c - r) != r:
+        return hi
+    return _tie(r, hi)
+
+
+def _tie(r: float, hi: float) -> float:
+    """``r`` is midway between ``hi`` and its other 24-bit neighbour: the one farther
+    from zero."""
+    h2 = r + r - hi
+    return h2 if (h2 > hi) == (r > 0) else hi
 
 
 def _round_pack(neg: bool, e: int, x: int) -> float:
@@ -199,8 +208,19 @@ def sadd(a: float, b: float) -> float:
     """a + b as MBASIC's FADD computes it."""
     r = a + b
     c = r * _SPLIT
-    if c - (c - r) == r and _LO2 <= r * r < _HI2:
-        return r
+    hi = c - (c - r)
+    rr = r * r
+    if _LO2 <= rr < _HI2:
+        if hi == r:
+            return r
+        if a and b:
+            # the common inexact cases of _sadd_slow, its tests in the same order
+            if (a > 0) == (b > 0):
+                c = r * _SPLIT25            # _rnd24(r), its split already made
+                if c - (c - r) != r:
+                    return hi
+                return _tie(r, hi)
+            return _sadd_opposite(a, b, r)
     return _sadd_slow(a, b, r)
 
 
@@ -248,11 +268,16 @@ def ssub(a: float, b: float) -> float:
 def smul(a: float, b: float) -> float:
     """a * b as MBASIC's FMULT computes it."""
     r = a * b
-    c = r * _SPLIT
-    if c - (c - r) == r and _LO2 <= r * r < _HI2:
-        return r
     if _LO2 <= r * r < _HI2:
-        return _rnd24(r)            # the float product is exact (48 bits)
+        # the float product is exact (48 bits): _rnd24(r), written out
+        c = r * _SPLIT
+        hi = c - (c - r)
+        if hi == r:
+            return r
+        c = r * _SPLIT25
+        if c - (c - r) != r:
+            return hi
+        return _tie(r, hi)
     return smul_emul(a, b)
 
 
