@@ -29,10 +29,6 @@ KNOWN = {
     ("fre_values", "mbasic"): "MBASIC's memory (FRE) is not modelled",
     ("using_no_field", "bascom"): "PRINT USING without a field: BASCOM prints the text "
                                   "twice, then Type Mismatch; not followed yet",
-    ("math_exp_bytes", "bascom"): "EXP is right; BASCOM compiles (I-24)/4.5 as "
-                                  "I*(1/4.5)-24/4.5, retro as (I-24)*(1/4.5)",
-    ("math_atn_bytes", "bascom"): "ATN is right; BASCOM compiles (I-24)/5 as "
-                                  "I*(1/5)-24/5, retro as (I-24)*(1/5)",
     ("math_dbl_bytes", "bascom"): "BASCOM's double-precision math functions are not done",
     ("math_sin_bytes", "mbasic"): "MKS$ of a zero result keeps the FAC's leftover "
                                   "mantissa bytes (SIN(0) gives 0,0,192,0); not modelled",
@@ -42,6 +38,11 @@ KNOWN = {
                                   "mantissa bytes (LOG(1#)); not modelled",
     ("mem_gosub_mbasic_plain", "bascom"): "the real stack ran into the program's data "
                                           "(19400 levels, then 'Overflow at line 12505')",
+    ("fre_strings", "mbasic"): "MBASIC's memory (FRE) is not modelled",
+    ("string_space_fill", "mbasic"): "MBASIC's memory (FRE) is not modelled",
+    ("string_space_fill", "bascom"): "BASCOM's string space (FRE(\"\")) is not modelled",
+    ("tan_small", "bascom"): "BASCOM's single divide keeps a quotient near 2^-127 that "
+                             "MBASIC's FDIV flushes to 0 (TAN(1E-8)); not modelled",
     ("mem_for_gosub_deep", "bascom"): "BASCOM's stack with FOR loops inside the GOSUBs "
                                       "(19292 levels, not 19335) is not modelled",
 }

@@ -167,24 +167,39 @@ def compile_report(data: bytes) -> str:
     return _crlf(body[:j] if j >= 0 else body)
 
 
-def _steps(folder: Path, typed: list[str], switches: str) -> dict:
-    """Every session of one case, in this process: MBASIC, BASCOM, L80, the program."""
-    result = {}
-    result["mbasic"] = strip_mbasic(_session(folder, ["MBASIC P", *typed]))
+def _steps(folder: Path, typed: list[str], switches: str, dialect: str) -> dict:
+    """Every session of one dialect of one case, in this process: MBASIC; or BASCOM,
+    L80 and the program."""
+    if dialect == "mbasic":
+        return {"mbasic": strip_mbasic(_session(folder, ["MBASIC P", *typed]))}
     report = compile_report(_session(folder, ["BASCOM =P" + switches, "exit"]))
     if not re.search(r"\b00000 Fatal Error", report):
-        return {**result, "bascom": report, "bascom_status": "refused"}
+        return {"bascom": report, "bascom_status": "refused"}
     _session(folder, ["L80 P,P/N/E", "exit"])
     if not (folder / "P.COM").exists():
-        return {**result, "bascom": report, "bascom_status": "not linked"}
+        return {"bascom": report, "bascom_status": "not linked"}
     data = _session(folder, ["P", *typed])
-    result["bascom"] = strip_bascom(data)
-    result["bascom_status"] = "crashed" if b"CP/M vers 2.2" in data[20:] else "ran"
-    return result
+    return {"bascom": strip_bascom(data),
+            "bascom_status": "crashed" if b"CP/M vers 2.2" in data[20:] else "ran"}
+
+
+def _folder(tmp: str, source: bytes, binaries: Path) -> Path:
+    folder = Path(tmp)
+    (folder / "P.BAS").write_bytes(source)
+    for name in ("MBASIC.COM", "BASCOM.COM", "BASLIB.REL", "BRUN.COM", "L80.COM",
+                 "BCLOAD"):
+        shutil.copy(binaries / name, folder / name)
+    return folder
 
 
 def run_case(bas: Path, binaries: Path) -> dict:
-    """The case's outputs, from a child process (a hung program is stopped)."""
+    """The case's outputs, from child processes (a hung program is stopped).
+
+    Each dialect starts from a fresh folder: cpm80's HostDrive writes a file made or
+    renamed in a session to the host folder but never removes one that was deleted or
+    renamed, so files the MBASIC run left (both names of a NAME, a KILLed file) would
+    be on the disk the compiled program sees (file_kill_name once printed ``File
+    Already Exists`` at NAME for that alone)."""
     import json
 
     inp = bas.with_suffix(".in")
@@ -192,29 +207,28 @@ def run_case(bas: Path, binaries: Path) -> dict:
     sw = bas.with_suffix(".switches")
     switches = sw.read_text().strip() if sw.exists() else ""
     source = bas.read_bytes().replace(b"\r\n", b"\n").replace(b"\n", b"\r\n") + b"\x1a"
-    with tempfile.TemporaryDirectory() as tmp:
-        folder = Path(tmp)
-        (folder / "P.BAS").write_bytes(source)
-        for name in ("MBASIC.COM", "BASCOM.COM", "BASLIB.REL", "BRUN.COM", "L80.COM",
-                     "BCLOAD"):
-            shutil.copy(binaries / name, folder / name)
-        proc = subprocess.run([sys.executable, __file__, "--child-case", tmp, switches,
-                               *typed], capture_output=True, timeout=None)
-        if proc.returncode == 0:
-            return json.loads(proc.stdout)
-        # a hang: the child was stopped; run the steps one by one to see which
-        result = {}
-        data, done = session(folder, ["MBASIC P", *typed])
-        result["mbasic"] = strip_mbasic(data) + ("" if done else "\n[hung]\n")
-        data, _ = session(folder, ["BASCOM =P" + switches, "exit"])
-        report = compile_report(data)
-        if not re.search(r"\b00000 Fatal Error", report):
-            return {**result, "bascom": report, "bascom_status": "refused"}
-        session(folder, ["L80 P,P/N/E", "exit"])
-        data, done = session(folder, ["P", *typed])
-        result["bascom"] = strip_bascom(data) + ("" if done else "\n[hung]\n")
-        result["bascom_status"] = "ran" if done else "hung"
-        return result
+    result = {}
+    for dialect in ("mbasic", "bascom"):
+        with tempfile.TemporaryDirectory() as tmp:
+            folder = _folder(tmp, source, binaries)
+            proc = subprocess.run([sys.executable, __file__, "--child-case", tmp, dialect,
+                                   switches, *typed], capture_output=True, timeout=None)
+            if proc.returncode == 0:
+                result.update(json.loads(proc.stdout))
+            elif dialect == "mbasic":      # a hang: the child was stopped
+                data, done = session(folder, ["MBASIC P", *typed])
+                result["mbasic"] = strip_mbasic(data) + ("" if done else "\n[hung]\n")
+            else:                          # run the steps one by one to see which hung
+                data, _ = session(folder, ["BASCOM =P" + switches, "exit"])
+                report = compile_report(data)
+                if not re.search(r"\b00000 Fatal Error", report):
+                    result.update(bascom=report, bascom_status="refused")
+                    continue
+                session(folder, ["L80 P,P/N/E", "exit"])
+                data, done = session(folder, ["P", *typed])
+                result["bascom"] = strip_bascom(data) + ("" if done else "\n[hung]\n")
+                result["bascom_status"] = "ran" if done else "hung"
+    return result
 
 
 def main(argv: list[str]) -> int:
@@ -225,8 +239,8 @@ def main(argv: list[str]) -> int:
         import json
         import signal
         signal.alarm(TIMEOUT_S)          # a hang ends the child; the parent retries
-        folder, switches, *typed = argv[1:]
-        sys.stdout.write(json.dumps(_steps(Path(folder), typed, switches)))
+        folder, dialect, switches, *typed = argv[1:]
+        sys.stdout.write(json.dumps(_steps(Path(folder), typed, switches, dialect)))
         return 0
     binaries = Path(os.environ.get("RETRO_BINARIES", ""))
     if not (binaries / "MBASIC.COM").exists():

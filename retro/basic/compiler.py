@@ -173,6 +173,10 @@ class ProgramCompiler:
         self.em.emit("END(True)")            # past the last line
         self.em.reachable = False
         self.errors += self.end_errors
+        if any(code != "UL" for _, code, _ in self.errors):
+            # BASCOM checks the line numbers only when nothing else failed: measured,
+            # FOR left open or a syntax error plus a GOTO 100 lists no line 100
+            self.errors = [e for e in self.errors if e[1] != "UL"]
         if self.errors:
             raise CompileError(self.errors)
         if self.static_bytes > LINK_LIMIT:

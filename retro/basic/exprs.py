@@ -38,12 +38,15 @@ def higher(a: str, b: str) -> str:
 class Compiled:
     """Python text of an expression, its type, and its value if it is a constant."""
 
-    __slots__ = ("code", "type", "const")
+    __slots__ = ("code", "type", "const", "lin")
 
-    def __init__(self, code: str, type_: str, const=NOCONST):
+    def __init__(self, code: str, type_: str, const=NOCONST, lin=None):
         self.code = code
         self.type = type_
         self.const = const
+        # BASCOM single: (term's code, k, c) when the value is term*k + c with k and c
+        # constants the compiler made (None: no multiply / no add)
+        self.lin = lin
 
 
 class ExprCompiler:
@@ -100,6 +103,8 @@ class ExprCompiler:
                 raise CompileFault("/0" if isinstance(exc, DivisionByZero) else "OV")
             return None
         if type_ == "int" and type(value) is not int:
+            if self.prog.dialect == "bascom":
+                raise CompileFault("OV")    # measured: PRINT -32768\-1 is refused so
             type_ = "sng"           # MBASIC: an integer result that overflowed
         return self.const(value, type_)
 
@@ -177,17 +182,44 @@ class ExprCompiler:
         t = higher(a.type, b.type)
         if op == "/" and t == "int":
             t = "sng"
-        if (op == "/" and t == "sng" and self.prog.dialect == "bascom"
-                and b.const is not NOCONST and a.const is NOCONST and ops.to_s(b.const)):
-            # BASCOM divides by a constant as a multiply by its reciprocal, made at
-            # compile time (3/7 is 183,109,91,127; I/7 with I=3 is 184,...: 1/7*3)
-            k = self.const(mbf.sdiv(1.0, ops.to_s(b.const)), "sng")
-            return self._arith("SMUL", self.prog.ns_fn("SMUL"),
-                               [self.convert(a, "sng"), k], "sng")
+        if (t == "sng" and self.prog.dialect == "bascom" and a.type == "sng"
+                and b.const is not NOCONST and a.const is NOCONST
+                and not a.code.startswith(DYNAMIC)):
+            linear = self._linear(op, a, ops.to_s(b.const))
+            if linear is not None:
+                return linear
         prefix = {"int": "I", "sng": "S", "dbl": "D"}[t]
         name = prefix + {"+": "ADD", "-": "SUB", "*": "MUL", "/": "DIV"}[op]
         return self._arith(name, self.prog.ns_fn(name), [self.convert(a, t),
                                                           self.convert(b, t)], t)
+
+    def _linear(self, op: str, a: Compiled, b: float) -> Compiled | None:
+        """BASCOM's single ``a op b`` for a constant ``b``, as its compiler folds it.
+
+        Measured through MKS$ (tests/corpus/bascom_fold_*): the compiler keeps a term
+        times a constant plus a constant, ``t*k + c``, and works the constant operand into
+        k and c: ``/b`` multiplies by the reciprocal 1/b it made, ``*b`` multiplies k and
+        c, ``+b`` and ``-b`` go into c.  So ``(I-24)/5`` runs as ``I*(1/5) - 24*(1/5)``
+        and ``(I-24.1)*3.3`` as ``I*3.3 - 79.53``; ``(24-I)/5`` and ``-(I-24)/5`` keep
+        the term whole."""
+        term, k, c = a.lin if a.lin is not None else (a.code, None, None)
+        try:
+            if op in ("+", "-"):
+                add = b if op == "+" else -b
+                c = add if c is None else mbf.sadd(c, add)
+            else:
+                if op == "/":
+                    if not b:
+                        return None          # left to the division (its /0)
+                    b = mbf.sdiv(1.0, b)
+                k = b if k is None else mbf.smul(k, b)
+                c = None if c is None else mbf.smul(c, b)
+        except MathError as exc:
+            raise CompileFault("/0" if isinstance(exc, DivisionByZero) else "OV") from None
+        code = term if k is None else f"SMUL({term}, {k!r})"
+        if c is not None:
+            code = f"SADD({code}, {c!r})"
+        return Compiled(code, "sng", lin=(term, k, c))
 
     def _arith(self, name: str, fn, args: list[Compiled], type_: str) -> Compiled:
         if all(x.const is not NOCONST for x in args) and name != "POW":

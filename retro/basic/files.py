@@ -207,10 +207,9 @@ class Files:
         path.unlink()
 
     def rename(self, old: str, new: str) -> None:
+        # both runtimes open the old name, then the new one, before BDOS function 23
+        # (traced under DRI's BDOS): File not found, then File already exists
         src, dst = self.path(old), self.path(new)
-        if self.dialect == "bascom" and src.exists():
-            # the real BASCOM runtime answers so to a NAME of an existing file
-            raise BasicError("FE")
         if not src.exists():
             raise BasicError("FF")
         if dst.exists():

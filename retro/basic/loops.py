@@ -22,11 +22,13 @@ class LoopInfo:
     closing: dict = field(default_factory=dict)      # id(For) -> (id(Next), var index)
     guess: dict = field(default_factory=dict)        # (id(Next), var index) -> For
     labelled_nexts: set = field(default_factory=set)
+    wrong_next: dict = field(default_factory=dict)   # id(For) -> line of a NEXT naming another
     wend_of: dict = field(default_factory=dict)      # id(While) -> Wend
     while_of: dict = field(default_factory=dict)     # id(Wend) -> While
 
 
 def _all_statements(program: m.Program):
+    """(line number, statement) of every statement, in text order."""
     def walk(stmts):
         for s in stmts:
             yield s
@@ -35,14 +37,15 @@ def _all_statements(program: m.Program):
                     if isinstance(b, list):
                         yield from walk(b)
     for ln in program.lines:
-        yield from walk(ln.statements)
+        for s in walk(ln.statements):
+            yield ln.number, s
 
 
 def match_loops(program: m.Program) -> LoopInfo:
     info = LoopInfo()
     fors: list[m.For] = []
     whiles: list[m.While] = []
-    for s in _all_statements(program):
+    for number, s in _all_statements(program):
         if isinstance(s, m.For):
             fors.append(s)
         elif isinstance(s, m.Next):
@@ -55,6 +58,7 @@ def match_loops(program: m.Program) -> LoopInfo:
                         info.guess[(id(s), k)] = f
                         info.labelled_nexts.add(id(s))
                         break
+                    info.wrong_next.setdefault(id(f), number)
         elif isinstance(s, m.While):
             whiles.append(s)
         elif isinstance(s, m.Wend) and whiles:
@@ -111,8 +115,15 @@ def _for(c, s: m.For):
                 f"TO_S({names['step']}))")
     else:
         em.emit(f"T += FORCOST({type_!r}, {var}, {names['lim']}, {names['step']})")
-    em.emit(f"FORPUSH({names['id']})")
     closing = c.loop_info.closing.get(id(s))
+    if closing is None and c.dialect == "mbasic":
+        # MBASIC's FOR looks ahead in the text for its NEXT (measured: the body never
+        # runs): none is FOR Without NEXT here; a NEXT naming another variable first is
+        # NEXT without FOR at that NEXT's line
+        wrong = c.loop_info.wrong_next.get(id(s))
+        em.flush()
+        em.emit("ERR('FN')" if wrong is None else f"ERR('NF', {wrong})")
+    em.emit(f"FORPUSH({names['id']})")
     exit_label = em.new_label()
     names["exit"] = exit_label
     if closing is None:

@@ -364,8 +364,8 @@ class Run:
         raise BasicError(BY_NUMBER.get(n, n))
 
     # ------------------------------------------------------------ statements' helpers
-    def _err(self, code: str):
-        raise BasicError(code)
+    def _err(self, code: str, line: int | None = None):
+        raise BasicError(code, line)
 
     def _using(self, fmt: str, values: tuple, newline: bool, dest=None) -> None:
         """PRINT USING: the text, or what came out before its error, then the error."""

@@ -15,7 +15,9 @@ from .statements import charge
 
 
 def _needs_switch(c, switch: str) -> None:
-    if c.dialect == "bascom" and switch not in c.switches:
+    # /X implies /E (BASCOM manual; measured: ON ERROR GOTO compiles under /X alone)
+    have = c.switches | ({"E"} if "X" in c.switches else set())
+    if c.dialect == "bascom" and switch not in have:
         raise CompileFault("/" + switch)
 
 

@@ -1,0 +1,5 @@
+10 A$="ABC":B$="ABD"
+20 PRINT A$<B$;A$=B$;A$>"AB";""<"A"
+30 C$=A$+B$
+40 PRINT C$;LEN(C$)
+50 IF A$+"D"="ABCD" THEN PRINT "EQ"

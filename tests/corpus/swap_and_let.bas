@@ -1,0 +1,6 @@
+10 A=1:B=2
+20 SWAP A,B
+30 PRINT A;B
+40 LET C$="X":D$="Y"
+50 SWAP C$,D$
+60 PRINT C$;D$
