@@ -18,8 +18,7 @@ import os
 import sys
 
 from . import basic, cliargs
-from .hardware import DEFAULT_CLOCK_HZ
-from .runargs import adc_script
+from .runargs import machine_options
 
 
 def _parser(with_machine_tools: bool = True, only: str | None = None) -> argparse.ArgumentParser:
@@ -29,71 +28,7 @@ def _parser(with_machine_tools: bool = True, only: str | None = None) -> argpars
     from retro import __version__
     p.add_argument("--version", action="version", version=f"retro {__version__}")
     sub = p.add_subparsers(dest="command", required=True)
-    run = sub.add_parser("run", help="run a BASIC-80 program")
-    run.add_argument("program", type=cliargs.input_file, help="the .BAS file (ASCII, LF or CRLF)")
-    run.add_argument("--input", type=cliargs.input_file, metavar="FILE",
-                     help="typed input, one line per INPUT (default: standard input)")
-    run.add_argument("--dialect", choices=basic.DIALECTS, default="bascom",
-                     help="bascom: BASCOM 5.30a compiled (default, as in 1983); "
-                          "mbasic: the MBASIC 5.21 interpreter")
-    run.add_argument("--bascom-switches", default="", metavar="/E/X...",
-                     help="BASCOM compiler switches: /E (ON ERROR GOTO with RESUME line "
-                          "numbers), /X (RESUME, RESUME NEXT, RESUME 0), /D (subscript "
-                          "checks)")
-    run.add_argument("--max-virtual-seconds", default=3600.0, metavar="N",
-                     type=cliargs.number_in(0.0, cliargs.MAX_VIRTUAL_SECONDS, open_lo=True),
-                     help="stop the program after N seconds of 8080 time (default 3600)")
-    run.add_argument("--clock-hz", type=cliargs.number_in(*cliargs.CLOCK_HZ),
-                     default=DEFAULT_CLOCK_HZ,
-                     help=f"8080 clock in Hz (default {DEFAULT_CLOCK_HZ:.0f}, calibrated "
-                          "so that SQBODE's delay resolution is the report's 1.2 ms)")
-    run.add_argument("--engine", choices=("interp", "real"), default="interp",
-                     help="interp: retro's BASIC-80 (default); real: the real BASCOM+L80 or "
-                          "MBASIC from RETRO_BINARIES on retro's CP/M (retro/cpmcli.py)")
-    run.add_argument("--machine", choices=("hle", "lle"), default="hle",
-                     help="hle: the AXES/ADC08 routines in Python (default); "
-                          "lle: AXES.MAC assembled and run on the 8080 core")
-    run.add_argument("--plant", choices=("dino", "none"), default="dino",
-                     help="dino: the simulated arm on the valves and pots (default); "
-                          "none: no arm, the A/D reads bench voltages (--adc)")
-    run.add_argument("--plant-config", type=cliargs.input_file, metavar="FILE.toml",
-                     help="the arm's constants (default: plant/dino.toml)")
-    run.add_argument("--pose", metavar="AXIS=DEG,...", type=cliargs.pose,
-                     help="place the arm before the run, joint angles in degrees, "
-                          "e.g. axis2=107.4,axis3=109.8 (the set-up CONTROL needed by hand)")
-    run.add_argument("--poses", type=cliargs.input_file, metavar="FILE",
-                     help="teach by hand: push the arm into the next pose of FILE each time "
-                          "the program waits after PLACE ROBOT IN POSITION (see README)")
-    run.add_argument("--seed", type=cliargs.whole_in(0, 2**63 - 1), default=0,
-                     help="seed of the arm's sensor noise (default 0)")
-    run.add_argument("--chart", type=cliargs.picture_file, metavar="FILE.png",
-                     help="draw a strip chart of the arm (hand velocity, acceleration, "
-                          "joint angle) over the valve lines")
-    run.add_argument("--csv", type=cliargs.output_file, metavar="FILE.csv",
-                     help="write the arm's samples (every --sample-ms) as CSV")
-    run.add_argument("--sample-ms", type=cliargs.number_in(*cliargs.SAMPLE_MS), default=5.0,
-                     help="recorder sampling interval in virtual ms (default 5)")
-    run.add_argument("--chart-tail", type=cliargs.number_in(0.0, cliargs.MAX_CHART_TAIL_S),
-                     default=2.0, metavar="S",
-                     help="go on recording S virtual seconds after the program ends "
-                          "(default 2)")
-    run.add_argument("--adc", action="append", default=[], metavar="CH=VOLTS",
-                     type=cliargs.adc_setting,
-                     help="bench A/D: a constant voltage on channel CH (1-7); repeatable")
-    run.add_argument("--adc-script", type=adc_script, metavar="FILE",
-                     help="bench A/D: CSV rows seconds,channel,volts (steps at those times)")
-    run.add_argument("--vcd", type=cliargs.output_file, metavar="FILE",
-                     help="write a Value Change Dump of the 8255's lines (GTKWave)")
-    run.add_argument("--events", type=cliargs.output_file, metavar="FILE.csv",
-                     help="write every IN and OUT: tstates,seconds,kind,port,value,lines")
-    run.add_argument("--line-trace", type=cliargs.output_file, metavar="FILE.csv",
-                     help="write the T-state at which each BASIC line starts: tstates,line "
-                          "(as retro oracle --trace's NAME.DIALECT.lines.csv); compare two "
-                          "with retro linediff")
-    run.add_argument("--html", type=cliargs.output_file, metavar="FILE.html",
-                     help="write one self-contained page of the run: the arm from above and "
-                          "from the side, the valve lines, pot bytes, hand velocity and "
-                          "acceleration, and the console, in virtual time")
+    _add_run_arguments(sub.add_parser("run", help="run a BASIC-80 program"))
     if with_machine_tools:
         def wanted(name):
             return only is None or only == name
@@ -120,6 +55,41 @@ def _parser(with_machine_tools: bool = True, only: str | None = None) -> argpars
             from .sweep.cli import add_sweep_arguments
             add_sweep_arguments(sweep)
     return p
+
+
+def _add_run_arguments(run) -> None:
+    """``retro run``'s options: the program's, then the 1983 machine's (as retro cpm's)."""
+    run.add_argument("program", type=cliargs.input_file, help="the .BAS file (ASCII, LF or CRLF)")
+    run.add_argument("--input", type=cliargs.input_file, metavar="FILE",
+                     help="typed input, one line per INPUT (default: standard input)")
+    run.add_argument("--dialect", choices=basic.DIALECTS, default="bascom",
+                     help="bascom: BASCOM 5.30a compiled (default, as in 1983); "
+                          "mbasic: the MBASIC 5.21 interpreter")
+    run.add_argument("--bascom-switches", default="", metavar="/E/X...",
+                     help="BASCOM compiler switches: /E (ON ERROR GOTO with RESUME line "
+                          "numbers), /X (RESUME, RESUME NEXT, RESUME 0), /D (subscript "
+                          "checks)")
+    run.add_argument("--max-virtual-seconds", default=3600.0, metavar="N",
+                     type=cliargs.number_in(0.0, cliargs.MAX_VIRTUAL_SECONDS, open_lo=True),
+                     help="stop the program after N seconds of 8080 time (default 3600)")
+    run.add_argument("--engine", choices=("interp", "real"), default="interp",
+                     help="interp: retro's BASIC-80 (default); real: the real BASCOM+L80 or "
+                          "MBASIC from RETRO_BINARIES on retro's CP/M (retro/realengine.py)")
+    run.add_argument("--machine", choices=("hle", "lle"), default="hle",
+                     help="hle: the AXES/ADC08 routines in Python (default); "
+                          "lle: AXES.MAC assembled and run on the 8080 core")
+    run.add_argument("--poses", type=cliargs.input_file, metavar="FILE",
+                     help="teach by hand: push the arm into the next pose of FILE each time "
+                          "the program waits after PLACE ROBOT IN POSITION (see README)")
+    run.add_argument("--line-trace", type=cliargs.output_file, metavar="FILE.csv",
+                     help="write the T-state at which each BASIC line starts: tstates,line "
+                          "(as retro oracle --trace's NAME.DIALECT.lines.csv); compare two "
+                          "with retro linediff")
+    run.add_argument("--html", type=cliargs.output_file, metavar="FILE.html",
+                     help="write one self-contained page of the run: the arm from above and "
+                          "from the side, the valve lines, pot bytes, hand velocity and "
+                          "acceleration, and the console, in virtual time")
+    machine_options(run)
 
 
 def _add_machine_commands(sub) -> None:
@@ -155,9 +125,6 @@ def _bytes_console() -> None:
 
 def cmd_run(args, stdin=None, stdout=None) -> int:
     """``retro run``: the arguments as a RunSpec, one Session, and what it says."""
-    if getattr(args, "engine", "interp") == "real":
-        from .cpmcli import cmd_run_real
-        return cmd_run_real(args, stdin, stdout)
     from .runargs import run_spec
     from .session import Session, SessionError
 
@@ -165,18 +132,17 @@ def cmd_run(args, stdin=None, stdout=None) -> int:
         _bytes_console()
     stdout = stdout if stdout is not None else sys.stdout
     try:
-        spec = run_spec(args)
-        session = Session(spec, stdout=stdout, stdin=stdin)
+        session = Session(run_spec(args), stdout=stdout, stdin=stdin)
+        result = session.run()     # the real engine's BASCOM refuses a program only here
     except SessionError as exc:
         for line in exc.report:
             print(line, file=sys.stderr)
         return exc.status
-    except ValueError as exc:
+    except ValueError as exc:      # run_spec's usage errors (the run raises none)
         _say(str(exc))
         return 2
-    result = session.run()
     if result.notice is not None:
-        if session.console.col and _isatty(sys.stderr):
+        if session.console is not None and session.console.col and _isatty(sys.stderr):
             sys.stderr.write("\n")          # not on the prompt's line ("? retro: ...")
         hint = " (--max-virtual-seconds)" if result.outcome.how == "budget" else ""
         _say(result.notice + hint)

@@ -1,12 +1,12 @@
-"""``retro cpm`` and ``retro run --engine real``: real CP/M programs on the 1983 machine.
+"""``retro cpm`` and ``retro oracle``: real CP/M programs on the 1983 machine.
 
 ``retro cpm PROG.COM [TAIL ...] --drive DIR [--do "CMD ARGS" ...] [--input FILE]``
 runs command lines one after another on retro's CP/M (``retro.machine.cpm``), drive
 A: being DIR (default: PROG's folder), on the exact-timing 8080 core, with the 1983
 machine on the bus as in ``retro run``: the 8255 at 0E4H-0E7H, the D+7A A/D, the arm
 (``--plant dino``) or bench voltages (``--plant none --adc``), ``--events``, ``--vcd``,
-``--chart``.  ``retro run PROG.BAS --engine real`` compiles and runs a BASIC program
-with the real binaries (``retro.real``, ``RETRO_BINARIES``) on the same machine.
+``--chart``.  (``retro run PROG.BAS --engine real``, the real binaries running a BASIC
+program on the same machine, is a Session's engine: ``retro/realengine.py``.)
 """
 
 from __future__ import annotations
@@ -18,7 +18,8 @@ import sys
 from pathlib import Path
 
 from . import cliargs
-from .runargs import adc_script
+from .realengine import LineEnds, typed_keys
+from .runargs import machine_options
 
 USAGE, FAILED, BUDGET, WARMBOOT, INTERRUPTED = 2, 1, 3, 4, 130
 _ADDRESS = re.compile(r"(?<= at address )[0-9A-F]{4}")
@@ -26,43 +27,6 @@ _ADDRESS = re.compile(r"(?<= at address )[0-9A-F]{4}")
 
 def _say(message: str) -> None:
     print(f"retro: {message}", file=sys.stderr)
-
-
-def machine_options(p) -> None:
-    """The 1983 machine's options, as ``retro run`` has them."""
-    from .hardware import DEFAULT_CLOCK_HZ
-
-    p.add_argument("--clock-hz", type=cliargs.number_in(*cliargs.CLOCK_HZ),
-                   default=DEFAULT_CLOCK_HZ,
-                   help=f"8080 clock in Hz (default {DEFAULT_CLOCK_HZ:.0f})")
-    p.add_argument("--plant", choices=("dino", "none"), default="dino",
-                   help="dino: the simulated arm on the valves and pots (default); "
-                        "none: no arm, the A/D reads bench voltages (--adc)")
-    p.add_argument("--plant-config", type=cliargs.input_file, metavar="FILE.toml",
-                   help="the arm's constants (default: plant/dino.toml)")
-    p.add_argument("--pose", metavar="AXIS=DEG,...", type=cliargs.pose,
-                   help="place the arm before the run")
-    p.add_argument("--seed", type=cliargs.whole_in(0, 2**63 - 1), default=0,
-                   help="seed of the arm's sensor noise")
-    p.add_argument("--chart", type=cliargs.picture_file, metavar="FILE.png",
-                   help="a strip chart of the arm")
-    p.add_argument("--csv", type=cliargs.output_file, metavar="FILE.csv",
-                   help="the arm's samples as CSV")
-    p.add_argument("--sample-ms", type=cliargs.number_in(*cliargs.SAMPLE_MS), default=5.0,
-                   help="recorder sampling interval in virtual ms (default 5)")
-    p.add_argument("--chart-tail", type=cliargs.number_in(0.0, cliargs.MAX_CHART_TAIL_S),
-                   default=2.0, metavar="S",
-                   help="record S virtual seconds past the end (default 2)")
-    p.add_argument("--adc", action="append", default=[], metavar="CH=VOLTS",
-                   type=cliargs.adc_setting,
-                   help="bench A/D: a constant voltage on channel CH (1-7); repeatable")
-    p.add_argument("--adc-script", type=adc_script, metavar="FILE",
-                   help="bench A/D: CSV rows seconds,channel,volts")
-    p.add_argument("--vcd", type=cliargs.output_file, metavar="FILE",
-                   help="a Value Change Dump of the 8255")
-    p.add_argument("--events", type=cliargs.output_file, metavar="FILE.csv",
-                   help="every IN and OUT: tstates,seconds,kind,port,value,lines")
-    p.set_defaults(machine="hle")
 
 
 def add_cpm_arguments(p) -> None:
@@ -90,164 +54,34 @@ def add_cpm_arguments(p) -> None:
                    help="one self-contained page of the run, as retro run --html's: the "
                         "arm, the valve lines, the A/D bytes and the console in virtual time")
     machine_options(p)
-
-
-class LineEnds:
-    """Console bytes to a text stream, CR LF made LF (a lone CR is kept)."""
-
-    def __init__(self, out, raw=False, keep=None):
-        self.out = out
-        self.raw = raw
-        self.cr = False
-        self.keep = keep            # keep(text) -> text still to print (a filter)
-        self.tap = None             # tap(text): also told what is printed (the run's page)
-
-    def __call__(self, ch: int) -> None:
-        if self.raw:
-            self._emit(chr(ch))
-            return
-        if self.cr:
-            self.cr = False
-            if ch != 0x0A:
-                self._emit("\r")
-        if ch == 0x0D:
-            self.cr = True
-            return
-        self._emit(chr(ch))
-
-    def _emit(self, text: str) -> None:
-        if self.keep is not None:
-            text = self.keep(text)
-        if text:
-            self.out.write(text)
-            if self.tap is not None:
-                self.tap(text)
-            if text.endswith(("\n", " ", "?")):
-                self.out.flush()
-
-    def flush(self) -> None:
-        self.out.flush()
-
-
-class MbasicView:
-    """What of MBASIC's console ``retro run`` shows: after the banner, before ``Ok``."""
-
-    def __init__(self):
-        self.state = "banner"
-        self.line = ""
-
-    def __call__(self, text: str) -> str:
-        out = ""
-        for ch in text:
-            if self.state == "done":
-                break
-            self.line += ch
-            if self.state == "banner":
-                if ch == "\n":
-                    if self.line.rstrip().endswith("Bytes free"):
-                        self.state = "program"
-                    self.line = ""
-                continue
-            if self.line == "Ok\n":
-                self.state = "done"
-            elif not "Ok\n".startswith(self.line):
-                out += self.line
-                self.line = ""
-            if ch == "\n":
-                self.line = ""
-        return out
-
-
-class TerminalKeys:
-    """The terminal as the CP/M console's keyboard: each key goes to the program as it
-    is pressed, unechoed (the program echoes), Enter as CR.  ^C still stops retro."""
-
-    def __init__(self, fd: int, done=None):
-        self.fd = fd
-        self.done = done or (lambda: False)
-        self._saved = None
-
-    def __enter__(self):
-        import termios
-
-        self._saved = termios.tcgetattr(self.fd)
-        mode = termios.tcgetattr(self.fd)
-        mode[3] &= ~(termios.ECHO | termios.ICANON)
-        mode[6][termios.VMIN], mode[6][termios.VTIME] = 1, 0
-        termios.tcsetattr(self.fd, termios.TCSADRAIN, mode)
-        return self
-
-    def __exit__(self, *exc):
-        import termios
-
-        termios.tcsetattr(self.fd, termios.TCSADRAIN, self._saved)
-        return False
-
-    def ready(self) -> bool:
-        import select
-
-        return bool(select.select([self.fd], [], [], 0)[0])
-
-    def read_key(self) -> int | None:
-        import os
-
-        if self.done():
-            return None
-        key = os.read(self.fd, 1)
-        if not key or key == b"\x04":          # end of file, or ^D: no more typing
-            return None
-        return 0x0D if key == b"\n" else key[0]
-
-
-def _typed(args, stdin, stdout):
-    """(lines, interactive): scripted lines, or a terminal reader."""
-    if args.input is not None:
-        return args.input.read_text(encoding="latin-1").splitlines(), None
-    stdin = stdin if stdin is not None else sys.stdin
-    try:
-        if stdin.isatty() and stdout.isatty():
-            return [], TerminalKeys(stdin.fileno())
-        return stdin.read().splitlines(), None
-    except (OSError, ValueError):            # no readable standard input: nothing typed
-        return [], None
+    p.set_defaults(machine="hle")
 
 
 class _Rig:
     """The 1983 machine of a RunSpec (as ``retro run`` builds it) for a CP/M program."""
 
     def __init__(self, spec):
-        from .session import build_machine
+        from .runspec import build_machine
 
         self.spec = spec
         self.machine, self.link, self.arm = build_machine(spec)
         for recorder in spec.recorders:
             recorder.start(self)
 
-    def finish(self, tstates: int, line_starts=()) -> None:
-        from .session import Result
+    def finish(self, tstates: int) -> None:
+        from .runspec import Result, finish_recording
 
-        result = Result(None, None, tstates, self.spec.hz, events=self.machine.bus.events,
-                        arm=self.arm, budget_s=self.spec.max_virtual_seconds,
-                        line_starts=list(line_starts))
-        if self.link is not None:
-            self.link.finish(tstates, tail=self.spec.tail_s)
-            result.samples, result.line_events = self.link.samples, self.link.line_events
-        for recorder in self.spec.recorders:
-            recorder.finish(self, result)
+        finish_recording(self, self.spec, Result(
+            None, None, tstates, self.spec.hz, events=self.machine.bus.events, arm=self.arm,
+            budget_s=self.spec.max_virtual_seconds), self.link)
 
 
-def _rig(args, program_name: str, real: bool = False) -> _Rig:
+def _rig(args, program_name: str) -> _Rig:
     """``retro run``'s RunSpec of these arguments, and its machine (ValueError: usage)."""
     import argparse
 
     from .runargs import run_spec
 
-    if real and getattr(args, "html", None) is not None:
-        raise ValueError("--html follows retro's interpreter: use it with --engine interp "
-                         "(or retro cpm)")
-    if getattr(args, "poses", None) is not None:
-        raise ValueError("--poses and the ! commands are for --engine interp: the real "
-                         "binaries read the keyboard themselves")
     full = argparse.Namespace(**{"dialect": "bascom", "input": None, "poses": None,
                                  "html": None, "machine": "hle", "bascom_switches": "",
                                  **vars(args)})
@@ -255,8 +89,7 @@ def _rig(args, program_name: str, real: bool = False) -> _Rig:
     spec = run_spec(full)
     for recorder in spec.recorders:
         if getattr(recorder, "title", None):
-            recorder.title = recorder.title.replace("(", "(real binaries, " if
-                                                    args.command == "run" else "(CP/M, ", 1)
+            recorder.title = recorder.title.replace("(", "(CP/M, ", 1)
     return _Rig(spec)
 
 
@@ -293,7 +126,7 @@ def cmd_cpm(args, stdin=None, stdout=None) -> int:
         _say(f"--drive {drive}: not a folder")
         return USAGE
     try:
-        lines, interactive = _typed(args, stdin, stdout)
+        lines, interactive = typed_keys(args.input, stdin, stdout)
         rig = _rig(args, commands[0].split()[0] + ".COM")
     except OSError as exc:
         _say(f"cannot read {exc.filename}: {exc.strerror}")
@@ -344,101 +177,6 @@ def cmd_cpm(args, stdin=None, stdout=None) -> int:
     print(f"tstates={session.cpu.cycles} instructions={session.cpu.instructions}",
           file=sys.stderr)
     return status
-
-
-def cmd_run_real(args, stdin=None, stdout=None) -> int:
-    """``retro run PROG.BAS --engine real``: the real BASCOM/L80 or MBASIC runs it."""
-    from .oracle import run_real_full
-    from .real import BuildFailed, MissingBinary
-
-    stdout = stdout if stdout is not None else sys.stdout
-    try:
-        source = args.program.read_text(encoding="latin-1")
-        lines, interactive = _typed(args, stdin, stdout)
-        rig = _rig(args, args.program.name, real=True)
-    except OSError as exc:
-        _say(f"cannot read {exc.filename}: {exc.strerror}")
-        return USAGE
-    except ValueError as exc:
-        _say(str(exc))
-        return USAGE
-    view = MbasicView() if args.dialect == "mbasic" else None
-    sink = LineEnds(stdout, keep=view)
-    if view is not None:                 # after MBASIC's Ok nothing more is typed: it ends
-        lines = _until_ok(lines, view)
-        if interactive is not None:
-            interactive.done = lambda: view.state == "done"
-    budget = int(args.max_virtual_seconds * args.clock_hz)
-    try:
-        with interactive if interactive is not None else contextlib.nullcontext():
-            r = run_real_full(source, args.dialect, lines, devices=rig.machine.bus,
-                              sink=sink, max_tstates=budget, interactive=interactive,
-                              switches=getattr(args, "bascom_switches", "") or "",
-                              trace=getattr(args, "line_trace", None) is not None)
-    except KeyboardInterrupt:
-        sink.flush()
-        _say("interrupted (^C)")
-        return INTERRUPTED
-    except MissingBinary as exc:
-        _say(str(exc))
-        return USAGE
-    except BuildFailed as exc:
-        _say(f"the real toolchain failed: {exc}")
-        return FAILED
-    except ValueError as exc:
-        _say(str(exc))
-        return USAGE
-    sink.flush()
-    seconds = r.tstates / args.clock_hz
-    status = 0
-    if r.kind == "refused":
-        sys.stderr.write(r.text)
-        status = FAILED
-    elif r.kind == "error":
-        status = FAILED
-    elif r.kind == "input":
-        _say(f"scripted input ran out at a key read; the run ends here ({seconds:.6f} "
-             "virtual s)")
-    elif r.kind == "budget":
-        _say(f"stopped after {args.max_virtual_seconds:g} virtual seconds "
-             f"(--max-virtual-seconds): {r.message}")
-        status = BUDGET
-    elif r.kind == "hang":
-        _say(f"{r.message}; it would wait there until the budget (--max-virtual-seconds) "
-             "ran out")
-        status = BUDGET
-    elif r.kind == "crash":
-        _say(f"the program stopped: {r.message}")
-        status = FAILED
-    elif r.kind == "boot":
-        _say("the program jumped to 0000H (CP/M warm boot); MBASIC has no AXES linked, "
-             "so a CALL goes to the address its variable holds")
-        status = WARMBOOT
-    elif r.kind == "end" and _warm_boot_from_routine(r):
-        _say("a machine routine jumped to 0000H (CP/M warm boot)")
-        status = WARMBOOT
-    rig.finish(r.tstates, r.trace.lines if r.trace is not None else ())
-    return status
-
-
-def _until_ok(lines, view):
-    for line in lines:
-        if view.state == "done":
-            return
-        yield line
-
-
-_AXES_LAST_WORDS = ("ENTER 0 OR 1", "OUT OF RANGE 1 TO 5", "DRIVING IN BOTH DIRECTIONS")
-
-
-def _warm_boot_from_routine(r) -> bool:
-    """AXES's error paths end the program with their message and CALL CPM (0000H).
-
-    A compiled program's END also ends in 0000H, so the message tells them apart: the
-    run's text ends with one of AXES's messages (and its CR LFs).
-    """
-    return (r.build is not None and "AXES" in r.build.modules
-            and r.text.rstrip("\n").endswith(_AXES_LAST_WORDS))
 
 
 # ---- retro oracle ---------------------------------------------------------------------

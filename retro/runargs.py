@@ -1,5 +1,5 @@
-"""``retro run``'s arguments as a ``RunSpec``: one translation for both engines
-(``retro/cli.py``'s interpreter, ``retro/cpmcli.py``'s real binaries on CP/M)."""
+"""``retro run``'s arguments as a ``RunSpec`` (either engine), and the 1983 machine's
+options that ``retro run`` and ``retro cpm`` share."""
 
 from __future__ import annotations
 
@@ -39,18 +39,20 @@ def run_spec(args):
     if line_trace is not None:
         recorders.append(LineTraceCSV(line_trace))
     html = getattr(args, "html", None)
+    engine = getattr(args, "engine", "interp")
+    what = f"real binaries, {args.dialect}" if engine == "real" else args.dialect
     arm_records = args.plant != "none" and any(
         path is not None for path in (args.chart, args.csv, html))
     if arm_records and args.csv is not None:
         recorders.append(SamplesCSV(args.csv))
     if arm_records and args.chart is not None:
         recorders.append(StripChart(args.chart, title=f"{args.program.name}  "
-                                                      f"({args.dialect}, simulated DINO)"))
+                                                      f"({what}, simulated DINO)"))
     if html is not None:
         arm = "simulated DINO" if args.plant != "none" else "no arm"
-        recorders.append(HtmlPage(html, title=f"{args.program.name}  ({args.dialect}, {arm})"))
+        recorders.append(HtmlPage(html, title=f"{args.program.name}  ({what}, {arm})"))
     return RunSpec(
-        program=args.program, dialect=args.dialect,
+        program=args.program, dialect=args.dialect, engine=engine,
         bascom_switches=getattr(args, "bascom_switches", ""), machine=args.machine,
         plant=args.plant,
         plant_config=args.plant_config, seed=args.seed,
@@ -60,6 +62,47 @@ def run_spec(args):
         tail_s=args.chart_tail if arm_records else 0.0,
         clock_hz=args.clock_hz, max_virtual_seconds=args.max_virtual_seconds,
         line_trace=line_trace is not None)
+
+
+def machine_options(p) -> None:
+    """The 1983 machine's options: ``retro run``'s, and ``retro cpm``'s the same."""
+    from . import cliargs
+    from .hardware import DEFAULT_CLOCK_HZ
+
+    p.add_argument("--clock-hz", type=cliargs.number_in(*cliargs.CLOCK_HZ),
+                   default=DEFAULT_CLOCK_HZ,
+                   help=f"8080 clock in Hz (default {DEFAULT_CLOCK_HZ:.0f}, calibrated "
+                        "so that SQBODE's delay resolution is the report's 1.2 ms)")
+    p.add_argument("--plant", choices=("dino", "none"), default="dino",
+                   help="dino: the simulated arm on the valves and pots (default); "
+                        "none: no arm, the A/D reads bench voltages (--adc)")
+    p.add_argument("--plant-config", type=cliargs.input_file, metavar="FILE.toml",
+                   help="the arm's constants (default: plant/dino.toml)")
+    p.add_argument("--pose", metavar="AXIS=DEG,...", type=cliargs.pose,
+                   help="place the arm before the run, joint angles in degrees, "
+                        "e.g. axis2=107.4,axis3=109.8 (the set-up CONTROL needed by hand)")
+    p.add_argument("--seed", type=cliargs.whole_in(0, 2**63 - 1), default=0,
+                   help="seed of the arm's sensor noise (default 0)")
+    p.add_argument("--chart", type=cliargs.picture_file, metavar="FILE.png",
+                   help="draw a strip chart of the arm (hand velocity, acceleration, "
+                        "joint angle) over the valve lines")
+    p.add_argument("--csv", type=cliargs.output_file, metavar="FILE.csv",
+                   help="write the arm's samples (every --sample-ms) as CSV")
+    p.add_argument("--sample-ms", type=cliargs.number_in(*cliargs.SAMPLE_MS), default=5.0,
+                   help="recorder sampling interval in virtual ms (default 5)")
+    p.add_argument("--chart-tail", type=cliargs.number_in(0.0, cliargs.MAX_CHART_TAIL_S),
+                   default=2.0, metavar="S",
+                   help="go on recording S virtual seconds after the program ends "
+                        "(default 2)")
+    p.add_argument("--adc", action="append", default=[], metavar="CH=VOLTS",
+                   type=cliargs.adc_setting,
+                   help="bench A/D: a constant voltage on channel CH (1-7); repeatable")
+    p.add_argument("--adc-script", type=adc_script, metavar="FILE",
+                   help="bench A/D: CSV rows seconds,channel,volts (steps at those times)")
+    p.add_argument("--vcd", type=cliargs.output_file, metavar="FILE",
+                   help="write a Value Change Dump of the 8255's lines (GTKWave)")
+    p.add_argument("--events", type=cliargs.output_file, metavar="FILE.csv",
+                   help="write every IN and OUT: tstates,seconds,kind,port,value,lines")
 
 
 def _bench_source(args):

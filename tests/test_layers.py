@@ -5,7 +5,8 @@ function (a function-level import is still a dependency).  The layers, bottom up
 
     retro.hardware  <-  retro.numbers  <-  retro.machine  <-  retro.basic
     plant (physics only: no retro, no subprocesses)
-    retro.recorders, retro.shaping  <-  retro.session  <-  retro.experiment
+    retro.recorders, retro.shaping  <-  retro.runspec  <-  retro.realengine
+    <-  retro.session  <-  retro.experiment
     <-  retro.ident (computes)  <-  retro.report (draws)  <-  retro.cli, retro.tools
 """
 
@@ -30,9 +31,13 @@ ALLOWED = {
     "retro.recorders": LOW | {"retro.machine"},
     "retro.shaping": LOW | {"retro.numbers", "retro.basic"},
     "retro.real": LOW | {"retro.machine"},
-    "retro.oracle": LOW | {"retro.machine", "retro.real", "retro.session"},   # --compare
+    "retro.oracle": LOW | {"retro.machine", "retro.real"},
+    # what a run is (RunSpec, Result) and its machine; the real binaries' engine
+    "retro.runspec": LOW | {"retro.machine", "plant"},
+    "retro.realengine": LOW | {"retro.runspec", "retro.recorders", "retro.oracle",
+                               "retro.real"},
     "retro.session": LOW | {"retro", "retro.numbers", "retro.machine", "retro.basic", "plant",
-                            "retro.recorders"},
+                            "retro.recorders", "retro.runspec", "retro.realengine"},
     "retro.experiment": LOW | {"retro.session"},
     "retro.ident": LOW | {"retro.numbers", "retro.shaping", "retro.session", "retro.experiment",
                           "plant"},

@@ -88,3 +88,39 @@ def test_the_readme_python_api_example_runs():
     runner = doctest.DocTestRunner(optionflags=doctest.ELLIPSIS)
     runner.run(test)
     assert runner.summarize().failed == 0
+
+
+def test_the_real_engine_needs_the_binaries_and_keeps_to_what_it_can(monkeypatch, tmp_path):
+    monkeypatch.delenv("RETRO_BINARIES", raising=False)
+    with pytest.raises(UsageError, match="RETRO_BINARIES is not set.*BASCOM.COM") as missing:
+        Session(RunSpec("10 PRINT 1\n", engine="real", plant="none"))
+    assert missing.value.status == 2
+    monkeypatch.setenv("RETRO_BINARIES", str(tmp_path))
+    with pytest.raises(UsageError, match="has no MBASIC.COM"):
+        Session(RunSpec("10 PRINT 1\n", engine="real", dialect="mbasic", plant="none"))
+    with pytest.raises(UsageError, match="--poses and the ! commands are for --engine interp"):
+        Session(RunSpec("TEACH", engine="real", poses="axis1=80\n"))
+
+
+@pytest.mark.skipif(not __import__("os").environ.get("RETRO_BINARIES"),
+                    reason="needs the real binaries: set RETRO_BINARIES")
+@pytest.mark.parametrize("dialect", ["bascom", "mbasic"])
+def test_the_real_engine_runs_through_the_same_session(dialect):
+    """engine='real': the real binaries' console, ending, line starts and port traffic,
+    kept as the interpreter's are; the variables are the real program's own."""
+    program = "10 PRINT 1\n20 OUT 254,7\n30 INPUT A\n40 PRINT A*2\n"
+    s = Session(RunSpec(program, engine="real", dialect=dialect, plant="none",
+                        inputs=[], line_trace=True))
+    s.feed("21")
+    result = s.run()
+    assert result.stdout.startswith(" 1 \n? 21\n 42 \n")
+    assert (result.status, result.outcome.how, result.notice) == (0, "end", None)
+    assert [(e.kind, e.value) for e in result.events if e.port == 254] == [("OUT", 7)]
+    (t_out,) = [e.tstates for e in result.events if e.port == 254]
+    starts = dict((line, t) for t, line in result.line_starts)
+    assert starts[20] < t_out <= starts[30] < result.tstates   # (the OUT ends line 20)
+    with pytest.raises(UsageError, match="variables are their own"):
+        s.variable("A")
+    with pytest.raises(SessionError) as refused:
+        Session(RunSpec("10 X = 1 / 0\n", engine="real", plant="none")).run()
+    assert refused.value.status == 1 and "00001 Fatal Error(s)" in refused.value.report
