@@ -210,6 +210,67 @@ def _is_num(v) -> bool:
     return not isinstance(v, str)
 
 
+def _string_field(fmt: str, i: int):
+    """The string field at ``fmt[i]``: (width, end), width 0 for ``&``, 1 for ``!``,
+    the count between the backslashes for ``\\  \\``; (None, None) if there is none."""
+    ch = fmt[i]
+    if ch == "!":
+        return 1, i + 1
+    if ch == "&":
+        return 0, i + 1
+    if ch == "\\":
+        j = i + 1
+        while j < len(fmt) and fmt[j] == " ":
+            j += 1
+        if j < len(fmt) and fmt[j] == "\\":
+            return j - i + 1, j + 1
+    return None, None
+
+
+def _numeric_field(fmt: str, i: int, plus: bool):
+    """The numeric field at ``fmt[i]`` (``plus``: a ``+`` came just before it):
+    (flags, lead, frac, end), the digit places before and after the point counted as
+    PUFOUT wants them; end None if there is no field there."""
+    n = len(fmt)
+    lead = frac = flags = 0
+    j = None
+    if fmt[i] == "#":
+        lead, j = 1, i + 1
+    elif fmt[i] == "." and i + 1 < n and fmt[i + 1] == "#":
+        frac, j = 2, i + 2
+    elif fmt.startswith("**$", i):
+        flags, lead, j = STAR | DOLLAR, 3, i + 3
+    elif fmt.startswith("**", i):
+        flags, lead, j = STAR, 2, i + 2
+    elif fmt.startswith("$$", i):
+        flags, lead, j = DOLLAR, 2, i + 2
+    if j is None:
+        return flags, lead, frac, None
+    if plus:
+        flags |= PLUS
+    if not frac:
+        while j < n and fmt[j] in "#,":
+            if fmt[j] == ",":
+                flags |= COMMA
+            lead += 1
+            j += 1
+        if j < n and fmt[j] == ".":
+            frac, j = 1, j + 1
+    if frac:
+        while j < n and fmt[j] == "#":
+            frac += 1
+            j += 1
+    if fmt.startswith("^^^^", j):
+        flags |= EXPO
+        j += 4
+    if flags & PLUS:
+        lead += 1
+    elif j < n and fmt[j] in "-+":
+        flags |= TRAIL | (PLUS if fmt[j] == "+" else 0)
+        j += 1
+    return flags, lead, frac, j
+
+
 def print_using(fmt: str, values) -> str:
     """The text PRINT USING fmt; values... prints (without the final new line)."""
     out: list[str] = []
@@ -237,18 +298,7 @@ def print_using(fmt: str, values) -> str:
         plus = False
         while i < n:
             ch = fmt[i]
-            # ---- string fields
-            width = None
-            if ch == "!":
-                width, j = 1, i + 1
-            elif ch == "&":
-                width, j = 0, i + 1
-            elif ch == "\\":
-                j = i + 1
-                while j < n and fmt[j] == " ":
-                    j += 1
-                if j < n and fmt[j] == "\\":
-                    width, j = j - i + 1, j + 1
+            width, j = _string_field(fmt, i)
             if width is not None:
                 if plus:
                     out.append("+")
@@ -260,42 +310,8 @@ def print_using(fmt: str, values) -> str:
                 plus = False
                 i = j
                 continue
-            # ---- numeric fields
-            lead = frac = flags = 0
-            j = None
-            if ch == "#":
-                lead, j = 1, i + 1
-            elif ch == "." and i + 1 < n and fmt[i + 1] == "#":
-                frac, j = 2, i + 2
-            elif fmt.startswith("**$", i):
-                flags, lead, j = STAR | DOLLAR, 3, i + 3
-            elif fmt.startswith("**", i):
-                flags, lead, j = STAR, 2, i + 2
-            elif fmt.startswith("$$", i):
-                flags, lead, j = DOLLAR, 2, i + 2
+            flags, lead, frac, j = _numeric_field(fmt, i, plus)
             if j is not None:
-                if plus:
-                    flags |= PLUS
-                if not frac:
-                    while j < n and fmt[j] in "#,":
-                        if fmt[j] == ",":
-                            flags |= COMMA
-                        lead += 1
-                        j += 1
-                    if j < n and fmt[j] == ".":
-                        frac, j = 1, j + 1
-                if frac:
-                    while j < n and fmt[j] == "#":
-                        frac += 1
-                        j += 1
-                if fmt.startswith("^^^^", j):
-                    flags |= EXPO
-                    j += 4
-                if flags & PLUS:
-                    lead += 1
-                elif j < n and fmt[j] in "-+":
-                    flags |= TRAIL | (PLUS if fmt[j] == "+" else 0)
-                    j += 1
                 if ended:
                     return "".join(out)
                 v = next_value(True)
