@@ -159,7 +159,13 @@ def test_bascom_double_multiply_is_mbasics():
     assert not _double_mismatches("bascom", ("mul",))
 
 
-@pytest.mark.xfail(strict=True, reason="BASCOM's double add/subtract/divide round "
-                                       "differently from MBASIC's; not derived yet")
 def test_bascom_double_add_sub_div():
-    assert not _double_mismatches("bascom", ("add", "div", "sub"))
+    """BASCOM's own double + - / (retro.numbers.dblb, tests/test_numbers_bascom_double.py):
+    the pairs in order through one Doubles, as the measuring program ran them."""
+    from retro.numbers import dbl, dblb
+    d = dblb.Doubles()
+    for r in _double_rows("bascom"):
+        x, y = (dbl.dbl_from_bytes(bytes.fromhex(r[k])) for k in ("x", "y"))
+        got = [dbl.dbl_to_bytes(f(x, y)).hex().upper() for f in (d.dmul, d.dadd, d.ddiv,
+                                                                 d.dsub)]
+        assert got == [r["mul"], r["add"], r["div"], r["sub"]]

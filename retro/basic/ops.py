@@ -12,7 +12,7 @@ below accept that.  Compiled BASCOM code wraps integers silently.
 
 from __future__ import annotations
 
-from ..numbers import fin, fout, mathb, mathfn, mbf
+from ..numbers import dblb, fin, fout, mathb, mathfn, mbf
 from ..numbers.errors import MathError, Overflow
 from ..numbers.values import to_d, to_i, to_s  # noqa: F401  (ops.to_i etc.)
 from .errors import BasicError
@@ -76,8 +76,10 @@ class Arith:
         (reports a soft fault and goes on) and ``RSADD`` (raw: the fault propagates),
         for statements that first try the raw form and redo it softly on a fault."""
         m = mathb if self.dialect == "bascom" else mathfn   # BASLIB's own math routines
+        # BASLIB's doubles share an extension byte across operations: one per run
+        d = dblb.Doubles() if self.dialect == "bascom" else mbf
         raw = {"SADD": mbf.sadd, "SSUB": mbf.ssub, "SMUL": mbf.smul, "SDIV": mbf.sdiv,
-               "DADD": mbf.dadd, "DSUB": mbf.dsub, "DMUL": mbf.dmul, "DDIV": mbf.ddiv,
+               "DADD": d.dadd, "DSUB": d.dsub, "DMUL": d.dmul, "DDIV": d.ddiv,
                "POW": m.spow, "SQR": m.ssqr, "SIN": m.ssin, "COS": m.scos,
                "TAN": m.stan, "ATN": m.satn, "EXP": m.sexp, "LOG": m.slog}
         one_arg = {"SQR", "SIN", "COS", "TAN", "ATN", "EXP", "LOG"}
