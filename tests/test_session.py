@@ -24,8 +24,10 @@ RUNS = {
 # from the seed): its log is the Session's, with those streams.
 # TEACH's log moves only with a deliberate change of the model, each named here:
 # 048a24f (BASCOM's IF lines to the T-state: TEACH's motion-loop pass 16,946 -> 14,677 T);
-# 09a5595 and c55c261 (BASCOM's X = constant and double arithmetic, measured costs)
-TEACH_EVENTS_SHA256 = "7341c88452c2b7c61d9a87189388386fd8827ae0fcd06bb8658621facfb68472"
+# 09a5595 and c55c261 (BASCOM's X = constant and double arithmetic, measured costs);
+# issue 19's single costs by value (PRINT by its characters and value, INPUT by the
+# typed line: CONTROL's and SQBODE's logs moved with it too)
+TEACH_EVENTS_SHA256 = "fbf16dbbe559b6f6a7a8d023bdd01f8efd4203a443cea732d7f1024c7bfb7980"
 
 
 @pytest.mark.parametrize("name", sorted(RUNS))

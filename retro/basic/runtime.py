@@ -16,7 +16,7 @@ from functools import partial
 from ..machine.errors import MachineFault
 from ..numbers import fin, mathfn, using
 from ..numbers.errors import DivisionByZero, IllegalFunctionCall, MathError, Overflow
-from . import loopcost, ops
+from . import loopcost, ops, sngcost
 from .arrays import BasicArray
 from .console import Console, UserBreak
 from .errors import (
@@ -137,7 +137,8 @@ class Run:
         ns["WN"] = ops.write_number
         if dialect == "bascom":          # value-dependent IF costs (bascomcost.py)
             from . import bascomcost
-            ns.update(CINA_=bascomcost.cina, SCJ_=bascomcost.sng_compare_jump)
+            from .exprcost import SC
+            ns.update(CINA_=bascomcost.cina, SCJ_=bascomcost.sng_compare_jump, SC_=SC)
         self.line_starts: list[tuple[int, int]] = []    # (T-state, line): --line-trace
         ns["LT_"] = lambda line, t, starts=self.line_starts: starts.append((t, line))
         if dialect == "bascom":
@@ -564,6 +565,8 @@ class Run:
                 continue
             if line_input:
                 return (text,)
+            if self.dialect == "bascom":     # the runtime reads the line by its text
+                self.ns[CLOCK] += sngcost.input_line(text)
             try:
                 return parse_input(text, types)
             except ValueError:

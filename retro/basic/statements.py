@@ -12,9 +12,10 @@ from __future__ import annotations
 
 import re
 
-from . import bascomcost
+from . import bascomcost, exprcost
 from . import model as m
 from .exprs import RANK, CompileFault
+from .names import CLOCK
 
 
 # ---------------------------------------------------------------- driver
@@ -132,7 +133,13 @@ def expr_cost(c, e) -> tuple[int, str]:
 
 
 def charge(c, key: str, *exprs) -> None:
-    c.em.cost(c.profile[key] + sum(expr_cost(c, e)[0] for e in exprs if e is not None))
+    total = c.profile[key] + sum(expr_cost(c, e)[0] for e in exprs if e is not None)
+    for e in exprs:                 # BASCOM's single operations by value (exprcost.py)
+        removed, terms = exprcost.terms(c, e)
+        total -= removed
+        if terms:
+            c.em.emit(f"{CLOCK} += " + " + ".join(terms))
+    c.em.cost(total)
 
 
 # ---------------------------------------------------------------- helpers
@@ -206,12 +213,14 @@ def _print(c, s: m.Print):
         if isinstance(item, tuple):
             kind = item[0]
             if kind == "comma":
+                exprcost.charge_comma(c, dest)
                 c.em.emit(f"{dest}.comma()")
             elif kind in ("tab", "spc"):
                 charge(c, "PRINT.item", item[1])
                 c.em.emit(f"{dest}.{kind}({c.exprs.as_type(item[1], 'int')})")
             continue
-        charge(c, "PRINT.item", item)
+        if not exprcost.charge_print_item(c, item, expr_cost(c, item)[0]):
+            charge(c, "PRINT.item", item)
         x = c.exprs.compile(item)
         if x.type == "str":
             c.em.emit(f"{dest}.item({x.code})")

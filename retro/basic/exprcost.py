@@ -1,0 +1,236 @@
+"""BASCOM expressions charged by value: the compiled code adds what the runtime's single
+routines spend on the operands it meets (retro/basic/sngcost.py).
+
+For a single-precision expression (its operands singles or numeric literals; the
+operators + - * / ^, unary minus, SIN COS TAN ATN EXP LOG SQR ABS) the compiler emits
+one more clock term, ``T += SC_.t(...)``: a nested call that evaluates the expression
+again on the variables' current values, operation by operation with the core's
+arithmetic, and sums each operation's cost by its operands.  What the profile would
+have charged for those operations (``op.sng.*``, ``fn.*``) is taken off the static cost;
+the loads and the store stay as they were.  Anything else (integers, strings, arrays,
+user functions, RND) keeps the profile's static cost.
+"""
+
+from __future__ import annotations
+
+from ..numbers import errors, mbf
+from . import model as m
+from . import sngcost
+from .console import ZONE
+from .names import CLOCK
+
+_OPS = {"+": "add", "-": "sub", "*": "mul", "/": "div"}
+_FNS = {"SIN", "COS", "TAN", "ATN", "EXP", "LOG", "SQR"}
+_OPKEY = {"+": "op.sng.add", "-": "op.sng.add", "*": "op.sng.mul", "/": "op.sng.div"}
+
+
+def _safe(op, a, b):
+    try:
+        return op(a, b)
+    except errors.MathError as e:
+        return e.value if e.value is not None else 0.0
+
+
+class Costs:
+    """The runtime side: each method takes (value, T) pairs and gives one."""
+
+    @staticmethod
+    def add(p, q):
+        return _safe(mbf.sadd, p[0], q[0]), p[1] + q[1] + sngcost.add(p[0], q[0])
+
+    @staticmethod
+    def sub(p, q):
+        return _safe(mbf.ssub, p[0], q[0]), p[1] + q[1] + sngcost.sub(p[0], q[0])
+
+    @staticmethod
+    def mul(p, q):
+        return _safe(mbf.smul, p[0], q[0]), p[1] + q[1] + sngcost.mul(p[0], q[0])
+
+    @staticmethod
+    def div(p, q):
+        if not q[0]:
+            return 0.0, p[1] + q[1]
+        return _safe(mbf.sdiv, p[0], q[0]), p[1] + q[1] + sngcost.div(p[0], q[0])
+
+    @staticmethod
+    def pow(p, q):
+        v, t = sngcost.fn_value_cost("POW", p[0], q[0])
+        return v, p[1] + q[1] + t
+
+    @staticmethod
+    def fn(name, p):
+        v, t = sngcost.fn_value_cost(name, p[0])
+        return v, p[1] + t
+
+    @staticmethod
+    def neg(p):
+        return (-p[0] if p[0] else 0.0), p[1]
+
+    @staticmethod
+    def abs(p):
+        return abs(p[0]), p[1]
+
+    @staticmethod
+    def t(p) -> int:
+        return p[1]
+
+    @staticmethod
+    def comma(con, base: int, char: int) -> int:
+        """The comma's cost at the console's column: base + a character per space
+        (none when it ends the line instead)."""
+        if con.col >= con.last_zone:
+            return base
+        return base + char * (ZONE - con.col % ZONE)
+
+    @staticmethod
+    def printed(p) -> int:
+        """A PRINT item's T-states for the single in ``p``."""
+        return p[1] + sngcost.print_number(p[0])
+
+
+SC = Costs()
+
+
+_RANK = {"int": 0, "sng": 1, "dbl": 2}
+
+
+def _type(c, e) -> str | None:
+    """A numeric expression's type as BASIC-80 types it (None: not one we model)."""
+    if isinstance(e, m.Num):
+        return None if e.overflow else e.kind
+    if isinstance(e, m.Var):
+        return c.resolve(e.name)[1]
+    if isinstance(e, m.Unary) and e.op == "-":
+        return _type(c, e.operand)
+    if isinstance(e, m.Binary) and (e.op in _OPS or e.op == "^"):
+        a, b = _type(c, e.left), _type(c, e.right)
+        if a not in _RANK or b not in _RANK:
+            return None
+        t = a if _RANK[a] >= _RANK[b] else b
+        return "sng" if t == "int" and e.op in ("/", "^") else t
+    if isinstance(e, m.Func) and len(e.args) == 1:
+        a = _type(c, e.args[0])
+        if e.name in _FNS:
+            return "sng" if a in ("int", "sng") else a
+        if e.name == "ABS":
+            return a
+    return None
+
+
+def _sng(c, e) -> bool:
+    if isinstance(e, m.Num):
+        return e.kind in ("int", "sng") and not e.overflow
+    return _type(c, e) == "sng"
+
+
+def _fac_right(e: m.Binary) -> bool:
+    """Does the runtime meet the right operand in the FAC (the operand the multiply
+    loops over, the add's accumulator)?  As measured: the left one (``A*B``: A; in
+    TRIDENT2's ``S*SIN(P)`` S, with S = .5 a cheap multiply), but for a constant on
+    the left (``2*W``: W; a constant is the memory operand)."""
+    return isinstance(e.left, m.Num) and not isinstance(e.right, m.Num)
+
+
+def _power_of_two(e):
+    """k when ``e`` is the constant 2**k (k >= 1), else None."""
+    if isinstance(e, m.Num) and e.kind in ("int", "sng") and not e.overflow:
+        v = float(e.value)
+        if v >= 2 and v.is_integer() and int(v) & (int(v) - 1) == 0:
+            return int(v).bit_length() - 1
+    return None
+
+
+def _pair(c, e):
+    """(static T-states replaced, Python text of the (value, T) pair) for a modelled
+    single expression, else None."""
+    p = c.profile
+    if isinstance(e, m.Num):
+        return (0, f"({float(e.value)!r}, 0)") if _sng(c, e) else None
+    if isinstance(e, m.Var):
+        if c.resolve(e.name)[1] != "sng":
+            return None
+        return 0, f"({c.exprs.compile(e).code}, 0)"
+    if isinstance(e, m.Unary) and e.op == "-":
+        got = _pair(c, e.operand)
+        return None if got is None else (got[0], f"SC_.neg({got[1]})")
+    if isinstance(e, m.Binary) and (e.op in _OPS or e.op == "^"):
+        if not _sng(c, e):
+            return None
+        left, right = _pair(c, e.left), _pair(c, e.right)
+        if left is None or right is None:
+            return None
+        removed = left[0] + right[0]
+        if e.op == "^":
+            return removed + p["fn.POW"], f"SC_.pow({left[1]}, {right[1]})"
+        removed += p[_OPKEY[e.op]]
+        k = _power_of_two(e.right) if e.op == "/" else None
+        if k is not None:
+            # a divide by a constant power of two is a multiply by its inverse (the
+            # measured B = A+(B-A)/2 costs a multiply, not a divide)
+            return removed, f"SC_.mul({left[1]}, ({2.0 ** -k!r}, 0))"
+        if e.op in ("+", "*") and _fac_right(e):
+            left, right = right, left
+        return removed, f"SC_.{_OPS[e.op]}({left[1]}, {right[1]})"
+    if isinstance(e, m.Func) and len(e.args) == 1 and (e.name in _FNS or e.name == "ABS"):
+        arg = _pair(c, e.args[0])
+        if arg is None:
+            return None
+        if e.name == "ABS":
+            return arg[0], f"SC_.abs({arg[1]})"
+        return arg[0] + p[f"fn.{e.name}"], f"SC_.fn({e.name!r}, {arg[1]})"
+    return None
+
+
+def _dynamic(e) -> bool:
+    """Is there an operation to charge by value in ``e``?"""
+    if isinstance(e, m.Binary):
+        return e.op in _OPS or e.op == "^" or _dynamic(e.left) or _dynamic(e.right)
+    if isinstance(e, m.Unary):
+        return _dynamic(e.operand)
+    if isinstance(e, m.Func):
+        return e.name in _FNS or any(_dynamic(a) for a in e.args)
+    return False
+
+
+def terms(c, e) -> tuple[int, list[str]]:
+    """(static T-states to take off, Python texts of the T-states to add) for ``e``:
+    its largest modelled single subexpressions."""
+    if e is None or c.dialect != "bascom" or not _dynamic(e):
+        return 0, []
+    got = _pair(c, e)
+    if got is not None:
+        return got[0], [f"SC_.t({got[1]})"]
+    removed, out = 0, []
+    children = (e.left, e.right) if isinstance(e, m.Binary) else \
+        (e.operand,) if isinstance(e, m.Unary) else \
+        tuple(e.args) if isinstance(e, m.Func) else ()
+    for child in children:
+        k, t = terms(c, child)
+        removed += k
+        out += t
+    return removed, out
+
+
+def charge_print_item(c, item, static: int) -> bool:
+    """A PRINT item charged as the runtime spends it (True), else False: a string
+    literal by its characters, a single by its value (sngcost.print_number).
+    ``static``: the item's expression as the profile charges it (its loads)."""
+    if c.dialect != "bascom":
+        return False
+    p = c.profile
+    if isinstance(item, m.Str):
+        c.em.cost(p["PRINT.str"] + p["PRINT.char"] * len(item.text))
+        return True
+    got = _pair(c, item)
+    if got is None:
+        return False
+    c.em.cost(p["PRINT.num"] + static - got[0])
+    c.em.emit(f"{CLOCK} += SC_.printed({got[1]})")
+    return True
+
+
+def charge_comma(c, dest: str) -> None:
+    """PRINT's comma: its spaces to the next zone, one console character each."""
+    if c.dialect == "bascom" and dest == "CON":
+        p = c.profile
+        c.em.emit(f"{CLOCK} += SC_.comma({dest}, {p['PRINT.comma']}, {p['PRINT.char']})")

@@ -1,0 +1,316 @@
+"""BASCOM 5.30a's single-precision runtime to the T-state, by value.
+
+What the real runtime spends on a single multiply, add, subtract or divide, on SIN, COS,
+ATN, EXP, SQR, LOG and ``^``, and on printing a single, depends on the operands.  This
+module charges those costs from the values, along the runtime's paths:
+
+* add/subtract: loopcost's path model of FADD (the alignment shift, the carry into a
+  new exponent, NORMAL and ROUND on unlike signs), plus BASCOM's glue by the path
+  taken (like or unlike signs, which operand is the larger, the sign of the result),
+  a constant per bit that NORMAL shifts and one for subtract's negation;
+* multiply: the runtime loops over the left operand's mantissa bytes (a zero byte is
+  skipped whole) and adds the right one per bit set: a constant, one per non-zero byte,
+  one per bit set in them, one when the product needs a normalising shift, one when it
+  rounds up, and the signs;
+* divide: a constant, the dividend's mantissa below the divisor's (one more quotient
+  step), one per bit set in the quotient, the signs;
+* the functions: the runtime's own sequence of single operations (retro.numbers.mathb,
+  which reproduces the runtime's results bit for bit from the same sequence), each
+  charged as above, plus the routine's own glue on the path it takes (the number of
+  each operation: which branch of ATN, how many Newton steps of SQR, SIN's fold), plus
+  its INT (a zero whole part is cheaper, and every bit of it shortens the shift);
+* PRINT of a single: the scaling by ten (each MUL10 is an FADD of 4x and x), the digits
+  (one loop per unit of each digit), and one console character each.
+
+The constants (``rt.FMUL.*``, ``rt.FADD.*``, ``rt.FDIV.*``, ``rt.FN.*``, ``rt.INT.*``,
+``rt.FOUT.*`` in ``retro/data/timing.csv``) are fitted, by least squares over the
+path features below, to the lines measured with the oracle in
+``retro/data/measured/bascom_sng_lines.csv`` (``python -m retro.tools.fit_sngcost``
+refits them and says how close each sample comes).  Costs here are what the profile
+charges for the operation itself: a measured line ``C=A*B`` is ``LET.sng`` plus two
+``load.sng`` plus :func:`mul`.
+"""
+
+from __future__ import annotations
+
+from functools import lru_cache
+
+from ..numbers import errors, fout, mathb, mathfn, mbf
+from .loopcost import _fadd, _mbf
+from .timing import load
+
+_P = load("bascom")
+LINE2 = _P["LET.sng"] + 2 * _P["load.sng"]   # C=A op B less the operation
+LINE1 = _P["LET.sng"] + _P["load.sng"]       # C=F(A) less the function
+
+
+def _coef(prefix: str) -> dict[str, int]:
+    n = len(prefix)
+    return {k[n:]: v for k, v in _P.costs.items() if k.startswith(prefix)}
+
+
+def _mant(b) -> int:
+    return ((b[2] | 0x80) << 16) | (b[1] << 8) | b[0]
+
+
+# --------------------------------------------------------------------------- features
+def mul_features(fac: float, reg: float) -> dict[str, int]:
+    """The path of ``fac * reg`` (``fac`` the left operand, whose bytes are looped)."""
+    if not fac or not reg:
+        return {"zero.left" if not fac else "zero.right": 1}
+    a, b = mbf.sng_to_bytes(fac), mbf.sng_to_bytes(reg)
+    lo, mo, ho = a[0], a[1], a[2] | 0x80
+    p = _mant(a) * _mant(b)
+    norm = p < (1 << 47)
+    if norm:
+        p <<= 1
+    return {"base": 1, "byte": (lo != 0) + (mo != 0) + 1,
+            "bit": bin(lo).count("1") + bin(mo).count("1") + bin(ho).count("1"),
+            "norm": int(norm), "round": (p >> 23) & 1,
+            "neg": int((fac < 0) != (reg < 0)), "leftneg": int(fac < 0)}
+
+
+def add_features(reg: float, fac: float, sub: bool = False) -> dict[str, int]:
+    """The path of ``fac + reg`` beyond loopcost's FADD model (``reg`` the right
+    operand, already negated for a subtract)."""
+    if not reg or not fac:
+        return {"zero.left" if not fac else "zero.right": 1}
+    r = mbf.sadd(reg, fac)
+    if not r:
+        return {"cancel": 1}
+    rb, fb = _mbf(reg), _mbf(fac)
+    unlike = (reg < 0) != (fac < 0)
+    shift = max(rb[3], fb[3]) - _mbf(r)[3] if unlike else 0
+    path = ("unlike" if unlike else "like") + (".swap" if fb[3] < rb[3] else "") + \
+        (".neg" if r < 0 else "")
+    return {path: 1, "sub": int(sub), "norm": max(shift, 0),
+            "shifted": int(shift > 0)}
+
+
+def div_features(a: float, b: float) -> dict[str, int]:
+    """The path of ``a / b``."""
+    if not a:
+        return {"zero": 1}
+    q = mbf.sdiv(a, b)
+    return {"base": 1, "below": int(_mant(mbf.sng_to_bytes(a)) < _mant(mbf.sng_to_bytes(b))),
+            "bit": bin(_mant(mbf.sng_to_bytes(q))).count("1"), "neg": int((a < 0) != (b < 0))}
+
+
+def _dot(coef: dict[str, int], feats: dict[str, int]) -> int:
+    return sum(coef.get(k, 0) * v for k, v in feats.items())
+
+
+_MUL, _ADD, _DIV = _coef("rt.FMUL."), _coef("rt.FADD."), _coef("rt.FDIV.")
+
+
+def mul_line(fac: float, reg: float) -> int:
+    """The measured line ``C=A*B`` for A = fac, B = reg."""
+    return _dot(_MUL, mul_features(fac, reg))
+
+
+def add_line(reg: float, fac: float, sub: bool = False) -> int:
+    """The measured line ``C=A+B`` (``C=A-B`` with ``sub``: ``reg`` = -B) for A = fac."""
+    f = add_features(reg, fac, sub)
+    path = _fadd(_mbf(reg), _mbf(fac), False)[0] if "sub" in f else 0
+    return path + _dot(_ADD, f)
+
+
+def div_line(a: float, b: float) -> int:
+    """The measured line ``C=A/B``."""
+    return _dot(_DIV, div_features(a, b))
+
+
+@lru_cache(maxsize=4096)
+def mul(a: float, b: float) -> int:
+    return mul_line(a, b) - LINE2
+
+
+@lru_cache(maxsize=4096)
+def add(a: float, b: float) -> int:
+    return add_line(b, a) - LINE2
+
+
+@lru_cache(maxsize=4096)
+def sub(a: float, b: float) -> int:
+    return add_line(mbf.sneg(b), a, True) - LINE2
+
+
+@lru_cache(maxsize=4096)
+def div(a: float, b: float) -> int:
+    return div_line(a, b) - LINE2
+
+
+# --------------------------------------------------------------------------- functions
+class _Costed:
+    """A ``run`` for retro.numbers.mathb's routines: each operation charged as above
+    (mathb passes the register operand first, the FAC second), counted by kind, and
+    the first whole number subtracted (the routine's INT) kept."""
+
+    __slots__ = ("t", "n", "whole")
+
+    def __init__(self):
+        self.t = 0
+        self.n = {"a": 0, "s": 0, "m": 0, "d": 0}
+        self.whole = None
+
+    def _do(self, op, a, b):
+        try:
+            return op(a, b)
+        except errors.MathError as e:
+            if e.fatal:
+                raise
+            return e.value
+
+    def add(self, a, b):
+        self.n["a"] += 1
+        self.t += add(b, a)
+        return self._do(mbf.sadd, a, b)
+
+    def sub(self, a, b):
+        self.n["s"] += 1
+        if self.whole is None and float(b).is_integer():
+            self.whole = b
+        self.t += sub(a, b)
+        return self._do(mbf.ssub, a, b)
+
+    def mul(self, a, b):
+        self.n["m"] += 1
+        self.t += mul(b, a)
+        return self._do(mbf.smul, a, b)
+
+    def div(self, a, b):
+        self.n["d"] += 1
+        self.t += div(a, b)
+        return self._do(mbf.sdiv, a, b)
+
+    def overflow(self, value):
+        return value
+
+    def path(self) -> str:
+        return "".join(f"{k}{v}" for k, v in self.n.items() if v)
+
+
+ROUTINES = {"SIN": mathb._sin, "COS": mathb._cos, "TAN": mathb._tan, "ATN": mathb._atn,
+            "SQR": mathb._sqr, "LOG": mathb._log, "EXP": mathfn._exp, "POW": mathb._pow}
+
+
+def fn_path(name: str, *args: float) -> tuple[float, _Costed]:
+    """Run the routine ``name`` on ``args`` with costed operations: (value, the run)."""
+    run = _Costed()
+    return ROUTINES[name](run, *args), run
+
+
+def int_features(whole) -> dict[str, int]:
+    if whole is None:
+        return {}
+    if not whole:
+        return {"zero": 1}
+    return {"neg": int(whole < 0), "bit": int(abs(whole)).bit_length()}
+
+
+_FN = _coef("rt.FN.")
+_INT = _coef("rt.INT.")
+_GLUE: dict[str, dict[str, int]] = {}
+for _k, _v in _FN.items():
+    _name, _path = _k.split(".")
+    _GLUE.setdefault(_name, {})[_path] = _v
+
+
+def _glue(name: str, path: str) -> int:
+    """The routine's glue on this path; an unmeasured path takes the measured one with
+    the nearest number of operations."""
+    table = _GLUE.get(name)
+    if not table:
+        return _P[f"fn.{name}"] - LINE1 if f"fn.{name}" in _P.costs else 0
+    got = table.get(path)
+    if got is not None:
+        return got
+    size = sum(int(x) for x in path[1::2] if x.isdigit()) if path else 0
+    best = min(table, key=lambda p: abs(sum(int(x) for x in p[1::2] if x.isdigit()) - size))
+    return table[best]
+
+
+@lru_cache(maxsize=4096)
+def fn_value_cost(name: str, *args: float) -> tuple[float, int]:
+    """(the value, T-states of the function as the profile charges it: the line
+    ``C=F(A)`` less ``LINE1``).  Memoised: a program meets the same arguments again
+    (TRIDENT2's lines 180 and 190 make the same six calls)."""
+    try:
+        value, run = fn_path(name, *args)
+    except errors.MathError as e:
+        return (e.value if e.value is not None else 0.0), _glue(name, "")
+    return value, _glue(name, run.path()) + run.t + _dot(_INT, int_features(run.whole))
+
+
+# --------------------------------------------------------------------------- PRINT
+def fout_features(x: float) -> dict[str, int]:
+    """The path of printing the single ``x`` (its text with sign and trailing space)."""
+    text = fout.str_sng(x)
+    if not x:
+        return {"zero": 1, "char": len(text) + 1}
+    ax = abs(x)
+    up = down = muls = 0
+    if ax >= fout._S_HI:
+        while ax >= fout._S_HI:
+            muls += div_line(ax, 10.0)
+            ax = fout.div10(ax)
+            down += 1
+    else:
+        while ax < fout._S_LO:
+            muls += mul_line(ax, 10.0)
+            ax = fout.mul10(ax)
+            up += 1
+    digits = fout.sng_digits(abs(x))[0]
+    return {"base": 1, "mul10": up, "div10": down, "ops": muls,
+            "digit": sum(map(int, digits)), "char": len(text) + 1, "exp": int("E" in text),
+            "neg": int(x < 0), "whole": int(float(x).is_integer())}
+
+
+_FOUT = _coef("rt.FOUT.")
+
+
+def print_number(x: float) -> int:
+    """T-states of a PRINT item that is the single ``x``, its characters included."""
+    f = fout_features(x)
+    return f.pop("ops", 0) + _dot(_FOUT, f)
+
+
+# --------------------------------------------------------------------------- INPUT
+def fin_features(text: str) -> dict[str, int]:
+    """The path of reading the typed line ``text`` (INPUT's values, comma separated):
+    digits read while the value is a small integer (integer arithmetic), digits read
+    as a single (each a multiply by ten and an add), the scaling by powers of ten a
+    point or an exponent asks for (down: a division each), signs."""
+    f = {"base": 1}
+    for item in text.split(","):
+        item = item.strip().upper()
+        sign = item.startswith(("-", "+"))
+        body = item[1:] if sign else item
+        mant, _, exp = body.partition("E")
+        whole, dot, frac = mant.partition(".")
+        try:
+            e = int(exp) if exp else 0
+            small = not dot and not exp and int(whole or "0") < 32768
+        except ValueError:
+            e, small = 0, False
+        f["item"] = f.get("item", 0) + 1
+        f["char"] = f.get("char", 0) + len(item)
+        f["neg"] = f.get("neg", 0) + item.startswith("-")
+        if small:
+            f["idigit"] = f.get("idigit", 0) + len(whole)
+            continue
+        scale = e - len(frac)
+        f["single"] = f.get("single", 0) + 1
+        f["fdigit"] = f.get("fdigit", 0) + len(whole) + len(frac)
+        f["down"] = f.get("down", 0) + max(0, -scale)
+        f["up"] = f.get("up", 0) + max(0, scale)
+    return f
+
+
+_FIN = _coef("rt.FIN.")
+
+
+def input_line(text: str) -> int:
+    """T-states of an INPUT statement (the prompt, the line and its values) for the
+    typed line ``text``."""
+    return _dot(_FIN, fin_features(text))

@@ -1,0 +1,166 @@
+"""Fit retro/basic/sngcost.py's constants to the oracle's measured lines, and say how close
+each sample comes.
+
+    python -m retro.tools.fit_sngcost [--write]
+
+Reads ``retro/data/measured/bascom_sng_lines.csv`` (how it was taken is in its header),
+fits each routine's constants by least squares over sngcost's path features (multiply,
+add/subtract, divide; then the functions' glue per path and their INT, with the fitted
+operations; then PRINT of a single; then INPUT's reading of a typed line from
+``bascom_input_lines.csv``), rounds them to whole T-states, prints the largest
+error of each family, and with ``--write`` replaces the ``rt.FMUL.*``, ``rt.FADD.*``,
+``rt.FDIV.*``, ``rt.FN.*``, ``rt.INT.*``, ``rt.FOUT.*`` and ``rt.FIN.*`` rows of
+``retro/data/timing.csv``.  A fit, so the check that matters is the held-out one in
+tests/test_sngcost.py (TRIDENT2 against the real program's trace).
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+from pathlib import Path
+
+import numpy as np
+
+from ..basic import sngcost as sc
+from ..numbers.fin import parse_constant
+
+DATA = Path(__file__).resolve().parents[1] / "data"
+MEASURED = DATA / "measured" / "bascom_sng_lines.csv"
+PRINT_LINE = 2225      # bascom_float_lines.csv: PRINT "" (the statement and its newline)
+
+
+def samples(path: Path = MEASURED):
+    """(statement, {name: value}, tstates) of every measured row."""
+    with open(path, newline="") as f:
+        rows = list(csv.DictReader(line for line in f if not line.startswith("#")))
+    out = []
+    for r in rows:
+        values = {}
+        for part in r["setup"].split(":"):
+            k, v = part.split("=")
+            values[k] = float(parse_constant(v)[0]) if not k.endswith("%") else int(v)
+        out.append((r["statement"], values, int(r["tstates"])))
+    return out
+
+
+def _lstsq(feats: list[dict], y: list[float]) -> dict[str, int]:
+    names = sorted({k for f in feats for k in f})
+    x = np.array([[f.get(k, 0) for k in names] for f in feats], float)
+    c, *_ = np.linalg.lstsq(x, np.array(y, float), rcond=None)
+    return {k: int(round(v)) for k, v in zip(names, c)}
+
+
+def _report(label, pairs):
+    worst = max(pairs, key=lambda p: abs(p[0] - p[1]) / p[1])
+    print(f"{label}: {len(pairs)} samples, worst {100 * (worst[0] - worst[1]) / worst[1]:+.2f} % "
+          f"({worst[0]} T modelled, {worst[1]} T measured)")
+
+
+def _forget():
+    for f in (sc.mul, sc.add, sc.sub, sc.div, sc.fn_value_cost):
+        f.cache_clear()
+
+
+def fit(rows):
+    out = {}
+    mul = [(v["A"], v["B"], t) for s, v, t in rows if s == "C=A*B"]
+    out["rt.FMUL."] = _lstsq([sc.mul_features(a, b) for a, b, _ in mul], [t for *_, t in mul])
+    _forget()
+    sc._MUL.clear()
+    sc._MUL.update({k[len("rt.FMUL."):] if k.startswith("rt.") else k: v
+                    for k, v in out["rt.FMUL."].items()})
+    _report("C=A*B", [(sc.mul_line(a, b), t) for a, b, t in mul])
+
+    add = [(-v["B"] if s == "C=A-B" else v["B"], v["A"], s == "C=A-B", t)
+           for s, v, t in rows if s in ("C=A+B", "C=A-B")]
+    feats = [sc.add_features(r, f, s) for r, f, s, _ in add]
+    path = [sc._fadd(sc._mbf(r), sc._mbf(f), False)[0] if "sub" in ft else 0
+            for (r, f, _, _), ft in zip(add, feats)]
+    out["rt.FADD."] = _lstsq(feats, [t - p for (*_, t), p in zip(add, path)])
+    _forget()
+    sc._ADD.clear()
+    sc._ADD.update(out["rt.FADD."])
+    _report("C=A+B, C=A-B", [(sc.add_line(r, f, s), t) for r, f, s, t in add])
+
+    div = [(v["A"], v["B"], t) for s, v, t in rows if s == "C=A/B"]
+    out["rt.FDIV."] = _lstsq([sc.div_features(a, b) for a, b, _ in div], [t for *_, t in div])
+    _forget()
+    sc._DIV.clear()
+    sc._DIV.update(out["rt.FDIV."])
+    _report("C=A/B", [(sc.div_line(a, b), t) for a, b, t in div])
+
+    fns = []
+    for s, v, t in rows:
+        if s == "C=A^B":
+            fns.append(("POW", (v["A"], v["B"]), t))
+        elif s.startswith("C=") and s[2:5] in sc.ROUTINES and s.endswith("(A)"):
+            fns.append((s[2:5], (v["A"],), t))
+    feats, y = [], []
+    for name, args, t in fns:
+        _, run = sc.fn_path(name, *args)
+        f = {f"FN.{name}.{run.path()}": 1}
+        f.update({f"INT.{k}": n for k, n in sc.int_features(run.whole).items()})
+        feats.append(f)
+        y.append(t - sc.LINE1 - run.t)
+    got = _lstsq(feats, y)
+    out["rt.FN."] = {k[3:]: v for k, v in got.items() if k.startswith("FN.")}
+    out["rt.INT."] = {k[4:]: v for k, v in got.items() if k.startswith("INT.")}
+    _forget()
+    sc._INT.clear()
+    sc._INT.update(out["rt.INT."])
+    sc._GLUE.clear()
+    for k, v in out["rt.FN."].items():
+        name, p = k.split(".")
+        sc._GLUE.setdefault(name, {})[p] = v
+    for name in sorted({n for n, _, _ in fns}):
+        _report(f"{name}", [(sc.fn_value_cost(n, *a)[1] + sc.LINE1, t)
+                            for n, a, t in fns if n == name])
+
+    prints = [(v["A"], t) for s, v, t in rows if s == "PRINT A"]
+    feats = [sc.fout_features(x) for x, _ in prints]
+    out["rt.FOUT."] = _lstsq(feats, [t - PRINT_LINE - f.pop("ops", 0)
+                                     for f, (_, t) in zip(feats, prints)])
+    sc._FOUT.clear()
+    sc._FOUT.update(out["rt.FOUT."])
+    _report("PRINT A", [(sc.print_number(x) + PRINT_LINE, t) for x, t in prints])
+
+    with open(MEASURED.parent / "bascom_input_lines.csv", newline="") as f:
+        typed = [(r["typed"], int(r["tstates"])) for r in
+                 csv.DictReader(line for line in f if not line.startswith("#"))]
+    out["rt.FIN."] = _lstsq([sc.fin_features(s) for s, _ in typed], [t for _, t in typed])
+    sc._FIN.clear()
+    sc._FIN.update(out["rt.FIN."])
+    _report("INPUT D,X", [(sc.input_line(s), t) for s, t in typed])
+    return out
+
+
+def write(out: dict, path: Path = DATA / "timing.csv") -> None:
+    src = ("fitted: python -m retro.tools.fit_sngcost, least squares over "
+           "retro/data/measured/{}")
+    head = ("# BASCOM single precision by value (retro/basic/sngcost.py): path-feature "
+            "constants, fitted")
+    lines = [ln for ln in path.read_text().splitlines()
+             if ln != head and not any(ln.startswith(f"bascom-5.30a,{p}") for p in out)]
+    lines.append(head)
+    for prefix, coef in out.items():
+        for k, v in sorted(coef.items()):
+            data = "bascom_input_lines.csv" if prefix == "rt.FIN." else "bascom_sng_lines.csv"
+            lines.append(f'bascom-5.30a,{prefix}{k},{v},"{src.format(data)}"')
+    path.write_text("\n".join(lines) + "\n")
+
+
+def main(argv=None) -> int:
+    p = argparse.ArgumentParser(prog="python -m retro.tools.fit_sngcost")
+    p.add_argument("--write", action="store_true", help="write the rows into timing.csv")
+    args = p.parse_args(argv)
+    out = fit(samples())
+    for prefix, coef in out.items():
+        print(prefix, coef)
+    if args.write:
+        write(out)
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

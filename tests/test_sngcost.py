@@ -1,0 +1,139 @@
+"""BASCOM's single-precision costs by value (retro/basic/sngcost.py, exprcost.py) against
+the oracle's measured lines (retro/data/measured/bascom_sng_lines.csv and
+bascom_input_lines.csv), and TRIDENT2 against the real program's line trace."""
+
+import csv
+
+import pytest
+from conftest import REPO
+
+from retro.basic import sngcost as sc
+from retro.linetrace import _common, read_lines
+from retro.tools.fit_sngcost import MEASURED, PRINT_LINE, samples
+
+ROWS = samples()
+_P = sc._P
+
+
+def _model(statement: str, v: dict) -> int | None:
+    """The modelled T-states of one measured line, or None for a shape not modelled."""
+    if statement == "C=A*B":
+        return sc.mul_line(v["A"], v["B"])
+    if statement == "C=A+B":
+        return sc.add_line(v["B"], v["A"])
+    if statement == "C=A-B":
+        return sc.add_line(-v["B"], v["A"], True)
+    if statement == "C=A/B":
+        return sc.div_line(v["A"], v["B"])
+    if statement == "C=A^B":
+        return sc.fn_value_cost("POW", v["A"], v["B"])[1] + sc.LINE1
+    if statement.startswith("C=") and statement.endswith("(A)"):
+        return sc.fn_value_cost(statement[2:5], v["A"])[1] + sc.LINE1
+    if statement == "PRINT A":
+        return sc.print_number(v["A"]) + PRINT_LINE
+    return None
+
+
+MODELLED = [r for r in ROWS if _model(r[0], r[1]) is not None]
+
+
+@pytest.mark.parametrize("row", MODELLED, ids=lambda r: f"{r[0]}:{sorted(r[1].items())}")
+def test_every_measured_single_line_within_one_percent(row):
+    statement, values, measured = row
+    assert abs(_model(statement, values) - measured) <= 0.01 * measured
+
+
+def test_the_measured_shapes_are_all_there():
+    """Multiply, add, subtract, divide, the six functions and ^, PRINT: each with its
+    samples (so the test above cannot pass on an empty file)."""
+    shapes = {r[0] for r in MODELLED}
+    assert {"C=A*B", "C=A+B", "C=A-B", "C=A/B", "C=A^B", "C=SIN(A)", "C=COS(A)",
+            "C=ATN(A)", "C=EXP(A)", "C=SQR(A)", "PRINT A"} <= shapes
+    assert len(MODELLED) >= 350
+
+
+def _run_lines(tmp_path, source: str, typed: str = "") -> dict[int, int]:
+    from retro.cli import main
+    prog = tmp_path / "p.bas"
+    prog.write_text(source)
+    out = tmp_path / "p.csv"
+    args = ["run", str(prog), "--plant", "none", "--line-trace", str(out)]
+    if typed:
+        (tmp_path / "p.in").write_text(typed)
+        args += ["--input", str(tmp_path / "p.in")]
+    main(args)
+    trace = read_lines(out)
+    return {n: b - a for (a, n), (b, _) in zip(trace, trace[1:])}
+
+
+def test_retro_charges_the_measured_lines_as_modelled(tmp_path):
+    """The measured lines through retro run --line-trace: the compiled code charges
+    each line what the model says (loads and store from the profile, the operation by
+    its operands), and PRINT lines with text, a comma or a semicolon before the number
+    within 1 % of the real program's."""
+    rows = [r for r in ROWS if r[0] in ("C=A*B", "C=A+B", "C=A/B", "C=SIN(A)", "C=EXP(A)",
+                                         "C=A^B", "PRINT A")][::7]
+    rows += [r for r in ROWS if r[0].startswith('PRINT "')]
+    lines, n = [], 100
+    for statement, values, _ in rows:
+        setup = ":".join(f"{k}={v!r}" for k, v in values.items())
+        lines += [f"{n} {setup}", f"{n + 1} {statement}"]
+        n += 10
+    got = _run_lines(tmp_path, "\n".join(lines + [f"{n} END"]) + "\n")
+    for k, (statement, values, measured) in enumerate(rows):
+        ours = got[101 + 10 * k]
+        assert abs(ours - measured) <= 0.01 * measured, (statement, values, ours, measured)
+
+
+def test_input_lines_by_their_typed_text(tmp_path):
+    """INPUT D,X for every measured typed line: the model is a fit of the reading's
+    path (digits as integer or single, the scaling, signs), within 12 % of each line
+    and within 1 % over all forty."""
+    with open(MEASURED.parent / "bascom_input_lines.csv", newline="") as f:
+        rows = [(r["typed"], int(r["tstates"])) for r in
+                csv.DictReader(line for line in f if not line.startswith("#"))]
+    source = "".join(f"{100 + 10 * k} INPUT D,X\n" for k in range(len(rows))) + "9999 END\n"
+    got = _run_lines(tmp_path, source, "".join(t + "\n" for t, _ in rows))
+    ours = [got[100 + 10 * k] for k in range(len(rows))]
+    for (typed, measured), t in zip(rows, ours):
+        assert abs(t - measured) <= 0.12 * measured, (typed, t, measured)
+    assert abs(sum(ours) - sum(m for _, m in rows)) <= 0.01 * sum(m for _, m in rows)
+
+
+TRIDENT2_REAL = REPO / "retro" / "data" / "measured" / "TRIDENT2.bascom.lines.csv"
+
+
+def _input_to_input(trace):
+    """T-states from the first INPUT (line 116) to the next: the answer's whole run."""
+    starts = [t for t, n in trace if n == 116]
+    return starts[1] - starts[0]
+
+
+def _trident2(tmp_path, typed: str):
+    from retro.cli import main
+    (tmp_path / "t.in").write_text(typed + "\n")
+    out = tmp_path / "t.csv"
+    main(["run", str(REPO / "basic_src" / "TRIDENT2.BAS"), "--plant", "none",
+          "--input", str(tmp_path / "t.in"), "--line-trace", str(out)])
+    return read_lines(out)
+
+
+def _real_traces():
+    """The real TRIDENT2's traces by typed line (one file, a `typed` column)."""
+    with open(TRIDENT2_REAL, newline="") as f:
+        rows = list(csv.DictReader(line for line in f if not line.startswith("#")))
+    out: dict[str, list] = {}
+    for r in rows:
+        out.setdefault(r["typed"], []).append((int(r["tstates"]), int(r["line"])))
+    return out
+
+
+@pytest.mark.parametrize("typed", ["1,100", ".5,64", "2,100", "3,400"])
+def test_trident2_input_to_next_input_within_two_percent(tmp_path, typed):
+    """From one INPUT to the next, retro's T-states against the real program's (the
+    oracle's trace stored as data) for four inputs that converge; the same lines run."""
+    real = _real_traces()[typed]
+    ours, theirs = _common(_trident2(tmp_path, typed), real)
+    assert [n for _, n in ours[:len(theirs)]] == [n for _, n in theirs]
+    a, b = _input_to_input(ours), _input_to_input(theirs)
+    assert abs(a - b) <= 0.02 * b, (a, b, a / b)
