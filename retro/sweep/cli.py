@@ -103,7 +103,8 @@ def cmd_sweep(args, argv=None) -> int:
     command = shlex.join(["retro", *words]) if words[:1] == ["sweep"] else None
     run.files = write_summary(run, plots=not args.no_plots, command=command)
     failed = f", {run.failed} failed (their error is in results.csv)" if run.failed else ""
+    start = f", {run.start_s:.1f} s of it starting the cluster" if run.engine == "dask" else ""
     print(f"retro sweep: {len(run.rows)} points ({run.ran} run, {run.skipped} already done"
-          f"{failed}) on {run.where}; {run.wall_s:.1f} s -> {args.out}/results.csv, "
+          f"{failed}) on {run.where}; {run.wall_s:.1f} s{start} -> {args.out}/results.csv, "
           f"{args.out}/README.md")
     return 0

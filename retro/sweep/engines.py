@@ -2,7 +2,8 @@
 
 ``serial``: in this process.  ``dask``: a ``dask.distributed`` cluster: by default a
 ``LocalCluster`` of ``workers`` processes (one thread each, as the interpreter holds the
-GIL), or the cluster whose scheduler is at ``scheduler``.  Every point is one task,
+GIL; forked from this one on Linux, with dask's own periodic work turned down), or the
+cluster whose scheduler is at ``scheduler``.  Every point is one task,
 ``retro.sweep.point.evaluate``, named by its key; the study (the listing's text, the
 arm's constants, the typed lines) is sent to the workers once.
 
@@ -12,9 +13,40 @@ Both call ``on_row(row)`` as each point finishes, in the order they finish.
 from __future__ import annotations
 
 import logging
+import multiprocessing
 import os
+import sys
+import time
 
 from . import point
+
+# dask's own periodic work, at its defaults, is CPU the points need when there are as
+# many workers as cores: in each worker the statistical profiler samples the running
+# point's stack every 10 ms, the event loop checks its own health every 20 ms, the system
+# monitor samples psutil every 500 ms; in this process the nannies' memory monitors run
+# every 100 ms and the scheduler's tick every 20 ms.  Measured (CPU time of all
+# processes, 18 TEACH points on 2 workers, load 7-8 from other sessions): 26.6-30.5 s
+# with dask's defaults and spawned workers, 21.1 s with these settings, 19.1 s with
+# them and forked workers; the same points serially: 19.7 s.  They apply to the
+# cluster retro starts; --scheduler's cluster keeps its own.
+LOCAL_CONFIG = {
+    "distributed.worker.profile.enabled": False,
+    "distributed.admin.tick.interval": "1s",
+    "distributed.admin.system-monitor.interval": "5s",
+    "distributed.worker.memory.monitor-interval": "1s",
+}
+
+
+def start_method() -> str:
+    """How the LocalCluster starts its workers: ``fork`` on Linux, else dask's ``spawn``.
+
+    A spawned worker imports Python, dask, numpy and retro afresh before its first point
+    (about a second of CPU each, measured); a forked one has them from this process.
+    macOS's system libraries are not safe to fork, so elsewhere dask's default stays.
+    """
+    if sys.platform.startswith("linux") and "fork" in multiprocessing.get_all_start_methods():
+        return "fork"
+    return "spawn"
 
 
 class DaskMissing(RuntimeError):
@@ -43,8 +75,13 @@ def run_serial(study, names, tasks, on_row) -> None:
 
 
 def run_dask(study, names, tasks, on_row, workers: int | None = None,
-             scheduler: str | None = None) -> str:
-    """Run the tasks on dask.distributed; returns a description of the cluster used."""
+             scheduler: str | None = None) -> tuple[str, float]:
+    """Run the tasks on dask.distributed.
+
+    Returns a description of the cluster used and the seconds (wall) it took to start
+    it, or to connect to it, before the first point was sent.
+    """
+    t0 = time.monotonic()
     try:
         from dask.distributed import Client, LocalCluster, as_completed
     except ImportError:
@@ -59,11 +96,19 @@ def run_dask(study, names, tasks, on_row, workers: int | None = None,
                                   f"there ({exc})") from None
         where = f"the cluster at {scheduler}"
     else:
+        import dask
         n = workers or default_workers()
-        cluster = LocalCluster(n_workers=n, threads_per_worker=1, processes=True,
-                               dashboard_address=None, silence_logs=logging.ERROR)
+        config = dask.config.set({**LOCAL_CONFIG,
+                                  "distributed.worker.multiprocessing-method": start_method()})
+        with config:
+            # no dashboard, and its HTTP server on any free port: on the default 8787,
+            # taken by another cluster, dask would warn
+            cluster = LocalCluster(n_workers=n, threads_per_worker=1, processes=True,
+                                   dashboard_address=":0", scheduler_kwargs={"dashboard": False},
+                                   silence_logs=logging.ERROR)
         client = Client(cluster)
         where = f"a LocalCluster of {n} worker process{'es' if n != 1 else ''}"
+    start_s = time.monotonic() - t0
     try:
         shared = client.scatter([(study, names)], broadcast=True)[0]
         futures = {}
@@ -82,7 +127,7 @@ def run_dask(study, names, tasks, on_row, workers: int | None = None,
         client.close()
         if cluster is not None:
             cluster.close()
-    return where
+    return where, start_s
 
 
 def _evaluate(shared, values, key):

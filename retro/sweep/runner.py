@@ -34,6 +34,7 @@ class SweepRun:
     engine: str = "serial"
     where: str = "this process"
     wall_s: float = 0.0
+    start_s: float = 0.0         # of wall_s: starting (or reaching) the dask cluster
     out: Path | None = None
     files: list = field(default_factory=list)
 
@@ -124,7 +125,8 @@ def run_plan(p: Plan, out=None, *, engine="serial", workers=None, scheduler=None
     try:
         if engine == "dask" and tasks:
             try:
-                run.where = engines.run_dask(p.study, p.names, tasks, on_row, workers, scheduler)
+                run.where, run.start_s = engines.run_dask(p.study, p.names, tasks, on_row,
+                                                          workers, scheduler)
                 run.engine = "dask"
             except engines.DaskMissing as exc:
                 say(f"{exc}; running serially")
