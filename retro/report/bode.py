@@ -110,98 +110,116 @@ def _db_rel(peaks, f):
     return 20 * np.log10(p / p[np.argmin(f)])
 
 
-def figures(points: list, out: Path, fmt: str, only=None) -> list:
-    pts = sorted(points, key=lambda p: p["freq_hz"])
-    f = np.array([p["freq_hz"] for p in pts])
+# Figs. 3.4.6-3.4.11: (id, title, [(series key, label, marker)], acceleration?)
+BODE_FIGURES = [
+    ("3.4.6",
+     "Fig. 3.4.6  Bode response, velocity; analog output manually adjusted (trimmed at the "
+     "pose)",
+     [("v_manual", "SQBODE, velocity integrator, manual correction", "o-")], False),
+    ("3.4.7", "Fig. 3.4.7  Bode response, velocity; drift countered by analog feedback "
+              f"(leaky integrator, τ = {FEEDBACK_TAU_S:g} s)",
+     [("v_feedback", "SQBODE, feedback integrator", "s-")], False),
+    ("3.4.8",
+     "Fig. 3.4.8 (content guessed: the OCR lost its caption)\nBode response, velocity; manual "
+     "correction left at the reference reach (drifting)",
+     [("v_untrimmed", "SQBODE, velocity integrator, not re-trimmed", "^-")], False),
+    ("3.4.9",
+     "Fig. 3.4.9 (content guessed: the OCR lost its caption)\nBode response, velocity; the two "
+     "drift corrections compared, both re the manual reading at the lowest frequency",
+     [("v_manual", "manual correction", "o-"), ("v_feedback", "feedback", "s-"),
+      ("v_true", "hand velocity itself (no instrument)", "x:")], False),
+    ("3.4.10",
+     "Fig. 3.4.10  Bode response, acceleration (accelerometer, pump hum and noise on it)",
+     [("a_meter", "SQBODE, accelerometer", "o-")], True),
+    ("3.4.11",
+     "Fig. 3.4.11  Bode response, acceleration: the accelerometer against the noise-free "
+     "acceleration",
+     [("a_meter", "accelerometer", "o-"),
+      ("a_true", "tangential acceleration, noise-free", "x:")], True),
+]
+
+
+def _model_curves(f):
+    """The model's curves under the points: (frequencies, |H| dB, the square wave read
+    the same way dB, the acceleration dB), each re the lowest measured frequency."""
     zeta, wn, model = _model()
     ff = np.logspace(np.log10(f.min() * 0.8), np.log10(f.max() * 1.2), 300)
     w = 2 * np.pi * ff
     H = wn ** 2 / np.abs(-(w ** 2) + 2j * zeta * wn * w + wn ** 2)
     sq = square_peaks(model, ff)
     sq_db = 20 * np.log10(sq / square_peaks(model, [f.min()])[0])
-    H_db = 20 * np.log10(H)
-    # acceleration: s H(s), rel. to f_min
-    A_db = 20 * np.log10(H * w / (2 * np.pi * f.min()))
+    A_db = 20 * np.log10(H * w / (2 * np.pi * f.min()))     # acceleration: s H(s)
+    return ff, 20 * np.log10(H), sq_db, A_db
+
+
+def _bode_fig(pts, f, curves, title, series, accel=False, common=False):
+    """One Bode figure: (the figure, {series key: dB per point}).  ``common``: one
+    reference for every series (the first series' lowest-frequency reading), so that
+    differences between the series show with their sign."""
+    ff, H_db, sq_db, A_db = curves
+    fig, ax = plt.subplots(figsize=(8, 4.5))
+    ax.semilogx(ff, A_db if accel else H_db, color="#999",
+                label="model |H(jω)| (true frequency response)")
+    if not accel:
+        ax.semilogx(ff, sq_db, color="#999", linestyle="--",
+                    label="model, square wave read the same way")
+    ref = None
+    if common:
+        ref = float(np.array([p[series[0][0]] for p in pts])[np.argmin(f)])
+    plotted = {}
+    for key, lab, mk in series:
+        vals = np.array([p[key] for p in pts])
+        y = 20 * np.log10(vals / ref) if ref else _db_rel(vals, f)
+        if common and key == "v_true":
+            y = _db_rel(vals, f)                    # another quantity (m/s): its own reference
+            lab += ", re its own lowest reading"
+        ax.semilogx(f, y, mk, label=lab, markersize=6)
+        plotted[key] = [float(v) for v in y]
+    ax.set(xlabel="input frequency (Hz, measured off the valve line)",
+           ylabel="magnitude (dB, re the lowest frequency)", title=title)
+    ax.grid(which="both", alpha=0.3)
+    ax.legend(fontsize=8, loc="lower left")
+    return fig, plotted
+
+
+def figures(points: list, out: Path, fmt: str, only=None) -> list:
+    """Figs. 3.4.6-3.4.12 from the SQBODE points, with their numbers and claims."""
+    pts = sorted(points, key=lambda p: p["freq_hz"])
+    f = np.array([p["freq_hz"] for p in pts])
+    curves = _model_curves(f)
     cols = ["freq_hz", "v_manual", "v_feedback", "v_untrimmed", "v_true", "a_meter", "a_true"]
     write_csv(out / "fig_3_4_bode.csv", cols + ["F_loops", "periods"],
               [[p[c] for p in pts] for c in cols]
               + [[p["F"] for p in pts], [p["periods"] for p in pts]])
-    figs = []
     readings = {k: read_bode(f, [p[k] for p in pts], lf_band=(0, f.min() * 1.01),
                              slope_band=(2.9, 9.0))
                 for k in ("v_manual", "v_feedback", "v_untrimmed", "v_true")}
-
-    # what each figure draws, dB per point (for the tests)
-    plotted = {}
-
-    def bode_fig(fid, title, series, ylabel="magnitude (dB, re the lowest frequency)", accel=False,
-                 common=None):
-        """``common``: one reference for every series (the first series' lowest-frequency
-        reading), so that differences between the series show with their sign."""
-        fig, ax = plt.subplots(figsize=(8, 4.5))
-        ax.semilogx(ff, A_db if accel else H_db, color="#999",
-                    label="model |H(jω)| (true frequency response)")
-        if not accel:
-            ax.semilogx(ff, sq_db, color="#999", linestyle="--",
-                        label="model, square wave read the same way")
-        ref = None
-        if common:
-            ref = float(np.array([p[series[0][0]] for p in pts])[np.argmin(f)])
-        for key, lab, mk in series:
-            vals = np.array([p[key] for p in pts])
-            y = 20 * np.log10(vals / ref) if ref else _db_rel(vals, f)
-            if common and key == "v_true":
-                y = _db_rel(vals, f)                    # another quantity (m/s): its own reference
-                lab += ", re its own lowest reading"
-            ax.semilogx(f, y, mk, label=lab, markersize=6)
-            plotted.setdefault(fid, {})[key] = [float(v) for v in y]
-        ax.set(xlabel="input frequency (Hz, measured off the valve line)", ylabel=ylabel,
-               title=title)
-        ax.grid(which="both", alpha=0.3)
-        ax.legend(fontsize=8, loc="lower left")
-        return fig
-
-    spec = [
-        ("3.4.6",
-         "Fig. 3.4.6  Bode response, velocity; analog output manually adjusted (trimmed at the "
-         "pose)",
-         [("v_manual", "SQBODE, velocity integrator, manual correction", "o-")], False),
-        ("3.4.7", "Fig. 3.4.7  Bode response, velocity; drift countered by analog feedback "
-                  f"(leaky integrator, τ = {FEEDBACK_TAU_S:g} s)",
-         [("v_feedback", "SQBODE, feedback integrator", "s-")], False),
-        ("3.4.8",
-         "Fig. 3.4.8 (content guessed: the OCR lost its caption)\nBode response, velocity; manual "
-                  "correction left at the reference reach (drifting)",
-         [("v_untrimmed", "SQBODE, velocity integrator, not re-trimmed", "^-")], False),
-        ("3.4.9",
-         "Fig. 3.4.9 (content guessed: the OCR lost its caption)\nBode response, velocity; the two "
-         "drift "
-                  "corrections compared, both re the manual reading at the lowest frequency",
-         [("v_manual", "manual correction", "o-"), ("v_feedback", "feedback", "s-"),
-          ("v_true", "hand velocity itself (no instrument)", "x:")], False),
-        ("3.4.10",
-         "Fig. 3.4.10  Bode response, acceleration (accelerometer, pump hum and noise on it)",
-         [("a_meter", "SQBODE, accelerometer", "o-")], True),
-        ("3.4.11",
-         "Fig. 3.4.11  Bode response, acceleration: the accelerometer against the noise-free "
-         "acceleration",
-         [("a_meter", "accelerometer", "o-"),
-          ("a_true", "tangential acceleration, noise-free", "x:")], True),
-    ]
-    for fid, title, series, accel in spec:
+    figs, by = [], {}
+    for fid, title, series, accel in BODE_FIGURES:
         if only is not None and fid not in only:
             continue
-        fig = bode_fig(fid, title, series, accel=accel, common=(fid == "3.4.9"))
-        fo = FigureOut(fid, title, [save(fig, out, fid, fmt), "fig_3_4_bode.csv"])
-        figs.append(fo)
-    by = {x.fig_id: x for x in figs}
-    def rel(k):
-        return _db_rel([p[k] for p in pts], f)
-    # what the instrument adds: each chain's reading against the noise-free quantity it measures
-    err = {"velocity": float(np.sqrt(np.mean((rel("v_manual") - rel("v_true")) ** 2))),
-           "acceleration": float(np.sqrt(np.mean((rel("a_meter") - rel("a_true")) ** 2)))}
+        fig, plotted = _bode_fig(pts, f, curves, title, series, accel=accel,
+                                 common=(fid == "3.4.9"))
+        by[fid] = FigureOut(fid, title, [save(fig, out, fid, fmt), "fig_3_4_bode.csv"])
+        figs.append(by[fid])
+        if fid == "3.4.9":
+            _drift_corrections(by[fid], pts, plotted)
+        if fid == "3.4.11":
+            _acceleration_noise(by[fid], pts, f)
+    if only is None or "3.4.12" in only:
+        ff, H_db, sq_db, _A_db = curves
+        figs.append(_fig_3_4_12(out, fmt, f, pts, readings, ff, H_db, sq_db))
+    if "3.4.6" in by:
+        by["3.4.6"].numbers = {k: float(v) for k, v in readings["v_manual"].items()}
+    return figs
+
+
+def _drift_corrections(fo: FigureOut, pts, plotted) -> None:
+    """Fig. 3.4.9's numbers and claim: the feedback integrator against the manual trim."""
+    f = np.array([p["freq_hz"] for p in pts])
     hi = f >= 2.0
     lo = f <= 0.7
+
     def fb_minus_man(key="v_feedback"):
         return 20 * np.log10(np.array([p[key] / p["v_manual"] for p in pts]))
     fb_vs_man = fb_minus_man()
@@ -212,63 +230,55 @@ def figures(points: list, out: Path, fmt: str, only=None) -> list:
         d = fb_minus_man(key)
         return (abs(d[lo].mean()) < 1.0 and d[hi].mean() < -1.0,
                 f"{d[lo].mean():+.2f} dB low, {d[hi].mean():+.2f} dB high")
-    if "3.4.9" in by:
-        by["3.4.9"].numbers = {"plotted_db": plotted.get("3.4.9", {}),
-                               "fb_minus_manual_db": fb_vs_man.tolist(),
-                               "fb_minus_manual_hi_db": float(fb_vs_man[hi].mean()),
-                               "fb_minus_manual_lo_db": float(fb_vs_man[lo].mean())}
-        by["3.4.9"].claims.append(Claim(
-            "3.4.9",
-            "§3.4: the drift correction method matters little at low frequencies; at high "
-            "frequencies "
-                     "the feedback method shows undesired filtering",
-            f"feedback − manual: {fb_vs_man[lo].mean():+.2f} dB below 0.7 Hz, "
-            f"{fb_vs_man[hi].mean():+.2f} dB above 2 Hz",
-            abs(fb_vs_man[lo].mean()) < 1.0 and fb_vs_man[hi].mean() < -1.0,
-            f"our feedback integrator is a leaky integrator (τ = {FEEDBACK_TAU_S:g} s, assumed): "
-            f"it changes the "
-            "reading by well under 1 dB at every frequency here, and a leaky integrator would "
-            "filter the low end "
-            "(below 1/(2πτ)), not the high end; the report does not describe its feedback circuit, "
-            "so the "
-            "filtering it saw is not reproduced. Which figure shows this comparison is our guess: "
-            "the OCR lost the "
-            "captions of 3.4.8 and 3.4.9", kind=ASSUMED,
-            quote="A comparison of the plots showed that for low frequencies, the method of "
-            "countering the analog drift "
-                  "had little influence on the output. For high frequencies, though, the feedback "
-                  "method of "
-                  "compensating for the analog drift showed some undesired filtering "
-                  "characteristics.",
-            sensitivity=swing(FEEDBACK_TAU_S, filt_verdict, "feedback time constant τ", unit=" s")))
-    if "3.4.11" in by:
-        by["3.4.11"].numbers = {"instrument_error_db": err}
-        by["3.4.11"].claims.append(Claim(
-            "3.4.10-11",
-            "§3.4: the acceleration Bode plots were less helpful than the velocity ones, because "
-            "of "
-                         "the pump's high-frequency noise",
-            f"RMS error of the reading against the noise-free quantity: accelerometer "
-            f"{err['acceleration']:.1f} dB, "
-            f"velocity integrator {err['velocity']:.2f} dB",
-            err["acceleration"] > 2 * err["velocity"] + 1.0,
-            kind=ASSUMED,
-            sensitivity=swing(2.0, lambda k: (err["acceleration"] > k * err["velocity"] + 1.0,
-                                              f"{err['acceleration']:.1f} vs "
-                                              f"{k * err['velocity'] + 1.0:.1f} dB"),
-                              "factor", "{:.1f}", "×"),
-            quote="This was mainly due to the difficulty in reading the magnitude of the output "
-            "due to high frequency "
-                  "noise interference from the hydraulic pump.",
-            note="the pump's hum and noise on the accelerometer are assumed in size (dino.toml); "
-            "the criterion "
-                 "(ours): the accelerometer's error more than twice the integrator's plus 1 dB"))
-    if only is None or "3.4.12" in only:
-        figs.append(_fig_3_4_12(out, fmt, f, pts, readings, ff, H_db, sq_db))
-    if "3.4.6" in by:
-        r = readings["v_manual"]
-        by["3.4.6"].numbers = {k: float(v) for k, v in r.items()}
-    return figs
+    fo.numbers = {"plotted_db": plotted,
+                  "fb_minus_manual_db": fb_vs_man.tolist(),
+                  "fb_minus_manual_hi_db": float(fb_vs_man[hi].mean()),
+                  "fb_minus_manual_lo_db": float(fb_vs_man[lo].mean())}
+    fo.claims.append(Claim(
+        "3.4.9",
+        "§3.4: the drift correction method matters little at low frequencies; at high "
+        "frequencies the feedback method shows undesired filtering",
+        f"feedback − manual: {fb_vs_man[lo].mean():+.2f} dB below 0.7 Hz, "
+        f"{fb_vs_man[hi].mean():+.2f} dB above 2 Hz",
+        abs(fb_vs_man[lo].mean()) < 1.0 and fb_vs_man[hi].mean() < -1.0,
+        f"our feedback integrator is a leaky integrator (τ = {FEEDBACK_TAU_S:g} s, assumed): "
+        "it changes the reading by well under 1 dB at every frequency here, and a leaky "
+        "integrator would filter the low end (below 1/(2πτ)), not the high end; the report "
+        "does not describe its feedback circuit, so the filtering it saw is not reproduced. "
+        "Which figure shows this comparison is our guess: the OCR lost the captions of 3.4.8 "
+        "and 3.4.9", kind=ASSUMED,
+        quote="A comparison of the plots showed that for low frequencies, the method of "
+              "countering the analog drift had little influence on the output. For high "
+              "frequencies, though, the feedback method of compensating for the analog drift "
+              "showed some undesired filtering characteristics.",
+        sensitivity=swing(FEEDBACK_TAU_S, filt_verdict, "feedback time constant τ", unit=" s")))
+
+
+def _acceleration_noise(fo: FigureOut, pts, f) -> None:
+    """Fig. 3.4.11's numbers and claim: what each instrument adds to what it measures."""
+    def rel(k):
+        return _db_rel([p[k] for p in pts], f)
+    # each chain's reading against the noise-free quantity it measures
+    err = {"velocity": float(np.sqrt(np.mean((rel("v_manual") - rel("v_true")) ** 2))),
+           "acceleration": float(np.sqrt(np.mean((rel("a_meter") - rel("a_true")) ** 2)))}
+    fo.numbers = {"instrument_error_db": err}
+    fo.claims.append(Claim(
+        "3.4.10-11",
+        "§3.4: the acceleration Bode plots were less helpful than the velocity ones, because "
+        "of the pump's high-frequency noise",
+        f"RMS error of the reading against the noise-free quantity: accelerometer "
+        f"{err['acceleration']:.1f} dB, velocity integrator {err['velocity']:.2f} dB",
+        err["acceleration"] > 2 * err["velocity"] + 1.0,
+        kind=ASSUMED,
+        sensitivity=swing(2.0, lambda k: (err["acceleration"] > k * err["velocity"] + 1.0,
+                                          f"{err['acceleration']:.1f} vs "
+                                          f"{k * err['velocity'] + 1.0:.1f} dB"),
+                          "factor", "{:.1f}", "×"),
+        quote="This was mainly due to the difficulty in reading the magnitude of the output "
+              "due to high frequency noise interference from the hydraulic pump.",
+        note="the pump's hum and noise on the accelerometer are assumed in size (dino.toml); "
+             "the criterion (ours): the accelerometer's error more than twice the "
+             "integrator's plus 1 dB"))
 
 
 # "drawn through the data points" (ours): the curve within 1 dB of every point
@@ -340,6 +350,18 @@ def _fig_3_4_12(out, fmt, f, pts, readings, ff, H_db, sq_db):
                   "level_db": L,
                   "corner_hz": float(fn), "max_miss_db": miss, "misses_db": misses.tolist(),
                   "lf_slope_db_dec": lf_slope}
+    _claims_3_4_12(fo, pts, f)
+    return fo
+
+
+def _claims_3_4_12(fo: FigureOut, pts, f) -> None:
+    """Fig. 3.4.12's claims, from its numbers (the reading, the fit, the slope).
+
+    Long only for the report's sentences it quotes: one claim after another, each whole."""
+    r = n = fo.numbers                  # the reading's keys are among the numbers
+    zf, wnf, miss = n["zeta_fit"], n["wn_fit"], n["max_miss_db"]
+    fn, lf_slope = n["corner_hz"], n["lf_slope_db_dec"]
+    lo2 = np.argsort(f)[:2]
     zp, wp = _model()[0], _model()[1]
     fitted = ("the plant is fitted to this reading (retro/tools/calibrate.py: 1.3 Hz, +4 dB and "
               "TEACH's pulse)")
@@ -410,4 +432,3 @@ def _fig_3_4_12(out, fmt, f, pts, readings, ff, H_db, sq_db):
         note="K's size depends on the units of the measuring chain (the integrator's gain, volts "
         "per m/s, assumed in "
              "dino.toml); the report gives neither, so the verdict is about our units"))
-    return fo
