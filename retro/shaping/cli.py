@@ -150,6 +150,13 @@ def cmd_shape(args) -> int:
     clock = args.clock_hz if args.clock_hz is not None else _default_clock()
     timing = loops.default_timing(clock, args.loop_ms)
     out = sys.stdout
+    _print_shaper(shaper, args.vtol, out)
+    _print_loop_counts(shaper, timing, out)
+    return _studies(args, shaper, out)
+
+
+def _print_shaper(shaper, vtol: float, out) -> None:
+    """The switch times and levels, the residual at the model and the insensitivity band."""
     wd = shaper.wd
     print(f"{shaper.title} shaper for zeta = {shaper.zeta:g}, wn = {shaper.wn:g} rad/s "
           f"(wd = {wd:.6g} rad/s, damped period {2 * math.pi / wd:.6g} s)", file=out)
@@ -161,14 +168,18 @@ def cmd_shape(args) -> int:
         print(f" {k:>6}   {t:<12.6f} {amp}{lev:.6g}", file=out)
     print("", file=out)
     v1 = residual(shaper, shaper.wn)
-    lo, hi = insensitivity_band(shaper, args.vtol)
+    lo, hi = insensitivity_band(shaper, vtol)
     print(f"residual vibration at the model: V = {v1:.2g} (1 = an unshaped step)", file=out)
     if math.isnan(lo):
-        print(f"insensitivity band (V <= {100 * args.vtol:g} %): none", file=out)
+        print(f"insensitivity band (V <= {100 * vtol:g} %): none", file=out)
     else:
-        print(f"insensitivity band (V <= {100 * args.vtol:g} %): {lo:.4f} .. {hi:.4f} x wn "
+        print(f"insensitivity band (V <= {100 * vtol:g} %): {lo:.4f} .. {hi:.4f} x wn "
               f"(width {hi - lo:.4f})", file=out)
     print("", file=out)
+
+
+def _print_loop_counts(shaper, timing, out) -> None:
+    """Each segment's FOR-loop count and its error, CONTROL's lines, TRIDENT2's input."""
     print("loop counts, FOR I = 1 TO L : NEXT I, from: " + timing.source, file=out)
     print("(the loop alone: the GOSUB/RETURN and CALL AXIS between segments are not counted)",
           file=out)
@@ -192,6 +203,10 @@ def cmd_shape(args) -> int:
                    f"TRIDENT2 never converges (it brackets T1 in 0 .. {TRIDENT2_BRACKET:g} s)")
         print(f"TRIDENT2 input (2*zeta*wn, wn^2): {d:.6g},{x:.6g}   t1 = {t1:.6g} s: {verdict}",
               file=out)
+
+
+def _studies(args, shaper, out) -> int:
+    """--monte-carlo, --map, --plot; the exit status (2 if a file cannot be written)."""
     if args.monte_carlo:
         from .sweeps import monte_carlo
         mc = monte_carlo(shaper, n=args.monte_carlo, wn_spread=args.wn_spread,
