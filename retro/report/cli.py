@@ -204,6 +204,7 @@ ORDER = {fid: k for k, fid in enumerate(ALL_IDS)}
 
 
 def cmd_figures(args) -> int:
+    """``retro figures``: each figure's run on worker processes, then the page."""
     t0 = time.monotonic()
     try:
         only = expand_only(args.only)
@@ -220,36 +221,63 @@ def cmd_figures(args) -> int:
           f"-> {out}/", file=sys.stderr, flush=True)     # the first line at once
     from . import bode
     fmt = args.format
+    jobs = _jobs(str(out), fmt, only)
+    regions = only is None or "6.2-regions" in only
+    prog = Progress(len(jobs) + (1 if regions else 0) + 1)
+    print(f"retro figures: {len(jobs)} runs", file=sys.stderr, flush=True)
+    ran = _run_jobs(jobs, max(1, args.jobs), (str(out), fmt, only), regions, prog)
+    if ran is None:
+        return 70
+    figs, points, extra_claims = ran
+    if points:
+        figs += bode.figures(points, out, fmt, only)
+    for fid, c in extra_claims:
+        for f in figs:
+            if f.fig_id == fid:
+                f.claims.append(c)
+    figs.sort(key=lambda f: ORDER.get(f.fig_id, 99))
+    _write_page(out, figs, t0, prog)
+    return 0
+
+
+def _jobs(out: str, fmt: str, only) -> list:
+    """The runs the figures in ``only`` (None: all) need: (name, function, arguments)."""
+    from . import bode
 
     def want(prefix):
         return only is None or any(f.startswith(prefix) for f in only)
     need_teach = only is None or bool(only & {"6.2.3", "6.2.4", "6.2-regions", "abstract"})
-    jobs = []                                    # (name, fn, args)
+    common = (out, fmt, only)
+    jobs = []
     if need_teach:
-        jobs.append(("TEACH on the arm", _t_teach, (str(out), fmt, only)))
+        jobs.append(("TEACH on the arm", _t_teach, common))
     if only is None or bool(only & {f"3.4.{k}" for k in range(6, 13)}):
         jobs += [(f"SQBODE F={F}", _t_bode_point, (F,)) for F in bode.SQBODE_F]
     if only is None or bool(only & {"3.4.1", "3.4.2", "3.4.3", "3.4.4"}):
-        jobs.append(("§3.4 asymptotes", _t_asymptotes, (str(out), fmt, only)))
+        jobs.append(("§3.4 asymptotes", _t_asymptotes, common))
     if only is None or "3.4.5" in only:
-        jobs.append(("§3.4.5 inputs on the arm", _t_inputs, (str(out), fmt, only)))
+        jobs.append(("§3.4.5 inputs on the arm", _t_inputs, common))
     if want("abstract"):
-        jobs.append(("the abstract's statements", _t_abstract, (str(out), fmt, only)))
+        jobs.append(("the abstract's statements", _t_abstract, common))
     if want("4."):
-        jobs.append(("chapter 4", _t_ch4, (str(out), fmt, only)))
+        jobs.append(("chapter 4", _t_ch4, common))
     if want("5.") or want("6.2-zero"):
-        jobs.append(("chapter 5, eq. 3-6 zero", _t_ch5, (str(out), fmt, only)))
+        jobs.append(("chapter 5, eq. 3-6 zero", _t_ch5, common))
     if only is None or bool(only & {"6.2.1", "6.2.2"}):
-        jobs.append(("CONTROL fully extended", _t_fe, (str(out), fmt, only)))
+        jobs.append(("CONTROL fully extended", _t_fe, common))
     if want("3.6"):
-        jobs.append(("CONTROL step, fit", _t_fit, (str(out), fmt, only)))
+        jobs.append(("CONTROL step, fit", _t_fit, common))
     if want("7"):
-        jobs.insert(0, ("adaptive stops (ch. 7)", _t_adaptive, (str(out), fmt, only)))
-    regions = only is None or "6.2-regions" in only
-    prog = Progress(len(jobs) + (1 if regions else 0) + 1)
-    print(f"retro figures: {len(jobs)} runs", file=sys.stderr, flush=True)
+        jobs.insert(0, ("adaptive stops (ch. 7)", _t_adaptive, common))
+    return jobs
+
+
+def _run_jobs(jobs, workers: int, common, regions: bool, prog):
+    """Run ``jobs`` on ``workers`` processes: (figures, SQBODE points, extra claims), or
+    None when one failed (said on stderr; the others are cancelled)."""
     figs, points, extra_claims = [], [], []
-    with ProcessPoolExecutor(max_workers=max(1, args.jobs)) as ex:
+    _out, _fmt, only = common
+    with ProcessPoolExecutor(max_workers=workers) as ex:
         pending = {ex.submit(fn, *a): name for name, fn, a in jobs}
         while pending:
             done, _ = wait(pending, return_when=FIRST_COMPLETED)
@@ -266,7 +294,7 @@ def cmd_figures(args) -> int:
                     print(f"\nretro: figures: the run '{name}' failed "
                           f"({type(exc).__name__}: {exc}); no page was written",
                           file=sys.stderr, flush=True)
-                    return 70
+                    return None
                 if name.startswith("SQBODE"):
                     points.append(res)
                 elif name.startswith("TEACH"):
@@ -275,18 +303,18 @@ def cmd_figures(args) -> int:
                     extra_claims.append(("abstract", free))
                     if regions:
                         extra_claims.append(("6.2-regions", claim))
-                        pending[ex.submit(_t_regions, str(out), fmt, only, poses)] = "regions"
+                        pending[ex.submit(_t_regions, *common, poses)] = "regions"
                 else:
                     figs += res
                 prog.step(name)
-    if points:
-        figs += bode.figures(points, out, fmt, only)
-    for fid, c in extra_claims:
-        for f in figs:
-            if f.fig_id == fid:
-                f.claims.append(c)
-    figs.sort(key=lambda f: ORDER.get(f.fig_id, 99))
+    return figs, points, extra_claims
+
+
+def _write_page(out: Path, figs, t0: float, prog) -> None:
+    """REPORT.md and index.html of ``figs``, and the tally on stdout."""
+    from .common import tally
     from .page import write_html, write_markdown
+
     elapsed = time.monotonic() - t0
     # the command as typed: `retro figures ...` or `python -m retro.report.cli ...`
     words = sys.argv[1:]
@@ -296,13 +324,11 @@ def cmd_figures(args) -> int:
     write_markdown(out / "REPORT.md", figs, elapsed, argv)
     write_html(out / "index.html", figs, elapsed, argv)
     prog.step("page")
-    from .common import tally
     n = tally([c for f in figs for c in f.claims])
     print(f"retro figures: {len(figs)} figures, {n['n']} statements: {n['checked']} checked "
           f"({n['hold']} hold, "
           f"{n['differ']} differ), {n['by_construction']} by construction, {n['assumed']} assumed "
           f"-> {out}/REPORT.md, {out}/index.html; {time.monotonic() - t0:.1f} s wall")
-    return 0
 
 
 def main(argv=None) -> int:
