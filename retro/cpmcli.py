@@ -93,10 +93,9 @@ def _rig(args, program_name: str) -> _Rig:
     return _Rig(spec)
 
 
-def cmd_cpm(args, stdin=None, stdout=None) -> int:
-    from .machine.cpm import Session
-
-    stdout = stdout if stdout is not None else sys.stdout
+def _command_lines(args) -> tuple[list[str], Path]:
+    """The command lines to run and drive A:'s folder (ValueError: a usage error).  A
+    PROGRAM.COM outside the drive is put on it first."""
     commands = []
     drive = args.drive
     if args.program:
@@ -108,24 +107,29 @@ def cmd_cpm(args, stdin=None, stdout=None) -> int:
                 try:
                     shutil.copyfile(prog, target)
                 except OSError as exc:
-                    _say(f"cannot put {prog.name} on drive A: ({drive}): {exc.strerror}")
-                    return USAGE
+                    raise ValueError(f"cannot put {prog.name} on drive A: ({drive}): "
+                                     f"{exc.strerror}") from None
             name = prog.stem
         elif drive is None:
-            _say(f"cannot read {prog}: no such .COM file (or give --drive)")
-            return USAGE
+            raise ValueError(f"cannot read {prog}: no such .COM file (or give --drive)")
         else:
             name = args.program
         commands.append(" ".join([name, *args.tail]))
     commands += args.do
     if not commands:
-        _say("retro cpm: nothing to run (give PROGRAM.COM or --do)")
-        return USAGE
+        raise ValueError("retro cpm: nothing to run (give PROGRAM.COM or --do)")
     drive = drive if drive is not None else Path(".")
     if not drive.is_dir():
-        _say(f"--drive {drive}: not a folder")
-        return USAGE
+        raise ValueError(f"--drive {drive}: not a folder")
+    return commands, drive
+
+
+def cmd_cpm(args, stdin=None, stdout=None) -> int:
+    from .machine.cpm import Session
+
+    stdout = stdout if stdout is not None else sys.stdout
     try:
+        commands, drive = _command_lines(args)
         lines, interactive = typed_keys(args.input, stdin, stdout)
         rig = _rig(args, commands[0].split()[0] + ".COM")
     except OSError as exc:
@@ -153,30 +157,34 @@ def cmd_cpm(args, stdin=None, stdout=None) -> int:
             status = INTERRUPTED
             break
         sink.flush()
-        seconds = cmd.tstates / args.clock_hz
-        kind = cmd.stop.kind
-        if kind in ("boot", "ccp"):
-            continue
-        if kind == "input":
-            _say(f"A>{line}: the typed input ran out while it waited for a key; the run "
-                 f"ends here ({seconds:.6f} virtual s)")
-        elif kind == "budget":
-            _say(f"A>{line}: stopped after {args.max_virtual_seconds:g} virtual seconds "
-                 f"(--max-virtual-seconds): {cmd.stop.message}; a program that loops or "
-                 "runs wild ends so")
-            status = BUDGET
-        elif kind == "halt":
-            _say(f"A>{line}: {cmd.stop.message}; it would wait there until the budget "
-                 "(--max-virtual-seconds) ran out")
-            status = BUDGET
-        else:
-            _say(f"A>{line}: {cmd.stop.message}")
-            status = FAILED
+        if cmd.stop.kind in ("boot", "ccp"):
+            continue                          # back at A>: the next command line
+        status = _stopped(line, cmd, args)
         break
     rig.finish(session.cpu.cycles)
     print(f"tstates={session.cpu.cycles} instructions={session.cpu.instructions}",
           file=sys.stderr)
     return status
+
+
+def _stopped(line: str, cmd, args) -> int:
+    """Say why the command ``line`` stopped short of the CCP; its exit status."""
+    kind = cmd.stop.kind
+    if kind == "input":
+        _say(f"A>{line}: the typed input ran out while it waited for a key; the run "
+             f"ends here ({cmd.tstates / args.clock_hz:.6f} virtual s)")
+        return 0
+    if kind == "budget":
+        _say(f"A>{line}: stopped after {args.max_virtual_seconds:g} virtual seconds "
+             f"(--max-virtual-seconds): {cmd.stop.message}; a program that loops or "
+             "runs wild ends so")
+        return BUDGET
+    if kind == "halt":
+        _say(f"A>{line}: {cmd.stop.message}; it would wait there until the budget "
+             "(--max-virtual-seconds) ran out")
+        return BUDGET
+    _say(f"A>{line}: {cmd.stop.message}")
+    return FAILED
 
 
 # ---- retro oracle ---------------------------------------------------------------------
