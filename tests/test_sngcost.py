@@ -137,3 +137,23 @@ def test_trident2_input_to_next_input_within_two_percent(tmp_path, typed):
     assert [n for _, n in ours[:len(theirs)]] == [n for _, n in theirs]
     a, b = _input_to_input(ours), _input_to_input(theirs)
     assert abs(a - b) <= 0.02 * b, (a, b, a / b)
+
+
+def test_the_fast_forms_are_the_feature_forms():
+    """mul/add/sub/div (what the compiled code calls) give the feature forms' costs."""
+    import random
+
+    from retro.numbers import mbf
+    r = random.Random(19)
+    for k in range(5000):
+        a, b = (mbf.sadd(r.choice((1, -1)) * r.uniform(.5, 1) * 2.0 ** r.randint(-20, 20), 0.0)
+                for _ in range(2))
+        if k % 9 == 0:
+            b = -a
+        elif k % 11 == 0:
+            b = 0.0
+        assert sc.mul(a, b) == sc.mul_line(a, b) - sc.LINE2
+        assert sc.add(a, b) == sc.add_line(b, a) - sc.LINE2
+        assert sc.sub(a, b) == sc.add_line(-b if b else 0.0, a, True) - sc.LINE2
+        if b:
+            assert sc.div(a, b) == sc.div_line(a, b) - sc.LINE2

@@ -24,6 +24,10 @@ _FNS = {"SIN", "COS", "TAN", "ATN", "EXP", "LOG", "SQR"}
 _OPKEY = {"+": "op.sng.add", "-": "op.sng.add", "*": "op.sng.mul", "/": "op.sng.div"}
 
 
+_add, _mul, _div = sngcost._add_fast, sngcost._mul_fast, sngcost._div_fast
+_LINE2 = sngcost.LINE2
+
+
 def _safe(op, a, b):
     try:
         return op(a, b)
@@ -36,21 +40,25 @@ class Costs:
 
     @staticmethod
     def add(p, q):
-        return _safe(mbf.sadd, p[0], q[0]), p[1] + q[1] + sngcost.add(p[0], q[0])
+        r = _safe(mbf.sadd, p[0], q[0])
+        return r, p[1] + q[1] + _add(q[0], p[0], False, r) - _LINE2
 
     @staticmethod
     def sub(p, q):
-        return _safe(mbf.ssub, p[0], q[0]), p[1] + q[1] + sngcost.sub(p[0], q[0])
+        r = _safe(mbf.ssub, p[0], q[0])
+        b = q[0]
+        return r, p[1] + q[1] + _add(-b if b else 0.0, p[0], True, r) - _LINE2
 
     @staticmethod
     def mul(p, q):
-        return _safe(mbf.smul, p[0], q[0]), p[1] + q[1] + sngcost.mul(p[0], q[0])
+        return _safe(mbf.smul, p[0], q[0]), p[1] + q[1] + _mul(p[0], q[0]) - _LINE2
 
     @staticmethod
     def div(p, q):
         if not q[0]:
             return 0.0, p[1] + q[1]
-        return _safe(mbf.sdiv, p[0], q[0]), p[1] + q[1] + sngcost.div(p[0], q[0])
+        r = _safe(mbf.sdiv, p[0], q[0])
+        return r, p[1] + q[1] + _div(p[0], q[0], r) - _LINE2
 
     @staticmethod
     def pow(p, q):
@@ -74,6 +82,22 @@ class Costs:
     def t(p) -> int:
         return p[1]
 
+    def site(self, src: str, args: tuple) -> int:
+        """T-states of the cost expression ``src`` on ``args`` (a program meets the
+        same values again and again: memoised, bounded)."""
+        key = (src, args)
+        t = _MEMO.get(key)
+        if t is None:
+            f = _SITES.get(src)
+            if f is None:
+                params = ", ".join(f"_{k}" for k in range(len(args)))
+                f = _SITES[src] = eval(f"lambda {params}: {src}", {"SC_": self})
+            t = f(*args)
+            if len(_MEMO) >= _MEMO_MAX:
+                _MEMO.clear()
+            _MEMO[key] = t
+        return t
+
     @staticmethod
     def comma(con, base: int, char: int) -> int:
         """The comma's cost at the console's column: base + a character per space
@@ -88,10 +112,20 @@ class Costs:
         return p[1] + sngcost.print_number(p[0])
 
 
+_SITES: dict = {}
+_MEMO: dict = {}
+_MEMO_MAX = 1 << 16
 SC = Costs()
 
 
 _RANK = {"int": 0, "sng": 1, "dbl": 2}
+
+
+def _site(src: str, leaves: list) -> str:
+    """The compiled code's term: the cost expression ``src`` (over ``_0``, ``_1``, ...)
+    evaluated on the leaves' values, memoised by those values."""
+    args = "".join(f"{x}, " for x in leaves)
+    return f"SC_.site({src!r}, ({args}))"
 
 
 def _type(c, e) -> str | None:
@@ -140,23 +174,25 @@ def _power_of_two(e):
     return None
 
 
-def _pair(c, e):
+def _pair(c, e, leaves: list):
     """(static T-states replaced, Python text of the (value, T) pair) for a modelled
-    single expression, else None."""
+    single expression, else None.  The variables' Python texts go into ``leaves``; the
+    pair's text names them ``_0``, ``_1``, ..."""
     p = c.profile
     if isinstance(e, m.Num):
         return (0, f"({float(e.value)!r}, 0)") if _sng(c, e) else None
     if isinstance(e, m.Var):
         if c.resolve(e.name)[1] != "sng":
             return None
-        return 0, f"({c.exprs.compile(e).code}, 0)"
+        leaves.append(c.exprs.compile(e).code)
+        return 0, f"(_{len(leaves) - 1}, 0)"
     if isinstance(e, m.Unary) and e.op == "-":
-        got = _pair(c, e.operand)
+        got = _pair(c, e.operand, leaves)
         return None if got is None else (got[0], f"SC_.neg({got[1]})")
     if isinstance(e, m.Binary) and (e.op in _OPS or e.op == "^"):
         if not _sng(c, e):
             return None
-        left, right = _pair(c, e.left), _pair(c, e.right)
+        left, right = _pair(c, e.left, leaves), _pair(c, e.right, leaves)
         if left is None or right is None:
             return None
         removed = left[0] + right[0]
@@ -172,7 +208,7 @@ def _pair(c, e):
             left, right = right, left
         return removed, f"SC_.{_OPS[e.op]}({left[1]}, {right[1]})"
     if isinstance(e, m.Func) and len(e.args) == 1 and (e.name in _FNS or e.name == "ABS"):
-        arg = _pair(c, e.args[0])
+        arg = _pair(c, e.args[0], leaves)
         if arg is None:
             return None
         if e.name == "ABS":
@@ -197,9 +233,10 @@ def terms(c, e) -> tuple[int, list[str]]:
     its largest modelled single subexpressions."""
     if e is None or c.dialect != "bascom" or not _dynamic(e):
         return 0, []
-    got = _pair(c, e)
+    leaves: list = []
+    got = _pair(c, e, leaves)
     if got is not None:
-        return got[0], [f"SC_.t({got[1]})"]
+        return got[0], [_site(f"SC_.t({got[1]})", leaves)]
     removed, out = 0, []
     children = (e.left, e.right) if isinstance(e, m.Binary) else \
         (e.operand,) if isinstance(e, m.Unary) else \
@@ -221,11 +258,12 @@ def charge_print_item(c, item, static: int) -> bool:
     if isinstance(item, m.Str):
         c.em.cost(p["PRINT.str"] + p["PRINT.char"] * len(item.text))
         return True
-    got = _pair(c, item)
+    leaves: list = []
+    got = _pair(c, item, leaves)
     if got is None:
         return False
     c.em.cost(p["PRINT.num"] + static - got[0])
-    c.em.emit(f"{CLOCK} += SC_.printed({got[1]})")
+    c.em.emit(f"{CLOCK} += {_site(f'SC_.printed({got[1]})', leaves)}")
     return True
 
 

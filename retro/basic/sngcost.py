@@ -33,6 +33,7 @@ charges for the operation itself: a measured line ``C=A*B`` is ``LET.sng`` plus 
 
 from __future__ import annotations
 
+import math
 from functools import lru_cache
 
 from ..numbers import errors, fout, mathb, mathfn, mbf
@@ -120,24 +121,36 @@ def div_line(a: float, b: float) -> int:
     return _dot(_DIV, div_features(a, b))
 
 
-@lru_cache(maxsize=4096)
 def mul(a: float, b: float) -> int:
-    return mul_line(a, b) - LINE2
+    """``a * b`` as the profile charges it (``a`` the left operand, looped over)."""
+    return _mul_fast(a, b) - LINE2
 
 
-@lru_cache(maxsize=4096)
 def add(a: float, b: float) -> int:
-    return add_line(b, a) - LINE2
+    """``a + b`` as the profile charges it (``a`` in the FAC)."""
+    return _add_fast(b, a, False, _safe(_sadd, a, b)) - LINE2
 
 
-@lru_cache(maxsize=4096)
 def sub(a: float, b: float) -> int:
-    return add_line(mbf.sneg(b), a, True) - LINE2
+    """``a - b`` as the profile charges it."""
+    return _add_fast(-b if b else 0.0, a, True, _safe(_ssub, a, b)) - LINE2
 
 
-@lru_cache(maxsize=4096)
 def div(a: float, b: float) -> int:
-    return div_line(a, b) - LINE2
+    """``a / b`` as the profile charges it (``b`` not zero)."""
+    return _div_fast(a, b, _safe(_sdiv, a, b)) - LINE2
+
+
+def _safe(op, a, b):
+    try:
+        return op(a, b)
+    except errors.MathError as e:
+        if e.fatal:
+            raise
+        return e.value if e.value is not None else 0.0
+
+
+_sadd, _ssub, _smul, _sdiv = mbf.sadd, mbf.ssub, mbf.smul, mbf.sdiv
 
 
 # --------------------------------------------------------------------------- functions
@@ -146,48 +159,43 @@ class _Costed:
     (mathb passes the register operand first, the FAC second), counted by kind, and
     the first whole number subtracted (the routine's INT) kept."""
 
-    __slots__ = ("t", "n", "whole")
+    __slots__ = ("t", "na", "ns", "nm", "nd", "whole")
 
     def __init__(self):
-        self.t = 0
-        self.n = {"a": 0, "s": 0, "m": 0, "d": 0}
+        self.t = self.na = self.ns = self.nm = self.nd = 0
         self.whole = None
 
-    def _do(self, op, a, b):
-        try:
-            return op(a, b)
-        except errors.MathError as e:
-            if e.fatal:
-                raise
-            return e.value
-
     def add(self, a, b):
-        self.n["a"] += 1
-        self.t += add(b, a)
-        return self._do(mbf.sadd, a, b)
+        self.na += 1
+        r = _safe(_sadd, a, b)
+        self.t += _add_fast(a, b, False, r) - LINE2
+        return r
 
     def sub(self, a, b):
-        self.n["s"] += 1
-        if self.whole is None and float(b).is_integer():
+        self.ns += 1
+        if self.whole is None and b == int(b):
             self.whole = b
-        self.t += sub(a, b)
-        return self._do(mbf.ssub, a, b)
+        r = _safe(_ssub, a, b)
+        self.t += _add_fast(-b if b else 0.0, a, True, r) - LINE2
+        return r
 
     def mul(self, a, b):
-        self.n["m"] += 1
-        self.t += mul(b, a)
-        return self._do(mbf.smul, a, b)
+        self.nm += 1
+        self.t += _mul_fast(b, a) - LINE2
+        return _safe(_smul, a, b)
 
     def div(self, a, b):
-        self.n["d"] += 1
-        self.t += div(a, b)
-        return self._do(mbf.sdiv, a, b)
+        self.nd += 1
+        q = _safe(_sdiv, a, b)
+        self.t += _div_fast(a, b, q) - LINE2
+        return q
 
     def overflow(self, value):
         return value
 
     def path(self) -> str:
-        return "".join(f"{k}{v}" for k, v in self.n.items() if v)
+        return "".join(f"{k}{v}" for k, v in (("a", self.na), ("s", self.ns),
+                                               ("m", self.nm), ("d", self.nd)) if v)
 
 
 ROUTINES = {"SIN": mathb._sin, "COS": mathb._cos, "TAN": mathb._tan, "ATN": mathb._atn,
@@ -310,7 +318,163 @@ def fin_features(text: str) -> dict[str, int]:
 _FIN = _coef("rt.FIN.")
 
 
+@lru_cache(maxsize=1024)
 def input_line(text: str) -> int:
     """T-states of an INPUT statement (the prompt, the line and its values) for the
     typed line ``text``."""
     return _dot(_FIN, fin_features(text))
+
+
+# --------------------------------------------------------------------------- fast forms
+# The same costs as mul_line/add_line/div_line less LINE2, without the feature dicts
+# (a function's cost runs a dozen of these per call); tests/test_sngcost.py checks them
+# against the feature forms.
+_frexp, _ldexp = math.frexp, math.ldexp
+
+
+def _m24(x: float) -> tuple[int, int]:
+    """|x|'s 24-bit mantissa (the hidden bit set) and MBF exponent byte; x != 0."""
+    f, e = _frexp(x)
+    return int(_ldexp(abs(f), 24)), e + 128
+
+
+def _fadd_t(rm: int, re: int, fm: int, fe: int, unlike: bool) -> int:
+    """loopcost._fadd's T-states (BASCOM: no fast shift) for non-zero operands given as
+    (mantissa, exponent): ``r`` in the registers, ``f`` in the FAC."""
+    t = 55                                        # 14 + 27 + 14
+    if fe < re:
+        t += 239                                  # the swap
+        rm, re, fm, fe = fm, fe, rm, re
+    n = fe - re
+    t += 7
+    if n >= 25:
+        return t + 11
+    t += 169 + 56 + 49 * (n >> 3) + 80 * (n & 7) + 29     # UNPACK, SHIFTR, MOV ORA LXI JP
+    v = (rm << 8) >> n                            # c,d,e and the rounding byte b
+    b = v & 0xFF
+    if not unlike:
+        t += 95
+        s = fm + (v >> 8)
+        if s >> 24:
+            t += 140
+            b = ((s & 1) << 7) | (b >> 1)
+            s >>= 1
+        m = s
+    else:
+        t += 71
+        r = (fm << 8) - v
+        if r < 0:
+            t += 115
+            r = -r
+        else:
+            t += 11
+        t += 14
+        sh = 0
+        while True:                               # NORMAL: whole zero bytes
+            t += 24
+            if r >> 24:
+                break
+            t += 49
+            r = (r << 8) & 0xFFFFFFFF
+            sh -= 8
+            if sh == -32:
+                return t + 27
+        small = False
+        while not r & 0x80000000:
+            t += 33
+            if not r & 0xFFFFFF:
+                k = 8 - (r >> 24).bit_length()
+                t += 5 + 19 * (k + 1) + 24
+                sh -= k
+                r = ((r >> 24) << k) << 24
+                small = True
+                break
+            t += 43
+            sh -= 1
+            r = (r << 1) & 0xFFFFFFFF
+        if not small:
+            t += 10
+        t += 29 + (44 if sh else 0)
+        b = r & 0xFF
+        m = r >> 8
+    t += 135
+    if b & 0x80:
+        e = m & 0xFF
+        d = (m >> 8) & 0xFF
+        c = (m >> 16) & 0xFF
+        t += 11 + (11 if e != 0xFF else 21 if d != 0xFF else 31 if c != 0xFF else 53)
+    return t
+
+
+def _refresh() -> None:
+    """Bind the fitted constants to module globals (the fast forms read them; the fit
+    tool calls this after it changes the dicts)."""
+    global _M_ZERO_LEFT, _M_ZERO_RIGHT, _M_BASE, _M_BYTE, _M_BIT, _M_NORM, _M_ROUND
+    global _M_NEG, _M_LEFTNEG, _A_ZERO_LEFT, _A_ZERO_RIGHT, _A_CANCEL, _A_SUB, _A_NORM
+    global _A_SHIFTED, _A_PATH, _D_ZERO, _D_BASE, _D_BIT, _D_BELOW, _D_NEG
+    m, a, d = (lambda k: _MUL.get(k, 0)), (lambda k: _ADD.get(k, 0)), (lambda k: _DIV.get(k, 0))
+    _M_ZERO_LEFT, _M_ZERO_RIGHT, _M_BASE, _M_BYTE, _M_BIT = (
+        m("zero.left"), m("zero.right"), m("base"), m("byte"), m("bit"))
+    _M_NORM, _M_ROUND, _M_NEG, _M_LEFTNEG = m("norm"), m("round"), m("neg"), m("leftneg")
+    _A_ZERO_LEFT, _A_ZERO_RIGHT, _A_CANCEL = a("zero.left"), a("zero.right"), a("cancel")
+    _A_SUB, _A_NORM, _A_SHIFTED = a("sub"), a("norm"), a("shifted")
+    _A_PATH = {(u, w, n): a(("unlike" if u else "like") + (".swap" if w else "") +
+                            (".neg" if n else ""))
+               for u in (False, True) for w in (False, True) for n in (False, True)}
+    _D_ZERO, _D_BASE, _D_BIT, _D_BELOW, _D_NEG = (
+        d("zero"), d("base"), d("bit"), d("below"), d("neg"))
+
+
+def _add_fast(reg: float, fac: float, sub: bool, r: float) -> int:
+    """``fac + reg`` (``reg`` negated already for a subtract) whose result is ``r``."""
+    if not reg or not fac:
+        return _A_ZERO_LEFT if not fac else _A_ZERO_RIGHT
+    if not r:
+        return _A_CANCEL
+    fr, ee = _frexp(reg)
+    ff, fe = _frexp(fac)
+    unlike = (reg < 0) != (fac < 0)
+    t = _fadd_t(int(_ldexp(abs(fr), 24)), ee, int(_ldexp(abs(ff), 24)), fe, unlike) + \
+        _A_PATH[unlike, fe < ee, r < 0]
+    if sub:
+        t += _A_SUB
+    if unlike:
+        shift = max(ee, fe) - _frexp(r)[1]
+        if shift > 0:
+            t += _A_NORM * shift + _A_SHIFTED
+    return t
+
+
+def _mul_fast(fac: float, reg: float) -> int:
+    if not fac or not reg:
+        return _M_ZERO_LEFT if not fac else _M_ZERO_RIGHT
+    ma = int(_ldexp(abs(_frexp(fac)[0]), 24))
+    p = ma * int(_ldexp(abs(_frexp(reg)[0]), 24))
+    t = _M_BASE + _M_BYTE * (1 + ((ma & 0xFF) != 0) + ((ma & 0xFF00) != 0)) + \
+        _M_BIT * ma.bit_count()
+    if p < 0x800000000000:
+        t += _M_NORM
+        p <<= 1
+    if (p >> 23) & 1:
+        t += _M_ROUND
+    if fac < 0:
+        t += _M_LEFTNEG
+        if reg > 0:
+            t += _M_NEG
+    elif reg < 0:
+        t += _M_NEG
+    return t
+
+
+def _div_fast(a: float, b: float, q: float) -> int:
+    if not a or not q:
+        return _D_ZERO
+    t = _D_BASE + _D_BIT * int(_ldexp(abs(_frexp(q)[0]), 24)).bit_count()
+    if abs(_frexp(a)[0]) < abs(_frexp(b)[0]):
+        t += _D_BELOW
+    if (a < 0) != (b < 0):
+        t += _D_NEG
+    return t
+
+
+_refresh()

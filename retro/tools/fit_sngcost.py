@@ -58,8 +58,8 @@ def _report(label, pairs):
 
 
 def _forget():
-    for f in (sc.mul, sc.add, sc.sub, sc.div, sc.fn_value_cost):
-        f.cache_clear()
+    sc._refresh()
+    sc.fn_value_cost.cache_clear()
 
 
 def fit(rows):
@@ -68,8 +68,8 @@ def fit(rows):
     out["rt.FMUL."] = _lstsq([sc.mul_features(a, b) for a, b, _ in mul], [t for *_, t in mul])
     _forget()
     sc._MUL.clear()
-    sc._MUL.update({k[len("rt.FMUL."):] if k.startswith("rt.") else k: v
-                    for k, v in out["rt.FMUL."].items()})
+    sc._MUL.update(out["rt.FMUL."])
+    _forget()
     _report("C=A*B", [(sc.mul_line(a, b), t) for a, b, t in mul])
 
     add = [(-v["B"] if s == "C=A-B" else v["B"], v["A"], s == "C=A-B", t)
@@ -81,6 +81,7 @@ def fit(rows):
     _forget()
     sc._ADD.clear()
     sc._ADD.update(out["rt.FADD."])
+    _forget()
     _report("C=A+B, C=A-B", [(sc.add_line(r, f, s), t) for r, f, s, t in add])
 
     div = [(v["A"], v["B"], t) for s, v, t in rows if s == "C=A/B"]
@@ -88,6 +89,7 @@ def fit(rows):
     _forget()
     sc._DIV.clear()
     sc._DIV.update(out["rt.FDIV."])
+    _forget()
     _report("C=A/B", [(sc.div_line(a, b), t) for a, b, t in div])
 
     fns = []
