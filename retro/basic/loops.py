@@ -14,6 +14,7 @@ from dataclasses import dataclass, field
 
 from . import model as m
 from .exprs import NOCONST, CompileFault
+from .names import BREAK, BUDGET, CLOCK, STACK
 from .statements import charge, expr_cost
 
 
@@ -111,10 +112,10 @@ def _for(c, s: m.For):
     em.flush()
     if type_ == "dbl":
         # no measurement of a double loop: charged as the single loop of its values
-        em.emit(f"T += FORCOST('sng', TO_S({var}), TO_S({names['lim']}), "
+        em.emit(f"{CLOCK} += FORCOST('sng', TO_S({var}), TO_S({names['lim']}), "
                 f"TO_S({names['step']}))")
     else:
-        em.emit(f"T += FORCOST({type_!r}, {var}, {names['lim']}, {names['step']})")
+        em.emit(f"{CLOCK} += FORCOST({type_!r}, {var}, {names['lim']}, {names['step']})")
     closing = c.loop_info.closing.get(id(s))
     if closing is None and c.dialect == "mbasic":
         # MBASIC's FOR looks ahead in the text for its NEXT (measured: the body never
@@ -135,7 +136,7 @@ def _for(c, s: m.For):
         exit_code = str(exit_label)
     em.flush()
     em.emit(f"if {_done(names, var)}:")
-    em.emit(f"    S.pop(); return {exit_code}")
+    em.emit(f"    {STACK}.pop(); return {exit_code}")
     body = em.new_label()
     names["body"] = body
     em.place(body)
@@ -167,13 +168,13 @@ def _next(c, s: m.Next):
             var = entry["var"]
             add = {"int": "IADD", "sng": "SADD", "dbl": "DADD"}[type_]
             step = entry["step"]
-            em.emit(f"if S and S[-1] is {entry['id']}:")
-            em.emit(f"    T += {_next_cost_code(c, entry, type_, var)}")
+            em.emit(f"if {STACK} and {STACK}[-1] is {entry['id']}:")
+            em.emit(f"    {CLOCK} += {_next_cost_code(c, entry, type_, var)}")
             em.emit(f"    {var} = {_int_store(c, type_, f'{add}({var}, {step})')}")
             em.emit(f"    if not ({_done(entry, var)}):")
-            em.emit(f"        if T > TLIM: BRK({c.current_line})")
+            em.emit(f"        if {CLOCK} > {BUDGET}: {BREAK}({c.current_line})")
             em.emit(f"        return {entry['body']}")
-            em.emit("    S.pop()")
+            em.emit(f"    {STACK}.pop()")
             em.emit("else:")
             em.emit(f"    _r = NEXTSLOW({key!r}, {c.current_line})")
             em.emit("    if _r is not None: return _r")

@@ -4,8 +4,8 @@ The compiler writes Python that refers to the run's namespace by name; the runti
 (``runtime.py``) fills that namespace.  The names both sides build on are here, once:
 
 * ``CLOCK`` (``T``): 8080 T-states so far, a global the blocks add their costs to
-  (``T += 37``); the machine's ``Clock`` (``retro/machine/clock.py``, key ``T``) is
-  attached to it;
+  (``T += 37``); the machine's ``Clock`` (``retro/machine/clock.py``, whose ``KEY``
+  this is) is attached to it;
 * ``BUDGET`` (``TLIM``) and ``BREAK`` (``BRK``): past the budget a block calls
   ``BRK(line)``, which stops the run;
 * ``STACK`` (``S``): the control stack, GOSUB return labels and FOR entries together;
@@ -18,7 +18,9 @@ in the namespace by ``Run``; ``tests/test_compiler.py`` compiles programs and ch
 that each free name of their code is one the runtime provides.
 """
 
-CLOCK = "T"
+from ..machine.clock import KEY
+
+CLOCK = KEY         # the machine's Clock keeps its count under this name
 BUDGET = "TLIM"
 BREAK = "BRK"
 STACK = "S"

@@ -15,7 +15,7 @@ import re
 from . import bascomcost, exprcost
 from . import model as m
 from .exprs import RANK, CompileFault
-from .names import CLOCK
+from .names import CLOCK, END, STACK
 
 
 # ---------------------------------------------------------------- driver
@@ -320,7 +320,7 @@ def _if(c, s: m.If):
         jump_to_line(c, c.next_line)
     else:
         c.em.flush()
-        c.em.emit("END()")
+        c.em.emit(f"{END}()")
         c.em.reachable = False
 
 
@@ -358,7 +358,7 @@ def _if_labels(c, s, cond, line):
         jump_to_line(c, c.next_line)
     elif em.reachable:
         em.flush()
-        em.emit("END()")
+        em.emit(f"{END}()")
         em.reachable = False
     em.place(else_label)
     if s.orelse is not None:
@@ -374,7 +374,7 @@ def _gosub(c, s: m.Gosub):
     charge(c, "GOSUB")
     back = c.em.new_label()
     # MBASIC meets the full stack in the line it goes to
-    c.em.emit(f"if len(S) >= SLIM: STACKFULL({s.target})\nS.append({back})")
+    c.em.emit(f"if len({STACK}) >= SLIM: STACKFULL({s.target})\n{STACK}.append({back})")
     jump_to_line(c, s.target)
     c.em.place(back)
 
@@ -400,7 +400,7 @@ def _on(c, s: m.OnGoto):
     if s.gosub:
         back = c.em.new_label()
         c.em.open("if _k:")
-        c.em.emit(f"if len(S) >= SLIM: STACKFULL()\nS.append({back})")
+        c.em.emit(f"if len({STACK}) >= SLIM: STACKFULL()\n{STACK}.append({back})")
         c.em.jump(f"({', '.join(labels)},)[_k - 1]")
         c.em.close()
         c.em.place(back)
@@ -412,7 +412,7 @@ def _on(c, s: m.OnGoto):
 
 def _end(c, s):
     c.em.flush()
-    c.em.emit("END()")
+    c.em.emit(f"{END}()")
     if c.em.indent == 1:
         c.em.reachable = False
 

@@ -12,40 +12,44 @@ from __future__ import annotations
 
 from ..hardware import DEFAULT_CLOCK_HZ
 
+# The count's name in a run's namespace: the compiled code's ``T`` (retro/basic/names.py's
+# CLOCK is this), written once here for the machine and the compiler both.
+KEY = "T"
+
 
 class Clock:
     """``tstates``: the count; ``hz``: the 8080's clock rate."""
 
-    KEY = "T"      # the count's name in a run's namespace (retro/basic/names.py: CLOCK)
+    KEY = KEY
     __slots__ = ("hz", "_cell")
 
     def __init__(self, hz: float = DEFAULT_CLOCK_HZ):
         if not hz > 0:
             raise ValueError(f"the clock rate must be above 0 Hz, not {hz!r}")
         self.hz = hz
-        self._cell: dict = {"T": 0}
+        self._cell: dict = {KEY: 0}
 
     def attach(self, namespace: dict) -> None:
-        """Keep the count in ``namespace["T"]`` from now on (a run's compiled code)."""
-        namespace["T"] = self._cell["T"]
+        """Keep the count in ``namespace[KEY]`` from now on (a run's compiled code)."""
+        namespace[KEY] = self._cell[KEY]
         self._cell = namespace
 
     @property
     def tstates(self) -> int:
-        return self._cell["T"]
+        return self._cell[KEY]
 
     @tstates.setter
     def tstates(self, value: int) -> None:
-        self._cell["T"] = value
+        self._cell[KEY] = value
 
     def advance(self, tstates: int) -> int:
         """Let ``tstates`` T-states pass; the new count."""
-        self._cell["T"] += tstates
-        return self._cell["T"]
+        self._cell[KEY] += tstates
+        return self._cell[KEY]
 
     def seconds(self, tstates: int | None = None) -> float:
         """Virtual seconds at ``tstates`` (default: now)."""
-        return (self._cell["T"] if tstates is None else tstates) / self.hz
+        return (self._cell[KEY] if tstates is None else tstates) / self.hz
 
     def ticks(self, seconds: float) -> int:
         """The T-states in ``seconds`` of virtual time (rounded)."""

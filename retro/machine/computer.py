@@ -17,6 +17,7 @@ from ..numbers.values import SIZE, from_bytes, to_bytes, to_i
 from .adc import D7A, ConstantSource
 from .axes_hle import Adc08HLE, AxesHLE, Path, WarmBootRequest
 from .bus import IOBus
+from .clock import KEY as CLOCK_KEY
 from .clock import Clock
 from .errors import MachineFault, WarmBoot
 from .pio8255 import PIO8255
@@ -125,7 +126,7 @@ class Machine:
                 mem[addr:addr + SIZE[type_]] = to_bytes(v, type_)
         n = len(site)
         cell = self.clock._cell                # the count itself (Clock.tstates), read once
-        t0 = cell["T"]
+        t0 = cell[CLOCK_KEY]
         if run is not self._console_run:
             self._console_run = run
             self._path = Path(0, self.bus, lambda ch: run.con.write(chr(ch)))
@@ -135,9 +136,9 @@ class Machine:
             self.routines[name](p, mem, site[0][0] if n > 0 else 0,
                                 site[1][0] if n > 1 else 0, site[2][0] if n > 2 else 0)
         except WarmBootRequest as boot:
-            cell["T"] = t0 + boot.tstates
+            cell[CLOCK_KEY] = t0 + boot.tstates
             raise WarmBoot(f"CALL {name}: the routine jumped to 0000H (CP/M warm boot)")
-        cell["T"] = t0 + p.t
+        cell[CLOCK_KEY] = t0 + p.t
         if n == 2 and site[0][1] and site[1][1] and keys[0] is not None and keys[1] is not None:
             a, b = site[0][0], site[1][0]      # two integer variables (TEACH's every CALL)
             x, y = mem[a] | mem[a + 1] << 8, mem[b] | mem[b + 1] << 8
