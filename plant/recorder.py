@@ -168,22 +168,7 @@ def sample_many(arm, ts, t_end: float | None = None) -> list[tuple[float, dict]]
     tf = arm.tf
     trajs = {a: _ahead(arm, a, t_end) for a in range(1, 6)}
     pieces = arm._flex_pieces(trajs, t_end, False)
-    # ---- the state at every breakpoint (T[0] = tf, the commit)
-    if pieces is None:
-        T = np.array([tf])
-        zs, regs_after = [arm.z], [arm.reg]
-        th = _theta(arm.axes[1], np.array([arm.start[1][0]]))
-    else:
-        T, th, taus, us, levels, regs = pieces
-        zs, regs_after = [arm.z], [arm.reg]
-        z, reg = arm.z, arm.reg
-        for i in range(len(taus)):
-            if regs[i] != reg:
-                z = arm.models[regs[i]].from_common(*arm.models[reg].to_common(z))
-                reg = regs[i]
-            z = arm.models[reg].propagate(z, int(levels[i]), us[i], taus[i])
-            zs.append(z)
-            regs_after.append(reg)
+    T, th, zs, regs_after = _breakpoints(arm, tf, pieces)
     # ---- the commit point of each sample: the last breakpoint at or before it
     j = np.searchsorted(T, ts, side="right") - 1
     cj = np.unique(np.concatenate([[0, len(T) - 1 if len(ts) == 0 else 0], j])).astype(int)
@@ -229,26 +214,7 @@ def sample_many(arm, ts, t_end: float | None = None) -> list[tuple[float, dict]]
                 z0[k] = arm.models[rm].from_common(*arm.models[reg_s[k]].to_common(z0[k]))
                 reg_s[k] = rm
     K = len(ts)
-    delta, w1, a1 = np.empty(K), np.empty(K), np.empty(K)
-    lvl = f1.astype(int)
-    reg_arr = np.array(reg_s, dtype=object)
-    for rname, m in arm.models.items():
-        for level in ((0,) if m.lti else (0, 1)):
-            sel = reg_arr == rname
-            if not m.lti:
-                sel = sel & ((lvl != 0) if level else (lvl == 0))
-            if not sel.any():
-                continue
-            md = m.m(level)
-            Zs = np.array([z0[k] for k in np.flatnonzero(sel)], float).T     # (n, k)
-            U, TAU = u[sel], tau[sel]
-            ZS = md.zs[:, None] * U
-            W = md.Vinv @ (Zs - ZS)
-            Z = ZS + (md.V @ (np.exp(md.lam[:, None] * TAU) * W)).real
-            Z = np.where(TAU > 0, Z, Zs)
-            delta[sel] = m.cd @ Z
-            w1[sel] = m.cw @ Z
-            a1[sel] = m.cw @ (md.A @ Z + md.b[:, None] * U)
+    delta, w1, a1 = _flex_at(arm, reg_s, z0, f1.astype(int), u, tau)
     r0 = r0_c[pos_of]
     dist_s = r0 * ((th_t - delta) - (th_f - d_c[pos_of]))
     iv, ip = vel_c[pos_of].copy(), pos_c[pos_of].copy()
@@ -279,6 +245,65 @@ def sample_many(arm, ts, t_end: float | None = None) -> list[tuple[float, dict]]
         "close_coupled": np.array([1.0 if g == CC else 0.0 for g in reg_s]),
         "enabled": None,
     }
+    _joints_and_valves(arm, trajs, ts, cols)
+    _commit(arm, cj[-1], T, zs, regs_after, vel_c, pos_c, trajs, pieces)
+    ts_list = ts.tolist()
+    was = gc.isenabled()
+    gc.disable()                # many small objects, no cycles: spare the collector's passes
+    try:
+        return [(t, Row(cols, i)) for i, t in enumerate(ts_list)]
+    finally:
+        if was:
+            gc.enable()
+
+
+def _breakpoints(arm, tf: float, pieces):
+    """The flexible axis's state after every breakpoint (T[0] = tf, the commit):
+    (T, axis 1's angle there, the states, their regions)."""
+    zs, regs_after = [arm.z], [arm.reg]
+    if pieces is None:
+        return np.array([tf]), _theta(arm.axes[1], np.array([arm.start[1][0]])), zs, regs_after
+    T, th, taus, us, levels, regs = pieces
+    z, reg = arm.z, arm.reg
+    for i in range(len(taus)):
+        if regs[i] != reg:
+            z = arm.models[regs[i]].from_common(*arm.models[reg].to_common(z))
+            reg = regs[i]
+        z = arm.models[reg].propagate(z, int(levels[i]), us[i], taus[i])
+        zs.append(z)
+        regs_after.append(reg)
+    return T, th, zs, regs_after
+
+
+def _flex_at(arm, reg_s, z0, lvl, u, tau):
+    """Each sample's deflection, hand rate and its derivative, ``tau`` after its commit
+    state ``z0`` (in region ``reg_s``, valve level ``lvl``, joint rate ``u``), in closed
+    form, the samples of one model and level at once."""
+    K = len(tau)
+    delta, w1, a1 = np.empty(K), np.empty(K), np.empty(K)
+    reg_arr = np.array(reg_s, dtype=object)
+    for rname, m in arm.models.items():
+        for level in ((0,) if m.lti else (0, 1)):
+            sel = reg_arr == rname
+            if not m.lti:
+                sel = sel & ((lvl != 0) if level else (lvl == 0))
+            if not sel.any():
+                continue
+            md = m.m(level)
+            Zs = np.array([z0[k] for k in np.flatnonzero(sel)], float).T     # (n, k)
+            U, TAU = u[sel], tau[sel]
+            ZS = md.zs[:, None] * U
+            W = md.Vinv @ (Zs - ZS)
+            Z = ZS + (md.V @ (np.exp(md.lam[:, None] * TAU) * W)).real
+            Z = np.where(TAU > 0, Z, Zs)
+            delta[sel] = m.cd @ Z
+            w1[sel] = m.cw @ Z
+            a1[sel] = m.cw @ (md.A @ Z + md.b[:, None] * U)
+    return delta, w1, a1
+
+
+def _joints_and_valves(arm, trajs, ts, cols) -> None:
+    """The columns of the enable line, each joint's angle, pot and flow, each valve."""
     en_t, en_v, cmd_hist = arm._command_history()
     e_i = np.searchsorted(en_t, ts, side="left") - 1       # a command at t itself comes after
     enabled = en_v[e_i]
@@ -299,15 +324,6 @@ def sample_many(arm, ts, t_end: float | None = None) -> list[tuple[float, dict]]
         c_i = np.searchsorted(ct, ts, side="left") - 1
         cols[f"valve{a}"] = np.where(enabled, cv[c_i], 0.0)
         cols[f"flow{a}"] = flows[a].astype(float)
-    _commit(arm, cj[-1], T, zs, regs_after, vel_c, pos_c, trajs, pieces)
-    ts_list = ts.tolist()
-    was = gc.isenabled()
-    gc.disable()                # many small objects, no cycles: spare the collector's passes
-    try:
-        return [(t, Row(cols, i)) for i, t in enumerate(ts_list)]
-    finally:
-        if was:
-            gc.enable()
 
 
 def _commit(arm, last, T, zs, regs_after, vel_c, pos_c, trajs, pieces) -> None:
