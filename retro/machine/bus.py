@@ -8,11 +8,13 @@ the end of its IN or OUT instruction.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from typing import NamedTuple
 
 
-@dataclass(frozen=True, slots=True)
-class Event:
+class Event(NamedTuple):
+    """One access (a named tuple: a frozen dataclass cost twice as much to make, and
+    TEACH's run makes 37,000)."""
+
     tstates: int
     kind: str        # 'IN' or 'OUT'
     port: int

@@ -99,7 +99,9 @@ class Machine:
         return addr
 
     def _site(self, keys: tuple, types: tuple, run) -> tuple:
-        """(address, is an integer) of each argument of a CALL with these keys."""
+        """A CALL site's plan: the (address, is an integer) of each argument, the
+        addresses HL, DE and BC get, and the two addresses when the arguments are two
+        integer variables (TEACH's every CALL; else None)."""
         site = []
         for k, type_ in enumerate(types):
             if type_ == "str":
@@ -108,23 +110,42 @@ class Machine:
             site.append((self.address(key if key is not None else ("$arg", k), type_, run),
                          type_ == "int"))
         site = tuple(site)
-        self._sites[keys, types] = site
-        return site
+        n = len(site)
+        regs = tuple(site[k][0] if n > k else 0 for k in range(3))
+        pair = None
+        if n == 2 and site[0][1] and site[1][1] and keys[0] is not None and keys[1] is not None:
+            pair = (site[0][0], site[1][0])
+        plan = (site, *regs, pair)
+        self._sites[keys, types] = plan
+        return plan
 
     def call(self, name: str, values: tuple, keys: tuple, types: tuple, run) -> tuple:
         mem = self.memory
-        site = self._sites.get((keys, types))
-        if site is None:
-            site = self._site(keys, types, run)
-        for (addr, is_int), v, type_ in zip(site, values, types):
-            if is_int:                         # the common case, without a bytes object
-                if type(v) is not int:
-                    v = to_i(v)
-                mem[addr] = v & 0xFF
-                mem[addr + 1] = (v >> 8) & 0xFF
-            else:
-                mem[addr:addr + SIZE[type_]] = to_bytes(v, type_)
-        n = len(site)
+        plan = self._sites.get((keys, types))
+        if plan is None:
+            plan = self._site(keys, types, run)
+        site, hl, de, bc, pair = plan
+        if pair is not None:                   # two integer variables, written in order
+            a, b = pair
+            v = values[0]
+            if type(v) is not int:
+                v = to_i(v)
+            mem[a] = v & 0xFF
+            mem[a + 1] = (v >> 8) & 0xFF
+            v = values[1]
+            if type(v) is not int:
+                v = to_i(v)
+            mem[b] = v & 0xFF
+            mem[b + 1] = (v >> 8) & 0xFF
+        else:
+            for (addr, is_int), v, type_ in zip(site, values, types):
+                if is_int:                     # the common case, without a bytes object
+                    if type(v) is not int:
+                        v = to_i(v)
+                    mem[addr] = v & 0xFF
+                    mem[addr + 1] = (v >> 8) & 0xFF
+                else:
+                    mem[addr:addr + SIZE[type_]] = to_bytes(v, type_)
         cell = self.clock._cell                # the count itself (Clock.tstates), read once
         t0 = cell[CLOCK_KEY]
         if run is not self._console_run:
@@ -133,14 +154,12 @@ class Machine:
         p = self._path                         # one Path per run, reset: no routine keeps it
         p.t, p.t0 = 0, t0
         try:
-            self.routines[name](p, mem, site[0][0] if n > 0 else 0,
-                                site[1][0] if n > 1 else 0, site[2][0] if n > 2 else 0)
+            self.routines[name](p, mem, hl, de, bc)
         except WarmBootRequest as boot:
             cell[CLOCK_KEY] = t0 + boot.tstates
             raise WarmBoot(f"CALL {name}: the routine jumped to 0000H (CP/M warm boot)")
         cell[CLOCK_KEY] = t0 + p.t
-        if n == 2 and site[0][1] and site[1][1] and keys[0] is not None and keys[1] is not None:
-            a, b = site[0][0], site[1][0]      # two integer variables (TEACH's every CALL)
+        if pair is not None:
             x, y = mem[a] | mem[a + 1] << 8, mem[b] | mem[b + 1] << 8
             return (x - 0x10000 if x & 0x8000 else x, y - 0x10000 if y & 0x8000 else y)
         out = []

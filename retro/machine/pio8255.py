@@ -61,6 +61,13 @@ class PIO8255:
         return (self.latch[port] & mask) | (self.inputs[port] & ~mask & 0xFF)
 
     def write(self, port: int, value: int, tstates: int) -> None:
+        if port != CONTROL:              # a port's latch: only its own lines can change
+            mask = self.out_mask[port]
+            old = self.latch[port] & mask
+            self.latch[port] = value & 0xFF
+            if value & mask != old:
+                self.changes.append((tstates, port, value & mask))
+            return
         before = {p: self.driven(p) for p in self.latch}
         if port == CONTROL:
             if value & 0x80:

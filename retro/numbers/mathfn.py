@@ -169,11 +169,10 @@ class _Fast:
     the same order, so the result is the same; only the fault handling differs.
     """
 
-    __slots__ = ()
-    add = staticmethod(mbf.sadd)
-    sub = staticmethod(mbf.ssub)
-    mul = staticmethod(mbf.smul)
-    div = staticmethod(mbf.sdiv)
+    __slots__ = ("add", "sub", "mul", "div")   # slots: a quicker look-up than staticmethods
+
+    def __init__(self) -> None:
+        self.add, self.sub, self.mul, self.div = mbf.sadd, mbf.ssub, mbf.smul, mbf.sdiv
 
     def overflow(self, value: float) -> float:
         raise _Again

@@ -57,6 +57,10 @@ def _cint_tail(y: float) -> int:
 
 def cint_s(x: float) -> int:
     """CINT / assignment to an integer variable: single + .5 (rounded FADD), then truncate."""
+    if -32768.0 <= x < 32768.0:
+        n = int(x)
+        if n == x:                  # a whole x (a loop's I): x + .5 is exact, and the
+            return n                # truncation gives x back (halves go away from zero)
     return _cint_tail(sadd(x, 0.5))
 
 

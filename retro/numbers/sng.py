@@ -214,8 +214,11 @@ def sadd(a: float, b: float) -> float:
         if hi == r:
             return r
         if a and b:
-            # the common inexact cases of _sadd_slow, its tests in the same order
-            if (a > 0) == (b > 0):
+            # the common inexact cases of _sadd_slow: same signs, or opposite signs with
+            # the exponents at most 8 apart (_sadd_opposite's first test), round r
+            x = a if a > 0 else -a
+            y = b if b > 0 else -b
+            if (a > 0) == (b > 0) or (x <= 256.0 * y and y <= 256.0 * x):
                 c = r * _SPLIT25            # _rnd24(r), its split already made
                 if c - (c - r) != r:
                     return hi
