@@ -6,7 +6,8 @@ import sys
 from conftest import REPO
 
 PROBE = ("import sys; from retro import cli; status = cli.main(['run', sys.argv[1], '--plant', "
-         "'none']); print('LARK' if 'lark' in sys.modules else 'NOLARK', status)")
+         "'none']); print('LARK' if 'lark' in sys.modules else 'NOLARK', "
+         "'MODEL' if 'retro.basic.model' in sys.modules else 'NOMODEL', status)")
 
 
 def _run(prog, cache_dir):
@@ -21,9 +22,10 @@ def test_the_second_run_comes_from_the_cache(tmp_path):
     prog.write_text('10 DEF FNA(X)=X*2\n20 FOR I=1 TO 3: PRINT FNA(I);: NEXT\n30 PRINT "OK"\n')
     first, _ = _run(prog, tmp_path / "cache")
     second, _ = _run(prog, tmp_path / "cache")
-    assert first.endswith("LARK 0\n") and not first.endswith("NOLARK 0\n")
-    assert second.endswith("NOLARK 0\n")
-    assert first.replace("LARK", "") == second.replace("NOLARK", "")
+    assert first.endswith("\nLARK MODEL 0\n")
+    # a hit makes none of model's dataclasses either (the cost modules read it lazily)
+    assert second.endswith("\nNOLARK NOMODEL 0\n")
+    assert first.replace("LARK MODEL", "") == second.replace("NOLARK NOMODEL", "")
     assert " 2  4  6 OK\n" in second
     assert len(list((tmp_path / "cache").iterdir())) == 1
 

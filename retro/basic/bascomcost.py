@@ -23,21 +23,9 @@ from __future__ import annotations
 
 import math
 
+from .lazymodel import model as m
 from .names import CLOCK
 from .timing import load
-
-
-class _Model:
-    """``model``, imported on first use: the run needs only :func:`cina` and
-    :func:`sng_compare_jump`, and a run from the compile cache would otherwise import
-    ``model``'s sixty dataclasses (a third of ``retro run``'s start-up) for nothing."""
-
-    def __getattr__(self, name):
-        from . import model
-        return getattr(model, name)
-
-
-m = _Model()
 
 _P = load("bascom")
 CINA_ZERO, CINA_ONE, CINA_BIT = _P["rt.CINA.zero"], _P["rt.CINA"], _P["rt.CINA.bit"]

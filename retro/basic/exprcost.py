@@ -14,8 +14,8 @@ user functions, RND) keeps the profile's static cost.
 from __future__ import annotations
 
 from ..numbers import errors, mbf
-from . import model as m
 from . import sngcost
+from .lazymodel import model as m
 from .console import ZONE
 from .names import CLOCK
 
