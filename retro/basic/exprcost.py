@@ -15,8 +15,8 @@ from __future__ import annotations
 
 from ..numbers import errors, mbf
 from . import sngcost
-from .lazymodel import model as m
 from .console import ZONE
+from .lazymodel import model as m
 from .names import CLOCK
 
 _OPS = {"+": "add", "-": "sub", "*": "mul", "/": "div"}
