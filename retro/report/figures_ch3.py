@@ -40,90 +40,100 @@ ZETAS = (0.05, 0.1, 0.2, 0.3, 0.5, 0.707, 1.0)
 
 
 def asymptote_figures(out: Path, fmt: str, only=None):
-    figs = []
+    """Figs. 3.4.1-3.4.4 (those in ``only``; None: all): Bode asymptotes by hand."""
+    return [draw(out, fmt) for fid, draw in (("3.4.1", _fig_3_4_1), ("3.4.2", _fig_3_4_2),
+                                             ("3.4.3", _fig_3_4_3), ("3.4.4", _fig_3_4_4))
+            if only is None or fid in only]
 
-    def want(fid):
-        return only is None or fid in only
 
-    if want("3.4.1"):
-        fig, ax = plt.subplots(figsize=(8, 4))
-        cols = [W]
-        for sign, name, col in ((1, "zero (s + a)", "#1b2a8a"), (-1, "pole 1/(s + a)", "#8a1b1b")):
-            ex, asy = _real(W, sign)
-            ax.semilogx(W, asy, color=col, linestyle="--",
-                        label=f"{name}: asymptotes, 0 then {20 * sign:+d} dB/decade")
-            ax.semilogx(W, ex, color=col, linewidth=0.9, label=f"{name}: exact")
-            cols += [ex, asy]
-        ax.set(xlabel="ω / a", ylabel="gain (dB)",
-               title="Fig. 3.4.1  Asymptotic approximation of a real pole or zero")
-        ax.grid(which="both", alpha=0.3)
-        ax.legend(fontsize=8)
-        write_csv(out / "fig_3_4_1.csv",
-                  ["w_over_a", "zero_db", "zero_asym_db", "pole_db", "pole_asym_db"], cols)
-        f = FigureOut("3.4.1", "Asymptotes of a real pole or zero",
-                      [save(fig, out, "3.4.1", fmt), "fig_3_4_1.csv"])
-        f.numbers = {"pole_db_at_corner": float(_real(np.array([1.0]))[0][0])}
-        figs.append(f)
-    if want("3.4.2"):
-        fig, ax = plt.subplots(figsize=(8, 4))
-        cols, head = [W], ["w_over_wn"]
-        for sign, name, col in ((1, "zero pair", "#1b2a8a"), (-1, "pole pair", "#8a1b1b")):
-            ex, asy = _pair(W, 0.3, sign)
-            ax.semilogx(W, asy, color=col, linestyle="--",
-                        label=f"{name}: asymptotes, 0 then {40 * sign:+d} dB/decade")
-            ax.semilogx(W, ex, color=col, linewidth=0.9, label=f"{name}: exact, ζ = 0.3")
-            cols += [ex, asy]
-            head += [f"{name.replace(' ', '_')}_db", f"{name.replace(' ', '_')}_asym_db"]
-        ax.set(xlabel="ω / ωn", ylabel="gain (dB)",
-               title="Fig. 3.4.2  Asymptotic approximation of a complex pair of zeros or poles")
-        ax.grid(which="both", alpha=0.3)
-        ax.legend(fontsize=8)
-        write_csv(out / "fig_3_4_2.csv", head, cols)
-        figs.append(FigureOut("3.4.2", "Asymptotes of a complex pair",
-                              [save(fig, out, "3.4.2", fmt), "fig_3_4_2.csv"]))
-    if want("3.4.3"):
-        ex, asy = _real(W, -1)
-        corr = ex - asy
-        fig, ax = plt.subplots(figsize=(8, 4))
-        ax.semilogx(W, corr, color="#8a1b1b",
-                    label="pole: exact − asymptote (a zero: the same, sign reversed)")
-        for x in (0.5, 1.0, 2.0):
-            c = float(-10 * np.log10(1 + x * x) - (0 if x < 1 else -20 * np.log10(x)))
-            ax.plot([x], [c], "o", color="#8a1b1b")
-            ax.annotate(f"{c:.2f} dB at ω = {x:g} a", (x, c), xytext=(6, -12),
-                        textcoords="offset points", fontsize=8)
-        ax.set(xlabel="ω / a", ylabel="correction (dB)",
-               title="Fig. 3.4.3  Corrections to the asymptotic approximation of a real pole or "
-               "zero")
-        ax.grid(which="both", alpha=0.3)
-        ax.legend(fontsize=8)
-        write_csv(out / "fig_3_4_3.csv", ["w_over_a", "pole_correction_db"], [W, corr])
-        f = FigureOut("3.4.3", "Corrections for a real pole or zero",
-                      [save(fig, out, "3.4.3", fmt), "fig_3_4_3.csv"])
-        f.numbers = {"correction_at_corner_db": float(-10 * np.log10(2.0))}
-        figs.append(f)
-    if want("3.4.4"):
-        fig, ax = plt.subplots(figsize=(8, 4.5))
-        cols, head = [W], ["w_over_wn"]
-        for z in ZETAS:
-            ex, asy = _pair(W, z)
-            ax.semilogx(W, ex, linewidth=1.0,
-                        label=f"ζ = {z:g}: {-20 * np.log10(2 * z):+.1f} dB at ωn")
-            cols.append(ex)
-            head.append(f"db_zeta_{z:g}")
-        ax.semilogx(W, _pair(W, 0.5)[1], color="#000", linestyle="--",
-                    label="asymptotes: 0, then −40 dB/decade")
-        ax.set(xlabel="ω / ωn", ylabel="gain (dB)", ylim=(-40, 22),
-               title="Fig. 3.4.4  A complex pair of poles: the true curve against the asymptotes, "
-               "for several ζ")
-        ax.grid(which="both", alpha=0.3)
-        ax.legend(fontsize=7, loc="lower left")
-        write_csv(out / "fig_3_4_4.csv", head, cols)
-        f = FigureOut("3.4.4", "Corrections for a complex pair",
-                      [save(fig, out, "3.4.4", fmt), "fig_3_4_4.csv"])
-        f.numbers = {"peak_at_wn_db": {z: float(-20 * np.log10(2 * z)) for z in ZETAS}}
-        figs.append(f)
-    return figs
+def _fig_3_4_1(out: Path, fmt: str) -> FigureOut:
+    """Fig. 3.4.1: the asymptotes of a real pole or zero."""
+    fig, ax = plt.subplots(figsize=(8, 4))
+    cols = [W]
+    for sign, name, col in ((1, "zero (s + a)", "#1b2a8a"), (-1, "pole 1/(s + a)", "#8a1b1b")):
+        ex, asy = _real(W, sign)
+        ax.semilogx(W, asy, color=col, linestyle="--",
+                    label=f"{name}: asymptotes, 0 then {20 * sign:+d} dB/decade")
+        ax.semilogx(W, ex, color=col, linewidth=0.9, label=f"{name}: exact")
+        cols += [ex, asy]
+    ax.set(xlabel="ω / a", ylabel="gain (dB)",
+           title="Fig. 3.4.1  Asymptotic approximation of a real pole or zero")
+    ax.grid(which="both", alpha=0.3)
+    ax.legend(fontsize=8)
+    write_csv(out / "fig_3_4_1.csv",
+              ["w_over_a", "zero_db", "zero_asym_db", "pole_db", "pole_asym_db"], cols)
+    f = FigureOut("3.4.1", "Asymptotes of a real pole or zero",
+                  [save(fig, out, "3.4.1", fmt), "fig_3_4_1.csv"])
+    f.numbers = {"pole_db_at_corner": float(_real(np.array([1.0]))[0][0])}
+    return f
+
+
+def _fig_3_4_2(out: Path, fmt: str) -> FigureOut:
+    """Fig. 3.4.2: the asymptotes of a complex pair of zeros or poles."""
+    fig, ax = plt.subplots(figsize=(8, 4))
+    cols, head = [W], ["w_over_wn"]
+    for sign, name, col in ((1, "zero pair", "#1b2a8a"), (-1, "pole pair", "#8a1b1b")):
+        ex, asy = _pair(W, 0.3, sign)
+        ax.semilogx(W, asy, color=col, linestyle="--",
+                    label=f"{name}: asymptotes, 0 then {40 * sign:+d} dB/decade")
+        ax.semilogx(W, ex, color=col, linewidth=0.9, label=f"{name}: exact, ζ = 0.3")
+        cols += [ex, asy]
+        head += [f"{name.replace(' ', '_')}_db", f"{name.replace(' ', '_')}_asym_db"]
+    ax.set(xlabel="ω / ωn", ylabel="gain (dB)",
+           title="Fig. 3.4.2  Asymptotic approximation of a complex pair of zeros or poles")
+    ax.grid(which="both", alpha=0.3)
+    ax.legend(fontsize=8)
+    write_csv(out / "fig_3_4_2.csv", head, cols)
+    return FigureOut("3.4.2", "Asymptotes of a complex pair",
+                     [save(fig, out, "3.4.2", fmt), "fig_3_4_2.csv"])
+
+
+def _fig_3_4_3(out: Path, fmt: str) -> FigureOut:
+    """Fig. 3.4.3: the corrections to a real pole's or zero's asymptotes."""
+    ex, asy = _real(W, -1)
+    corr = ex - asy
+    fig, ax = plt.subplots(figsize=(8, 4))
+    ax.semilogx(W, corr, color="#8a1b1b",
+                label="pole: exact − asymptote (a zero: the same, sign reversed)")
+    for x in (0.5, 1.0, 2.0):
+        c = float(-10 * np.log10(1 + x * x) - (0 if x < 1 else -20 * np.log10(x)))
+        ax.plot([x], [c], "o", color="#8a1b1b")
+        ax.annotate(f"{c:.2f} dB at ω = {x:g} a", (x, c), xytext=(6, -12),
+                    textcoords="offset points", fontsize=8)
+    ax.set(xlabel="ω / a", ylabel="correction (dB)",
+           title="Fig. 3.4.3  Corrections to the asymptotic approximation of a real pole or "
+           "zero")
+    ax.grid(which="both", alpha=0.3)
+    ax.legend(fontsize=8)
+    write_csv(out / "fig_3_4_3.csv", ["w_over_a", "pole_correction_db"], [W, corr])
+    f = FigureOut("3.4.3", "Corrections for a real pole or zero",
+                  [save(fig, out, "3.4.3", fmt), "fig_3_4_3.csv"])
+    f.numbers = {"correction_at_corner_db": float(-10 * np.log10(2.0))}
+    return f
+
+
+def _fig_3_4_4(out: Path, fmt: str) -> FigureOut:
+    """Fig. 3.4.4: a complex pair of poles against its asymptotes, for several ζ."""
+    fig, ax = plt.subplots(figsize=(8, 4.5))
+    cols, head = [W], ["w_over_wn"]
+    for z in ZETAS:
+        ex, asy = _pair(W, z)
+        ax.semilogx(W, ex, linewidth=1.0,
+                    label=f"ζ = {z:g}: {-20 * np.log10(2 * z):+.1f} dB at ωn")
+        cols.append(ex)
+        head.append(f"db_zeta_{z:g}")
+    ax.semilogx(W, _pair(W, 0.5)[1], color="#000", linestyle="--",
+                label="asymptotes: 0, then −40 dB/decade")
+    ax.set(xlabel="ω / ωn", ylabel="gain (dB)", ylim=(-40, 22),
+           title="Fig. 3.4.4  A complex pair of poles: the true curve against the asymptotes, "
+           "for several ζ")
+    ax.grid(which="both", alpha=0.3)
+    ax.legend(fontsize=7, loc="lower left")
+    write_csv(out / "fig_3_4_4.csv", head, cols)
+    f = FigureOut("3.4.4", "Corrections for a complex pair",
+                  [save(fig, out, "3.4.4", fmt), "fig_3_4_4.csv"])
+    f.numbers = {"peak_at_wn_db": {z: float(-20 * np.log10(2 * z)) for z in ZETAS}}
+    return f
 
 
 # ---------------------------------------------------------------- fig. 3.4.5: the inputs on the arm
@@ -269,6 +279,12 @@ def input_figure(out: Path, fmt: str):
                   [save(fig, out, "3.4.5", fmt), "fig_3_4_5.csv",
                                                        *(f"fig_3_4_5_{k}.bas" for k in "bcd")],
                                                        numbers=nums)
+    _input_claims(f, nums)
+    return f
+
+
+def _input_claims(f: FigureOut, nums: dict) -> None:
+    """Fig. 3.4.5's claims from its numbers: the FM input ignored, the bias to the right."""
     from plant import load_config as _lc
     cfg = _lc()
     min_pulse = cfg["axis1.valve.min_pulse_s"]
@@ -311,6 +327,5 @@ def input_figure(out: Path, fmt: str):
               "same amount of time.",
         note=f"the plant pushes at {cfg['axis1.piston.v_push_mps']:g} m/s and pulls at "
              f"{cfg['axis1.piston.v_pull_mps']:g} m/s (the ratio is assumed from this sentence)"))
-    return f
 
 

@@ -287,6 +287,14 @@ def zero_figure(out: Path, fmt: str, t12, arm_model=None, progress=None) -> Figu
     f = FigureOut("6.2-zero", "The zero of eq. 3-6",
                   [save(fig, out, "6.2-zero", fmt), "fig_6_2_zero.csv"],
                   numbers=nums)
+    _zero_claims(f, nums, [row[2] for row in rows])
+    if progress:
+        progress("6.2-zero")
+    return f
+
+
+def _zero_claims(f: FigureOut, nums: dict, wns) -> None:
+    """The zero figure's two claims from its numbers (``wns``: each system's ωn)."""
     s = nums["sample"]
     meas = (f"sample system: zero at −{s['zero']:.0f}, residual {s['residual_pct_zero']:.2f} % "
             f"(RMS ratio), "
@@ -301,7 +309,7 @@ def zero_figure(out: Path, fmt: str, t12, arm_model=None, progress=None) -> Figu
         meas += f" (overshoot during the switching {a['overshoot_pct_zero']:.1f} %)"
     for k, tag in enumerate(("sample", "arm")):
         if tag in nums:
-            nums[tag]["zero_over_wn"] = nums[tag]["zero"] / rows[k][2]
+            nums[tag]["zero_over_wn"] = nums[tag]["zero"] / wns[k]
     zr = {k: v["zero_over_wn"] for k, v in nums.items()}
     tag = "arm" if "arm" in zr else "sample"
     f.claims.append(Claim(
@@ -346,9 +354,6 @@ def zero_figure(out: Path, fmt: str, t12, arm_model=None, progress=None) -> Figu
         "arm has no zero (second_order in dino.toml); its leftover residual comes from the valve "
         "lag, the "
         "bias and the csc φ input"))
-    if progress:
-        progress("6.2-zero")
-    return f
 
 
 def run(out: Path, fmt: str, only=None, progress=None, arm_model=None):
