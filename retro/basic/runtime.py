@@ -82,6 +82,8 @@ class Outcome:
 class Run:
     def __init__(self, compiled: CompiledProgram, dialect: str, console: Console,
                  machine=None, max_tstates: int | None = None, drive=None):
+        # Long on purpose: every attribute of a run and every name of its namespace is
+        # declared here, once (none appears on the fly).
         self.compiled = compiled
         self.dialect = dialect
         self.con = console

@@ -117,7 +117,10 @@ def _match_keyword(text: str, i: int) -> str | None:
 
 
 def tokenize(text: str) -> list[Tok]:
-    """Tokens of one program line's statement text (the line number already removed)."""
+    """Tokens of one program line's statement text (the line number already removed).
+
+    One pass over the text, as MBASIC's CRUNCH makes it; its cases share the position and
+    the line-number state, so it stays one function."""
     toks: list[Tok] = []
     i, n = 0, len(text)
     line_numbers = False      # after GOTO & co, digits are line numbers

@@ -364,6 +364,8 @@ class _Assembler:
 
     # ---- directives ---------------------------------------------------------------
     def _directive(self, op, operands, line):
+        # One dispatch over MACRO-80's directives, each a few lines: clearer whole than
+        # as a table of one-use functions.
         if op in ("DB", "DEFB", "DEFM", "DC", "DW", "DEFW", "DS", "DEFS") and (
                 not operands or not all(operands)):
             raise LineError("%s: missing operand" % op, "O")

@@ -196,7 +196,8 @@ class I8080:
         return n
 
     def run(self, max_cycles=None, max_instructions=None, until_pc=None):
-        """Run until a limit is met; return why it stopped.
+        """Run until a limit is met; return why it stopped.  (Long, and kept whole: the
+        core's hot loop, its locals bound once; a call per instruction costs measured time.)
 
         ``max_cycles``: stop once this many T-states have elapsed (the
         instruction that crosses the budget completes).  ``max_instructions``:

@@ -189,6 +189,12 @@ def resolution_figures(out: Path, fmt: str, t12, only=None, progress=None):
         figs.append(f)
         if progress:
             progress(fid)
+    _resolution_claims(figs)
+    return figs
+
+
+def _resolution_claims(figs: list) -> None:
+    """Figs. 5.7-5.9's claims, from their numbers: which resolution is sufficient."""
     by = {f.fig_id: f for f in figs}
     worst = {k: max(f.numbers["rms_pct"], f.numbers["peak_pct"]) for k, f in by.items()}
     best = {k: min(f.numbers["rms_pct"], f.numbers["peak_pct"]) for k, f in by.items()}
@@ -239,7 +245,6 @@ def resolution_figures(out: Path, fmt: str, t12, only=None, progress=None):
             sensitivity=swing(SUFFICIENT_PCT,
                               lambda x: (best["5.9"] >= x, f"{best['5.9']:.1f} % vs {x:g} %"),
                               "threshold", unit=" %")))
-    return figs
 
 
 def zero_figure(out: Path, fmt: str, t12, arm_model=None, progress=None) -> FigureOut:

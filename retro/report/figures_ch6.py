@@ -174,19 +174,7 @@ def fe_figures(out: Path, fmt: str, only=None, progress=None):
                        f"region (CONTROL, valve closed at {p['t_last']:.3f} s)")
         f = FigureOut("6.2.1", "No compensation, fully extended", files,
                       numbers={"residual_m_s": p["residual"], "typed": p["typed"]})
-        f.claims.append(Claim("6.2.1",
-                              "§6.2: uncompensated, the fully extended arm rings after the stop",
-                              f"residual {p['residual']:.4f} m/s RMS over {WINDOW_S:g} s after the "
-                              f"valve closes",
-                              p["residual"] > RINGS_FE_M_S, kind=BY_CONSTRUCTION,
-                              sensitivity=swing(RINGS_FE_M_S, lambda x: (p["residual"] > x,
-                                                                         f"{p['residual']:.4f} vs "
-                                                                         f"{x:g} m/s"),
-                                                "line", unit=" m/s"),
-                              quote="FIGURE 6.2.1 SYSTEM RESPONSE WITH NO COMPENSATION IN THE "
-                              "FULLY-EXTENDED REGION",
-                              note="the fully extended mode (ζ = 0.162) is fitted to the report's "
-                              "Bode plot"))
+        f.claims.append(_fe_plain_claim(p))
         figs.append(f)
     if only is None or "6.2.2" in only:
         files = _chart(out, fmt, "6.2.2", c,
@@ -196,36 +184,58 @@ def fe_figures(out: Path, fmt: str, only=None, progress=None):
         f = FigureOut("6.2.2", "Compensation, fully extended", files,
                       numbers={"residual_pct": pct[1], "residual_pct_dir2": pct[2],
                                "typed": c["typed"]})
-        f.claims.append(Claim(
-            "6.2.2",
-            f"§6.2: with the 1983 constants (coast {stop[0]}, pulse {stop[1]} loops: TRIDENT2's "
-            f"times plus "
-                     "the lag) the fully extended response is substantially improved, most nearly "
-                     "deadbeat",
-            f"RMS ratio {pct[1]:.1f} % (direction 1), {pct[2]:.1f} % (direction 2), peak ratio "
-            f"{peak[1]:.1f} % / "
-            f"{peak[2]:.1f} % of the plain stop's (nearly deadbeat, ours: < "
-            f"{NEARLY_DEADBEAT_PCT:g} %)",
-            worst < NEARLY_DEADBEAT_PCT, kind=BY_CONSTRUCTION,
-            quote="The improvement in system performance was substantial after this time lag was "
-            "considered. ... it "
-                  "was in this region that compensated system response was most nearly deadbeat. "
-                  "Nevertheless, as "
-                  "shown in Figure 6.2. a theoretical deadbeat response was not completely "
-                  "achieved.",
-            note="the plant's mode and valve lag are fitted so that TRIDENT2's times plus the lag "
-            "are TEACH's 240/79 "
-                 "loops, so the RMS ratio is small because the fit makes it so; the peak ratio "
-                 "also counts the first "
-                 "swing after the last switch, and that is larger than our 10 % line",
-            sensitivity=swing(NEARLY_DEADBEAT_PCT,
-                              lambda x: (worst < x, f"{worst:.1f} % vs {x:g} %"), "threshold",
-                              unit=" %") + "; "
-                              + swing(WINDOW_S, lambda w: fe_verdict(runs, w), "window",
-                                      unit=" s")))
+        f.claims.append(_fe_compensated_claim(stop, pct, peak, worst, runs))
         f.claims.append(lag_claim(stop))
         figs.append(f)
     return figs
+
+
+def _fe_compensated_claim(stop, pct: dict, peak: dict, worst: float, runs: dict) -> Claim:
+    """Fig. 6.2.2's claim: with the 1983 constants the stop is most nearly deadbeat."""
+    return Claim(
+        "6.2.2",
+        f"§6.2: with the 1983 constants (coast {stop[0]}, pulse {stop[1]} loops: TRIDENT2's "
+        f"times plus "
+                 "the lag) the fully extended response is substantially improved, most nearly "
+                 "deadbeat",
+        f"RMS ratio {pct[1]:.1f} % (direction 1), {pct[2]:.1f} % (direction 2), peak ratio "
+        f"{peak[1]:.1f} % / "
+        f"{peak[2]:.1f} % of the plain stop's (nearly deadbeat, ours: < "
+        f"{NEARLY_DEADBEAT_PCT:g} %)",
+        worst < NEARLY_DEADBEAT_PCT, kind=BY_CONSTRUCTION,
+        quote="The improvement in system performance was substantial after this time lag was "
+        "considered. ... it "
+              "was in this region that compensated system response was most nearly deadbeat. "
+              "Nevertheless, as "
+              "shown in Figure 6.2. a theoretical deadbeat response was not completely "
+              "achieved.",
+        note="the plant's mode and valve lag are fitted so that TRIDENT2's times plus the lag "
+        "are TEACH's 240/79 "
+             "loops, so the RMS ratio is small because the fit makes it so; the peak ratio "
+             "also counts the first "
+             "swing after the last switch, and that is larger than our 10 % line",
+        sensitivity=swing(NEARLY_DEADBEAT_PCT,
+                          lambda x: (worst < x, f"{worst:.1f} % vs {x:g} %"), "threshold",
+                          unit=" %") + "; "
+                          + swing(WINDOW_S, lambda w: fe_verdict(runs, w), "window",
+                                  unit=" s"))
+
+
+def _fe_plain_claim(p: dict) -> Claim:
+    """Fig. 6.2.1's claim: the arm rings after a plain stop."""
+    return Claim("6.2.1",
+                 "§6.2: uncompensated, the fully extended arm rings after the stop",
+                 f"residual {p['residual']:.4f} m/s RMS over {WINDOW_S:g} s after the "
+                 f"valve closes",
+                 p["residual"] > RINGS_FE_M_S, kind=BY_CONSTRUCTION,
+                 sensitivity=swing(RINGS_FE_M_S, lambda x: (p["residual"] > x,
+                                                            f"{p['residual']:.4f} vs "
+                                                            f"{x:g} m/s"),
+                                   "line", unit=" m/s"),
+                 quote="FIGURE 6.2.1 SYSTEM RESPONSE WITH NO COMPENSATION IN THE "
+                 "FULLY-EXTENDED REGION",
+                 note="the fully extended mode (ζ = 0.162) is fitted to the report's "
+                 "Bode plot")
 
 
 def _stretch(samples, t0, window):
@@ -309,54 +319,66 @@ def cc_figures(out: Path, fmt: str, teach_plain, teach_comp, only=None, progress
                                "plain_peak_m_s": m["plain_peak_m_s"],
                                "comp_peak_m_s": m["comp_peak_m_s"]})
         if fid == "6.2.4":
-            def verdict(w):
-                mm = cc_measure(teach_plain, teach_comp, w)
-                x = max(mm["rms_pct"], mm["peak_pct"])
-                return x < 100.0, f"{mm['rms_pct']:.0f} % / {mm['peak_pct']:.0f} %"
-            f.claims.append(Claim(
-                fid,
-                "§6.2: close-coupled, the output is improved with compensation but not perfectly "
-                "deadbeat",
-                f"TEACH's stop at position 14 (axis 2 {stop['pose']['axis2']:.1f}°, axis 3 "
-                f"{stop['pose']['axis3']:.1f}°), "
-                f"both stops from their start over the same {window:.2f} s (TEACH moves on after "
-                f"that): RMS ratio "
-                f"{m['rms_pct']:.0f} %, peak ratio {m['peak_pct']:.0f} % (peak "
-                f"{m['comp_peak_m_s']:.3f} m/s during the "
-                f"dither against {m['plain_peak_m_s']:.3f} m/s plain). Measured only after the "
-                f"dither ends, as this "
-                f"page used to, it is {m['after_pct']:.0f} % over {m['after_window_s']:.2f} s: the "
-                f"{m['dither_s']:.0f} s "
-                "of dither are themselves the motion they were to stop",
-                NEARLY_DEADBEAT_PCT <= worst < 100.0, kind=ASSUMED,
-                quote="Again, the output was improved with compensation, but the compensated "
-                "response was not "
-                      "perfectly deadbeat.",
-                note="the close-coupled model (two modes, valve-dependent damping) was chosen to "
-                "show §6.2's "
-                     "behaviour, not identified (plant/MODEL.md)",
-                sensitivity=swing(window, verdict, "window", "{:.2f}", " s")
-                + (f" (past {m['room_s']:.2f} s the window reaches TEACH's next move)" if window
-                   * 1.2 > m["room_s"]
-                   else "")))
+            f.claims.append(_cc_compensated_claim(fid, stop, m, window, worst, teach_plain,
+                                                  teach_comp))
         else:
-            f.claims.append(Claim(fid,
-                                  "§6.2: uncompensated, the close-coupled arm rings after the stop",
-                                  f"residual {m['plain_rms_m_s']:.4f} m/s RMS over {window:.2f} s "
-                                  "after the valve closes", m["plain_rms_m_s"] > RINGS_CC_M_S,
-                                  kind=ASSUMED,
-                                  sensitivity=swing(
-                                      RINGS_CC_M_S,
-                                      lambda x: (m["plain_rms_m_s"] > x,
-                                                 f"{m['plain_rms_m_s']:.4f} vs {x:g} m/s"),
-                                      "line", unit=" m/s"),
-                                  quote="The close-coupled case was also recorded by strip chart.",
-                                  note="the close-coupled model is assumed (plant/MODEL.md)"))
+            f.claims.append(_cc_plain_claim(fid, m, window))
         figs.append(f)
     if progress:
         progress("6.2.3/6.2.4")
     return figs, {"fe_stops": [s for s in teach_stops(*teach_plain)
                                if s["region"] == "fully extended"]}
+
+
+def _cc_plain_claim(fid, m: dict, window: float) -> Claim:
+    """Fig. 6.2.3's claim: the close-coupled arm rings after a plain stop."""
+    return Claim(fid,
+                 "§6.2: uncompensated, the close-coupled arm rings after the stop",
+                 f"residual {m['plain_rms_m_s']:.4f} m/s RMS over {window:.2f} s "
+                 "after the valve closes", m["plain_rms_m_s"] > RINGS_CC_M_S,
+                 kind=ASSUMED,
+                 sensitivity=swing(
+                     RINGS_CC_M_S,
+                     lambda x: (m["plain_rms_m_s"] > x,
+                                f"{m['plain_rms_m_s']:.4f} vs {x:g} m/s"),
+                     "line", unit=" m/s"),
+                 quote="The close-coupled case was also recorded by strip chart.",
+                 note="the close-coupled model is assumed (plant/MODEL.md)")
+
+
+def _cc_compensated_claim(fid, stop: dict, m: dict, window: float, worst: float, teach_plain,
+                          teach_comp) -> Claim:
+    """Fig. 6.2.4's claim: TEACH's close-coupled stop improved, not deadbeat."""
+    def verdict(w):
+        mm = cc_measure(teach_plain, teach_comp, w)
+        x = max(mm["rms_pct"], mm["peak_pct"])
+        return x < 100.0, f"{mm['rms_pct']:.0f} % / {mm['peak_pct']:.0f} %"
+    return Claim(
+        fid,
+        "§6.2: close-coupled, the output is improved with compensation but not perfectly "
+        "deadbeat",
+        f"TEACH's stop at position 14 (axis 2 {stop['pose']['axis2']:.1f}°, axis 3 "
+        f"{stop['pose']['axis3']:.1f}°), "
+        f"both stops from their start over the same {window:.2f} s (TEACH moves on after "
+        f"that): RMS ratio "
+        f"{m['rms_pct']:.0f} %, peak ratio {m['peak_pct']:.0f} % (peak "
+        f"{m['comp_peak_m_s']:.3f} m/s during the "
+        f"dither against {m['plain_peak_m_s']:.3f} m/s plain). Measured only after the "
+        f"dither ends, as this "
+        f"page used to, it is {m['after_pct']:.0f} % over {m['after_window_s']:.2f} s: the "
+        f"{m['dither_s']:.0f} s "
+        "of dither are themselves the motion they were to stop",
+        NEARLY_DEADBEAT_PCT <= worst < 100.0, kind=ASSUMED,
+        quote="Again, the output was improved with compensation, but the compensated "
+        "response was not "
+              "perfectly deadbeat.",
+        note="the close-coupled model (two modes, valve-dependent damping) was chosen to "
+        "show §6.2's "
+             "behaviour, not identified (plant/MODEL.md)",
+        sensitivity=swing(window, verdict, "window", "{:.2f}", " s")
+        + (f" (past {m['room_s']:.2f} s the window reaches TEACH's next move)" if window
+           * 1.2 > m["room_s"]
+           else ""))
 
 
 def region_figure(out: Path, fmt: str, teach_poses, only=None, progress=None):
@@ -416,7 +438,33 @@ def region_figure(out: Path, fmt: str, teach_poses, only=None, progress=None):
     fe = [r[5] for r in rows if r[1] == "fully extended"]
     cc = [r[5] for r in rows if r[1] == "close-coupled"]
     f.numbers = {"fe_pct": fe, "cc_pct": cc, "rows": rows}
-    f.claims.append(Claim(
+    f.claims.append(_fe_values_claim(fe))
+    f.claims.append(_cc_values_claim(cc))
+    return [f]
+
+
+def _cc_values_claim(cc: list) -> Claim:
+    """§6.2: the fully extended values are mostly ineffective close-coupled."""
+    return Claim(
+        "6.2-regions",
+        "§6.2: the fully extended values are mostly ineffective in the close-coupled region",
+        f"{len(cc)} close-coupled poses: residual {min(cc):.0f}-{max(cc):.0f} % of the plain "
+        f"stop's",
+        min(cc) >= EFFECTIVE_PCT, kind=ASSUMED,
+        quote="The values used for the fully extended region were found to be mostly ineffective "
+        "when applied to "
+              "the close-coupled region, thus making it necessary to have a different set of "
+              "control values for "
+              "each region of motion.",
+        note="the close-coupled model is assumed (plant/MODEL.md)",
+        sensitivity=swing(EFFECTIVE_PCT, lambda x: (min(cc) >= x, f"{min(cc):.0f} % vs {x:g} %"),
+                          "threshold",
+                          unit=" %"))
+
+
+def _fe_values_claim(fe: list) -> Claim:
+    """§6.2: the fully extended values improve their whole region."""
+    return Claim(
         "6.2-regions",
         "§6.2: the values derived at the centre of the fully extended region improve it "
                        "substantially throughout the region",
@@ -432,23 +480,7 @@ def region_figure(out: Path, fmt: str, teach_poses, only=None, progress=None):
              "the move before the stop",
         sensitivity=swing(EFFECTIVE_PCT, lambda x: (max(fe) < x, f"{max(fe):.1f} % vs {x:g} %"),
                           "threshold",
-                          unit=" %")))
-    f.claims.append(Claim(
-        "6.2-regions",
-        "§6.2: the fully extended values are mostly ineffective in the close-coupled region",
-        f"{len(cc)} close-coupled poses: residual {min(cc):.0f}-{max(cc):.0f} % of the plain "
-        f"stop's",
-        min(cc) >= EFFECTIVE_PCT, kind=ASSUMED,
-        quote="The values used for the fully extended region were found to be mostly ineffective "
-        "when applied to "
-              "the close-coupled region, thus making it necessary to have a different set of "
-              "control values for "
-              "each region of motion.",
-        note="the close-coupled model is assumed (plant/MODEL.md)",
-        sensitivity=swing(EFFECTIVE_PCT, lambda x: (min(cc) >= x, f"{min(cc):.0f} % vs {x:g} %"),
-                          "threshold",
-                          unit=" %")))
-    return [f]
+                          unit=" %"))
 
 
 def lag_claim(stop) -> Claim:
