@@ -26,8 +26,9 @@ RUNS = {
 # 048a24f (BASCOM's IF lines to the T-state: TEACH's motion-loop pass 16,946 -> 14,677 T);
 # 09a5595 and c55c261 (BASCOM's X = constant and double arithmetic, measured costs);
 # issue 19's single costs by value (PRINT by its characters and value, INPUT by the
-# typed line: CONTROL's and SQBODE's logs moved with it too)
-TEACH_EVENTS_SHA256 = "fbf16dbbe559b6f6a7a8d023bdd01f8efd4203a443cea732d7f1024c7bfb7980"
+# typed line: CONTROL's and SQBODE's logs moved with it too), and BRUN's start-up
+# before the first line (every listing's log later by its measured start-up)
+TEACH_EVENTS_SHA256 = "5cb77a4619df579a34747189d35cea6fb1c8af3dc0369292e59c271dc65bef87"
 
 
 @pytest.mark.parametrize("name", sorted(RUNS))

@@ -187,11 +187,16 @@ class ProgramCompiler:
         globals_ += sorted(f.pyname for f in self.functions.values())
         source, where = self.em.source(globals_)
         source += statements.function_source(self)
-        return CompiledProgram(source, where, self.scalars, self.arrays, self.constants,
-                               self.for_loops, self.data, self.calls, start,
-                               self.line_labels, self.functions, program.line_numbers(),
-                               self.stmt_entries, dict(self.em.owners), self.switches,
-                               load_messages=self.load_messages)
+        compiled = CompiledProgram(source, where, self.scalars, self.arrays, self.constants,
+                                   self.for_loops, self.data, self.calls, start,
+                                   self.line_labels, self.functions, program.line_numbers(),
+                                   self.stmt_entries, dict(self.em.owners), self.switches,
+                                   load_messages=self.load_messages)
+        if self.dialect == "bascom":        # BRUN's start-up before the first line
+            from .startup import SIZES, bascom_startup
+            data = self.static_bytes + sum(SIZES.get(t, 4) for t in self.scalars.values())
+            compiled.startup = bascom_startup(program, data)
+        return compiled
 
     def fault(self, code: str, detail: str = "") -> None:
         """A compile-time error: BASCOM lists it; MBASIC meets it when the line runs."""

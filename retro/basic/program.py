@@ -39,6 +39,7 @@ class CompiledProgram:
     switches: frozenset = frozenset()
     load_messages: list[str] = field(default_factory=list)   # MBASIC's, at LOAD
     code: object = None           # the compiled ``source`` (a code object), once made
+    startup: int = 0              # T-states before the first line (BASCOM: BRUN's)
 
     def __getstate__(self) -> dict:
         state = dict(self.__dict__)

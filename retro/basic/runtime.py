@@ -175,6 +175,7 @@ class Run:
             ns[fn.pyname] = self._undefined_fn
         if machine is not None:
             machine.clock.attach(ns)        # the machine's clock counts in ns[CLOCK]
+        ns[CLOCK] += compiled.startup       # BRUN's start-up (retro/basic/startup.py)
         if compiled.code is None:          # made once per program (and kept by the cache)
             compiled.code = compile(compiled.source, "<basic>", "exec")
         self.code = compiled.code
