@@ -39,7 +39,8 @@ class Parser(argparse.ArgumentParser):
         sys.exit(USAGE)
 
 
-def _float(text: str) -> float:
+def finite_number(text: str) -> float:
+    """A finite float (argparse's ``type``)."""
     try:
         x = float(text)
     except ValueError:
@@ -60,7 +61,7 @@ def number_in(lo: float | None = None, hi: float | None = None, *, open_lo: bool
               what: str = ""):
     """A finite number in [lo, hi] (or (lo, hi] with ``open_lo``)."""
     def check(text: str) -> float:
-        x = _float(text)
+        x = finite_number(text)
         low_ok = lo is None or (x > lo if open_lo else x >= lo)
         if not low_ok or (hi is not None and x > hi):
             raise argparse.ArgumentTypeError(f"{text} is outside {_range(lo, hi, open_lo)}"
@@ -175,7 +176,7 @@ def adc_setting(text: str) -> tuple[int, float]:
         raise argparse.ArgumentTypeError(f"{text!r}: channel {ch!r} is not 1 to 7") from None
     if not 1 <= channel <= 7:
         raise argparse.ArgumentTypeError(f"{text!r}: the D+7A has channels 1 to 7")
-    return channel, _float(v)
+    return channel, finite_number(v)
 
 
 def pose(text: str) -> dict:
@@ -186,7 +187,7 @@ def pose(text: str) -> dict:
         if not key.startswith("axis") or key[4:] not in ("1", "2", "3", "4", "5"):
             raise argparse.ArgumentTypeError(
                 f"{item!r}: expected axisN=DEGREES with N from 1 to 5")
-        out[key] = _float(deg)
+        out[key] = finite_number(deg)
     return out
 
 

@@ -36,16 +36,6 @@ __all__ = ["add_shape_arguments", "cmd_shape", "main"]
 TRIDENT2_BRACKET = 0.2        # TRIDENT2 lines 50-70: A = 0, B = .1, C = .2
 
 
-def _number(text: str) -> float:
-    try:
-        x = float(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"not a number: {text!r}") from None
-    if not math.isfinite(x):
-        raise argparse.ArgumentTypeError(f"not a finite number: {text!r}")
-    return x
-
-
 def _default_clock() -> float:
     from retro.hardware import DEFAULT_CLOCK_HZ
     return float(DEFAULT_CLOCK_HZ)
@@ -53,7 +43,7 @@ def _default_clock() -> float:
 
 def add_shape_arguments(parser: argparse.ArgumentParser) -> argparse.ArgumentParser:
     """Add ``retro shape``'s options to ``parser`` (a sub-parser)."""
-    parser.add_argument("--zeta", type=_number, required=True, metavar="Z",
+    parser.add_argument("--zeta", type=cliargs.finite_number, required=True, metavar="Z",
                         help="damping ratio of the mode, 0 <= Z < 1")
     parser.add_argument("--wn", type=cliargs.number_in(*cliargs.WN_RAD_S), required=True,
                         metavar="W", help="natural frequency of the mode, rad/s "
