@@ -135,6 +135,39 @@ def test_scripted_run_writes_the_chart_and_the_transcript(tmp_path):
         assert chart.stat().st_size > 10000
 
 
+def test_the_taught_run_s_chart_draws_its_samples_and_valve_lines(tmp_path):
+    """The strip chart of a run taught by hand plots the run's own samples (the hand's
+    velocity, each joint) and each valve line's edges where the run switched it."""
+    import numpy as np
+
+    from retro.session import RunSpec, Session, StripChart
+
+    chart = StripChart(tmp_path / "teach.png")
+    typed = ["NO", "4", "0", "0", "0", "0", "NO", "1", "NO"]
+    result = Session(RunSpec(str(TEACH), inputs=typed, poses=POSES, recorders=[chart],
+                             sample_ms=20.0)).run()
+    assert result.status == 0 and (tmp_path / "teach.png").is_file()
+    *traces, lines = chart.figure.axes
+    t = [s for s, _ in result.samples]
+    drawn = traces[0].get_lines()[0].get_xydata()
+    assert traces[0].get_ylabel().startswith("hand velocity")
+    assert np.array_equal(drawn[:, 0], t)
+    assert np.array_equal(drawn[:, 1], [row["hand_velocity"] for _, row in result.samples])
+    angles = {ax.get_ylabel(): ax.get_lines()[0].get_ydata() for ax in traces}
+    axis1 = next(y for label, y in angles.items() if "axis 1" in label or "axis1" in label)
+    assert np.array_equal(axis1, [row["axis1_deg"] for _, row in result.samples])
+    for deg in (60, 75, 110):                       # the hand's poses of axis 1 are drawn
+        assert np.min(np.abs(axis1 - deg)) < 1.0, deg
+    names = sorted(tick.get_text() for tick in lines.get_yticklabels())
+    assert names == sorted({name for _t, name, _on in result.line_events})
+    for k, name in enumerate(names):                # top to bottom, 2 units apart
+        xy = lines.get_lines()[2 * k].get_xydata()
+        base = (len(names) - 1 - k) * 2.0
+        edges = [(x, y - base) for (x, y), (_x0, y0) in zip(xy[1:], xy[:-1]) if y != y0]
+        assert edges == [(te, 1.0 if on else 0.0) for te, n, on in result.line_events
+                         if n == name], name
+
+
 def test_bang_commands_at_input_and_the_range_message():
     typed = ["NO", "1", "!help", "!where", "!pose axis2=200", "!pose axis1=95 axis3=60",
              "!frobnicate", "0", "YES", "1", "NO"]

@@ -8,7 +8,7 @@ cannot begin raises ValueError (the Session reports it as a usage error).
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 
 
@@ -67,16 +67,19 @@ class SamplesCSV:
 
 @dataclass
 class StripChart:
-    """A strip chart of the arm over the valve lines (``retro/recorders/chart.py``)."""
+    """A strip chart of the arm over the valve lines (``retro/recorders/chart.py``);
+    ``figure``, once written, is the matplotlib ``Figure`` (what it plotted)."""
     path: Path
     title: str | None = None
+    figure: object = field(default=None, repr=False, compare=False)
 
     def start(self, session) -> None:
         pass
 
     def finish(self, session, result) -> None:
         from .chart import write_chart
-        write_chart(result.samples, result.line_events, self.path, title=self.title)
+        self.figure = write_chart(result.samples, result.line_events, self.path,
+                                  title=self.title)
 
 
 @dataclass
