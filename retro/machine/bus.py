@@ -37,7 +37,10 @@ class IOBus:
             hook(tstates)
         dev = self.devices.get(port)
         value = dev.read(port, tstates) if dev is not None else 0xFF   # an open bus
-        self._log(Event(tstates, "IN", port, value))
+        ev = Event(tstates, "IN", port, value)          # _log, written out: every A/D read
+        self.events.append(ev)
+        for fn in self.listeners:
+            fn(ev)
         return value
 
     def write(self, port: int, value: int, tstates: int) -> None:
