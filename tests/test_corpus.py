@@ -25,11 +25,9 @@ CASES = sorted(p.stem for p in CORPUS.glob("*.bas"))
 # Cases where retro still differs from the real binary, and why (strict: a case that
 # starts to pass must leave this list).
 KNOWN = {
-    ("math_double", "bascom"): "BASCOM's double-precision math functions are not done",
     ("fre_values", "mbasic"): "MBASIC's memory (FRE) is not modelled",
     ("using_no_field", "bascom"): "PRINT USING without a field: BASCOM prints the text "
                                   "twice, then Type Mismatch; not followed yet",
-    ("math_dbl_bytes", "bascom"): "BASCOM's double-precision math functions are not done",
     ("math_sin_bytes", "mbasic"): "MKS$ of a zero result keeps the FAC's leftover "
                                   "mantissa bytes (SIN(0) gives 0,0,192,0); not modelled",
     ("math_log_grid", "mbasic"): "MKS$(LOG(1)) keeps the FAC's leftover mantissa bytes "

@@ -15,7 +15,7 @@ from pathlib import Path
 import pytest
 from conftest import REPO, run_basic
 
-from retro.numbers import dbl, dblb, mbf
+from retro.numbers import dbl, dblb, dmath, dmathb, errors, mbf
 
 DATA = REPO / "tests" / "data"
 CHAIN = ["add", "div1", "sub", "div2", "mul", "div3", "div", "div4"]
@@ -97,12 +97,56 @@ def test_dialects_pick_their_doubles():
     assert isinstance(owner, dblb.Doubles) and bascom["RDADD"].__self__ is owner
 
 
-def _probe_program(rows) -> str:
+MATH = [("log", "LOG", "x"), ("sqr", "SQR", "x"), ("exp", "EXP", "y"), ("sin", "SIN", "y"),
+        ("cos", "COS", "y"), ("tan", "TAN", "y"), ("atn", "ATN", "y"), ("atnx", "ATN", "x")]
+
+
+def _math(d: dblb.Doubles, name: str, v: Fraction) -> Fraction:
+    fn = dmathb.FUNCTIONS.get(name)
+    return fn(d, v) if fn else dmath.FUNCTIONS[name](v)
+
+
+def test_double_math_functions_bit_for_bit():
+    """LOG EXP SIN COS TAN ATN as derived (dmathb), SQR rounded exactly (dmath)."""
+    rows = _rows("bascom_double_math.csv")
+    assert len(rows) == 228
+    d = dblb.Doubles()
+    bad = [(col, r[arg], r[col], got) for r in rows for col, name, arg in MATH
+           if (got := _h(_math(d, name, _d(r[arg])))) != r[col]]
+    assert not bad
+
+
+def test_double_power_bit_for_bit():
+    """X^Y with doubles: EXP(LOG(X)*Y), whole Y too."""
+    rows = _rows("bascom_double_pow.csv")
+    assert len(rows) == 120
+    d = dblb.Doubles()
+    bad = [(r["x"], r["y"], r["pow"], got) for r in rows
+           if (got := _h(dmathb.dpow(d, _d(r["x"]), _d(r["y"])))) != r["pow"]]
+    assert not bad
+
+
+def test_double_math_errors():
+    d = dblb.Doubles()
+    with pytest.raises(errors.IllegalFunctionCall):
+        dmathb.dlog(d, Fraction(0))
+    with pytest.raises(errors.IllegalFunctionCall):
+        dmathb.dpow(d, Fraction(-8), Fraction(1, 3))
+    assert dmathb.dpow(d, Fraction(-2), Fraction(0)) == 1
+    assert dmathb.dpow(d, Fraction(0), Fraction(5, 2)) == 0
+
+
+def _probe():
     sys_path = str(REPO / "tools")
     import sys
     if sys_path not in sys.path:
         sys.path.insert(0, sys_path)
     import bascom_double_probe as probe
+    return probe
+
+
+def _probe_program(rows) -> str:
+    probe = _probe()
     recs = [tuple(r[k] for k in "xyab") for r in rows]
     return probe.program(recs, ["X", "Y", "A", "B"], probe.CHAIN)
 
@@ -115,6 +159,17 @@ def test_retro_bascom_prints_the_real_bytes(tmp_path):
     assert status == 0
     assert [line.split() for line in out.split("\n") if line.strip()] == \
         [[r[k] for k in CHAIN] for r in rows]
+
+
+def test_retro_bascom_prints_the_real_math_bytes(tmp_path):
+    rows = _rows("bascom_double_math.csv")[::12]
+    probe = _probe()
+    prog = tmp_path / "P.BAS"
+    prog.write_text(probe.program([(r["x"], r["y"]) for r in rows], ["X", "Y"], probe.MATH))
+    status, out = run_basic(prog, "bascom")
+    assert status == 0
+    assert [line.split() for line in out.split("\n") if line.strip()] == \
+        [[r[col] for col, _, _ in MATH] for r in rows]
 
 
 BINARIES = os.environ.get("RETRO_BINARIES")

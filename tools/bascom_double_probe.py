@@ -1,6 +1,6 @@
 """Measure the real BASCOM 5.30a runtime's double-precision + - * / at the byte level.
 
-Makes ``tests/data/bascom_double_chain.csv`` and ``tests/data/bascom_double_ext.csv``
+Makes ``tests/data/bascom_double_chain.csv``, ``..._ext.csv`` and ``..._math.csv``
 (see their header lines): a BASIC program reads each record's operands from DATA as
 MBF bytes (hex, memory order) with ``CVD``, runs a fixed sequence of statements on them
 and prints ``MKD$`` of every result in hex; the program is compiled and run by the real
@@ -9,9 +9,11 @@ BASCOM + L80 + BRUN through ``retro.oracle.run_real`` (needs ``RETRO_BINARIES``)
 The sequence ``A+B, X/Y, A-B, X/Y, A*B, X/Y, A/B, X/Y`` measures each operation and,
 with the ``X/Y`` after it, what it leaves in the runtime's extension byte (the divide
 rounds on it).  The ``ext`` set fixes X and Y and sets the byte to 0..255 with ``V+W``
-before ``X/Y``.
+before ``X/Y``.  The ``math`` set (``tests/data/bascom_double_math.csv``) measures LOG,
+SQR, EXP, SIN, COS, TAN and ATN of double arguments, the ``pow`` set
+(``..._pow.csv``) X^Y.
 
-    RETRO_BINARIES=/work/bin83 python tools/bascom_double_probe.py [chain|ext]
+    RETRO_BINARIES=/work/bin83 python tools/bascom_double_probe.py [chain|ext|math|pow]
 """
 
 from __future__ import annotations
@@ -27,6 +29,8 @@ from retro.oracle import run_real
 REPO = Path(__file__).resolve().parents[1]
 CHAIN = ["Z=A+B", "Z=X/Y", "Z=A-B", "Z=X/Y", "Z=A*B", "Z=X/Y", "Z=A/B", "Z=X/Y"]
 EXT = ["Z=V+W", "Z=X/Y"]
+MATH = ["Z=LOG(X)", "Z=SQR(X)", "Z=EXP(Y)", "Z=SIN(Y)", "Z=COS(Y)", "Z=TAN(Y)", "Z=ATN(Y)",
+        "Z=ATN(X)"]
 
 
 def hexd(d: Fraction) -> str:
@@ -112,6 +116,34 @@ def ext_records(rng):
             for j in range(256)]
 
 
+def math_records(rng):
+    """X > 0: 1 + k/128 (k = 0..127), then log-uniform over 2^-24..2^24; Y uniform in
+    -40..40 (EXP stays in range)."""
+    xs = [1 + Fraction(k, 128) for k in range(128)]
+    xs += [_num(rng, False, 129 + rng.randint(-24, 24)) for _ in range(100)]
+    recs = []
+    for x in xs:
+        y = dbl.dbl_from_bytes(dbl.dbl_to_bytes(Fraction(rng.uniform(-40, 40))))
+        recs.append((hexd(x), hexd(y)))
+    return recs
+
+
+def pow_records(rng):
+    """X^Y: X log-uniform over 2^-8..2^8 with Y uniform in -8..8, whole Y 0..12, and
+    negative X with whole Y."""
+    recs = []
+    for k in range(120):
+        x = _num(rng, False, 129 + rng.randint(-8, 8))
+        if k < 80:
+            y = dbl.dbl_from_bytes(dbl.dbl_to_bytes(Fraction(rng.uniform(-8, 8))))
+        else:
+            y = Fraction(rng.randint(0, 12))
+            if k >= 110:
+                x = -x
+        recs.append((hexd(x), hexd(y)))
+    return recs
+
+
 def _write(path: Path, head: list[str], cols: list[str], rows) -> None:
     with open(path, "w") as f:
         for line in head:
@@ -122,7 +154,7 @@ def _write(path: Path, head: list[str], cols: list[str], rows) -> None:
 
 
 def main(argv) -> int:
-    which = argv[1:] or ["chain", "ext"]
+    which = argv[1:] or ["chain", "ext", "math", "pow"]
     made = "made by tools/bascom_double_probe.py on the real BASCOM 5.30a + L80 + BRUN"
     if "chain" in which:
         rows = measure(chain_records(random.Random(18)), ["X", "Y", "A", "B"], CHAIN)
@@ -141,6 +173,18 @@ def main(argv) -> int:
                 "byte), then Z=X/Y;",
                 "columns are MKD$(Z) after each, hex bytes in memory order."],
                ["x", "y", "v", "w", "add", "div"], rows)
+    if "math" in which:
+        rows = measure(math_records(random.Random(20)), ["X", "Y"], MATH)
+        _write(REPO / "tests/data/bascom_double_math.csv",
+               [made + " (seed 20).",
+                "Per record, in this order: " + ", ".join(MATH) + ";",
+                "columns are MKD$(Z) after each, hex bytes in memory order."],
+               ["x", "y", "log", "sqr", "exp", "sin", "cos", "tan", "atn", "atnx"], rows)
+    if "pow" in which:
+        rows = measure(pow_records(random.Random(21)), ["X", "Y"], ["Z=X^Y"])
+        _write(REPO / "tests/data/bascom_double_pow.csv",
+               [made + " (seed 21).", "Per record: Z=X^Y; MKD$(Z), hex bytes in memory order."],
+               ["x", "y", "pow"], rows)
     return 0
 
 

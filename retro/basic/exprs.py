@@ -188,10 +188,29 @@ class ExprCompiler:
             linear = self._linear(op, a, ops.to_s(b.const))
             if linear is not None:
                 return linear
+        if (t == "dbl" and op == "/" and self.prog.dialect == "bascom"
+                and b.const is not NOCONST and a.const is NOCONST):
+            recip = self._reciprocal_d(b.const)
+            if recip is not None:       # BASCOM: a/k is a * (1/k), 1/k made by the compiler
+                return self._arith("DMUL", self.prog.ns_fn("DMUL"),
+                                   [self.convert(a, "dbl"), self.const(recip, "dbl")], "dbl")
         prefix = {"int": "I", "sng": "S", "dbl": "D"}[t]
         name = prefix + {"+": "ADD", "-": "SUB", "*": "MUL", "/": "DIV"}[op]
         return self._arith(name, self.prog.ns_fn(name), [self.convert(a, t),
                                                           self.convert(b, t)], t)
+
+    @staticmethod
+    def _reciprocal_d(k):
+        """1/k rounded (MBASIC's DDIV) for BASCOM's double ``a/k``, or None (k = 0, or
+        1/k overflows: left to the division).  Measured: ``X#=I/3#`` in
+        tests/corpus/math_dbl_bytes runs as ``I*(1/3#)`` (the 1/3# rounded up)."""
+        k = ops.to_d(k)
+        if not k:
+            return None
+        try:
+            return mbf.ddiv(mbf.i2d(1), k)
+        except MathError:
+            return None
 
     def _linear(self, op: str, a: Compiled, b: float) -> Compiled | None:
         """BASCOM's single ``a op b`` for a constant ``b``, as its compiler folds it.

@@ -24,4 +24,7 @@ Modules:
     fout    -- numbers to text, as PRINT and STR$ show them
     fin     -- text to numbers: program constants, VAL, INPUT
     mathfn  -- SQR SIN COS TAN ATN EXP LOG, ^, RND
+    mathb   -- BASCOM's own single-precision math routines
+    dblb    -- BASCOM's double + - * / and the extension byte they share
+    dmathb  -- BASCOM's math functions of double arguments; dmath: the exact-rounded rest
 """

@@ -1,11 +1,11 @@
-"""Math functions of a double argument in double precision, as BASCOM computes them.
+"""Math functions of a double argument in double precision: the exact value rounded.
 
 BASCOM 5.30's runtime works SQR, LOG, EXP, SIN, COS, TAN and ATN of a double argument
 in double precision (MBASIC 5.21 always in single): ``SQR(2#)`` prints
-1.414213562373095 there.  BASCOM's own double routines are not derived yet; these give
-the exact value rounded to the nearest MBF double (56-bit mantissa), which agrees with
-the real runtime in the digits printed for SQR, LOG and SIN of ``tests/corpus``'s
-arguments and differs in the 16th digit for some EXP and ATN results.
+1.414213562373095 there.  LOG, EXP, SIN, COS and ATN as the runtime computes them are in
+``dmathb``; what is left here gives the exact value rounded to the nearest MBF double
+(56-bit mantissa): SQR (every measured result of the real runtime is exactly that),
+TAN and ``^`` (not derived; they may differ in the last bits).
 """
 
 from __future__ import annotations
