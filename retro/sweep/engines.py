@@ -12,6 +12,8 @@ Both call ``on_row(row)`` as each point finishes, in the order they finish.
 
 from __future__ import annotations
 
+import contextlib
+import gc
 import logging
 import multiprocessing
 import os
@@ -49,6 +51,25 @@ def start_method() -> str:
     return "spawn"
 
 
+@contextlib.contextmanager
+def frozen_heap():
+    """Python's collector leaves the objects already made alone while inside.
+
+    A point makes many short-lived objects, so the full collections come often (about
+    one every few points), and each walks every object alive: the modules retro, numpy
+    and, in a worker, dask and tornado brought in.  ``gc.freeze`` takes those out of
+    its walks (and a worker forked inside keeps them out, sharing their pages with this
+    process).  Serial and dask runs both use it, so they compare fairly.  Measured on 18
+    TEACH points (load 8): 8 full collections, 0.48 s of CPU serially and 0.61 s in
+    forked workers, 0.38 s and 0.37 s frozen.
+    """
+    gc.freeze()
+    try:
+        yield
+    finally:
+        gc.unfreeze()
+
+
 class DaskMissing(RuntimeError):
     """dask.distributed is not installed."""
 
@@ -70,8 +91,9 @@ def failed_row(key: str, values: dict, exc: BaseException) -> dict:
 
 def run_serial(study, names, tasks, on_row) -> None:
     """``tasks``: (key, values) pairs."""
-    for key, values in tasks:
-        on_row(point.evaluate(study, names, values, key))
+    with frozen_heap():
+        for key, values in tasks:
+            on_row(point.evaluate(study, names, values, key))
 
 
 def run_dask(study, names, tasks, on_row, workers: int | None = None,
@@ -100,7 +122,7 @@ def run_dask(study, names, tasks, on_row, workers: int | None = None,
         n = workers or default_workers()
         config = dask.config.set({**LOCAL_CONFIG,
                                   "distributed.worker.multiprocessing-method": start_method()})
-        with config:
+        with config, frozen_heap():
             # no dashboard, and its HTTP server on any free port: on the default 8787,
             # taken by another cluster, dask would warn
             cluster = LocalCluster(n_workers=n, threads_per_worker=1, processes=True,
