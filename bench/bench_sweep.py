@@ -12,6 +12,8 @@ processes (the command and its workers); then the ratio of the wall times (the g
 >= 1.7x on 2 cores), the seconds of the dask run spent starting the cluster (counted in
 its time), whether both wrote the same rows, and the load average before and after.
 A warm-up point first fills retro's compiled-program cache, as any earlier run would.
+Last, for reference, the same points on a plain ``multiprocessing`` Pool of forked
+processes, no dask (``--no-reference`` skips it): the most 2 processes give here.
 
     python bench/bench_sweep.py [--points 64] [--virtual-seconds S] [--workers 2]
 
@@ -73,13 +75,33 @@ def run_command(words: list, env: dict) -> tuple[float, float, str]:
     return wall, cpu, p.stdout
 
 
+def pool_child(points: int, virtual_seconds: float, workers: int) -> None:
+    """The reference: the same points on a plain multiprocessing Pool (forked, no dask)."""
+    import multiprocessing
+
+    sys.path.insert(0, str(ROOT))
+    from retro.sweep import make_plan, make_study, point
+    study = make_study(TEACH, SAVED, max_virtual_seconds=virtual_seconds)
+    plan = make_plan(study, grid(points))
+    args = [(plan.study, plan.names, v, k) for k, v in zip(plan.keys, plan.points)]
+    with multiprocessing.get_context("fork").Pool(workers) as pool:
+        rows = list(pool.starmap(point.evaluate, args, chunksize=1))
+    if len(rows) != len(args) or any(r["error"] for r in rows):
+        sys.exit("bench_sweep: the reference pool's points failed")
+
+
 def main(argv=None) -> None:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--points", type=int, default=64)
     ap.add_argument("--virtual-seconds", type=float, default=3600.0,
                     help="each run's budget (default: TEACH's whole routine)")
     ap.add_argument("--workers", type=int, default=2)
+    ap.add_argument("--no-reference", action="store_true",
+                    help="skip the reference run on a plain multiprocessing Pool")
+    ap.add_argument("--pool-child", action="store_true", help=argparse.SUPPRESS)
     a = ap.parse_args(argv)
+    if a.pool_child:
+        return pool_child(a.points, a.virtual_seconds, a.workers)
     env = {**os.environ, "PYTHONPATH": os.pathsep.join(
         [str(ROOT), *filter(None, [os.environ.get("PYTHONPATH")])])}
     g = grid(a.points)
@@ -100,6 +122,13 @@ def main(argv=None) -> None:
                                      "--out", f"{tmp}/serial"], env)
         t_d, cpu_d, out_d = run_command([*common, *vary, "--workers", str(a.workers),
                                          "--out", f"{tmp}/dask"], env)
+        t_p = cpu_p = None
+        if not a.no_reference and sys.platform.startswith("linux"):
+            c0, t0 = _children_cpu(), time.perf_counter()
+            subprocess.run([sys.executable, __file__, "--pool-child", "--points", str(a.points),
+                            "--virtual-seconds", str(a.virtual_seconds),
+                            "--workers", str(a.workers)], env=env, check=True)
+            t_p, cpu_p = time.perf_counter() - t0, _children_cpu() - c0
         load1 = os.getloadavg()
         same = (Path(tmp, "serial", "results.csv").read_text()
                 == Path(tmp, "dask", "results.csv").read_text())
@@ -118,6 +147,11 @@ def main(argv=None) -> None:
     print(f"{f'ratio serial / {a.workers} workers (wall)':{w}s}{t_s / t_d:8.2f} x   "
           f"(goal >= 1.7 x)")
     print(f"{'CPU of the dask run beyond the serial run':{w}s}{cpu_d - cpu_s:+8.1f} s")
+    if t_p is not None:
+        print(f"reference, no dask: the same points on a plain multiprocessing Pool({a.workers}), "
+              f"forked, as a whole command:")
+        print(f"{f'  Pool({a.workers})':{w}s}{t_p:8.1f} s  {cpu_p:8.1f} s   "
+              f"ratio serial / Pool {t_s / t_p:.2f} x: what {a.workers} processes give here")
     print(f"same rows: {same}")
     print(f"load average after: {load1[0]:.2f} {load1[1]:.2f} {load1[2]:.2f}")
     try:
