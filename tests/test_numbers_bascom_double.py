@@ -107,13 +107,15 @@ def _math(d: dblb.Doubles, name: str, v: Fraction) -> Fraction:
 
 
 def test_double_math_functions_bit_for_bit():
-    """LOG EXP SIN COS TAN ATN as derived (dmathb), SQR rounded exactly (dmath)."""
+    """SQR LOG EXP SIN COS TAN ATN as derived (dmathb), one Doubles through all."""
     rows = _rows("bascom_double_math.csv")
     assert len(rows) == 228
     d = dblb.Doubles()
     bad = [(col, r[arg], r[col], got) for r in rows for col, name, arg in MATH
            if (got := _h(_math(d, name, _d(r[arg])))) != r[col]]
     assert not bad
+    # and BASLIB's SQR is the exactly rounded root at every one of them
+    assert all(_h(dmath.dsqr(_d(r["x"]))) == r["sqr"] for r in rows)
 
 
 def test_double_power_bit_for_bit():

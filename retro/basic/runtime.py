@@ -144,9 +144,8 @@ class Run:
         self.line_starts: list[tuple[int, int]] = []    # (T-state, line): --line-trace
         ns["LT_"] = lambda line, t, starts=self.line_starts: starts.append((t, line))
         if dialect == "bascom":
-            from ..numbers import dmath, dmathb
-            ns.update({"D" + k: v for k, v in dmath.FUNCTIONS.items()}, DPOW=dmath.dpow)
-            # the derived routines share the run's doubles (their extension byte)
+            from ..numbers import dmathb
+            # BASLIB's double math: it shares the run's doubles (their extension byte)
             doubles = ns["RDDIV"].__self__
             ns.update({"D" + k: partial(fn, doubles) for k, fn in dmathb.FUNCTIONS.items()})
             ns["DPOW"] = partial(dmathb.dpow, doubles)

@@ -2,10 +2,9 @@
 
 BASCOM 5.30's runtime works SQR, LOG, EXP, SIN, COS, TAN and ATN of a double argument
 in double precision (MBASIC 5.21 always in single): ``SQR(2#)`` prints
-1.414213562373095 there.  LOG, EXP, SIN, COS and ATN as the runtime computes them are in
-``dmathb``; what is left here gives the exact value rounded to the nearest MBF double
-(56-bit mantissa): SQR (every measured result of the real runtime is exactly that),
-TAN and ``^`` (not derived; they may differ in the last bits).
+1.414213562373095 there.  The routines as the runtime computes them, bit for bit, are in
+``dmathb`` (retro's BASCOM dialect uses those); these give the exact value rounded to
+the nearest MBF double (56-bit mantissa), a reference for tests.
 """
 
 from __future__ import annotations

@@ -3,8 +3,7 @@
 Each routine is a sequence of the runtime's own double operations (``dblb.Doubles``,
 sharing its extension byte, which the divides round on), in the order and with the
 constants seen when the real runtime ran (``docs/BASCOM_MATH.md`` says how); results
-are checked against ``tests/data/bascom_double_math.csv`` and ``..._pow.csv``.  SQR is
-not here: ``dmath.dsqr`` (the exact root rounded) gives every measured result.
+are checked against ``tests/data/bascom_double_math.csv`` and ``..._pow.csv``.
 """
 
 from __future__ import annotations
@@ -175,6 +174,37 @@ def dpow(d: Doubles, x: Fraction, y: Fraction) -> Fraction:
     return -r if negate else r
 
 
-FUNCTIONS = {"LOG": dlog, "EXP": dexp, "SIN": dsin, "COS": dcos, "TAN": dtan,
+def _top4(d: Fraction) -> tuple:
+    """A double's exponent and top 32 mantissa bits (its four high bytes)."""
+    if not d:
+        return (0, 0)
+    _, e, m = _ddec(d)
+    return (e, m >> 24)
+
+
+def dsqr(d: Doubles, x: Fraction) -> Fraction:
+    """SQR: x = f·2^(2k), f in [0.5, 2); Newton y ← (f/y + y)·(1/2) from y = f until the
+    new y's exponent and top four mantissa bytes are the old one's; SQR = y·2^k.
+    (Every measured result is the exactly rounded root; the steps matter for the
+    extension byte: the last is the halving, which leaves 0.)"""
+    if x < 0:
+        raise IllegalFunctionCall()
+    if not x:
+        return x
+    _, e, m = _ddec(x)
+    ef = 129 if e & 1 else 128
+    f = _denc(False, ef, m)
+    y = f
+    for _ in range(12):                 # 6 steps reach 56 bits from f; a guard only
+        new = d.dmul(d.dadd(d.ddiv(f, y), y), _HALF)
+        done = _top4(new) == _top4(y)
+        y = new
+        if done:
+            break
+    _, ey, my = _ddec(y)
+    return _denc(False, ey + (e - ef) // 2, my)
+
+
+FUNCTIONS = {"SQR": dsqr, "LOG": dlog, "EXP": dexp, "SIN": dsin, "COS": dcos, "TAN": dtan,
              "ATN": datn}
 """The derived routines, by BASIC name; each takes the run's Doubles first."""
