@@ -61,7 +61,9 @@ def test_teach_motion_loop_pass_within_half_a_percent_of_the_real_program(tmp_pa
     theirs = passes(real, 2510)
     mine = passes(ours, 2510)[:len(theirs)]
     assert len(theirs) == 12 and len(mine) == 12
-    for a, b in zip(mine[1:], theirs[1:]):   # the first pass also nulls axis two
+    # every pass, the first too (it also nulls axis two: IT = IT + 1 and the element
+    # conversions outside the IFs; 18,559 T against 18,564)
+    for a, b in zip(mine, theirs):
         assert abs(a - b) <= 0.005 * b, (mine, theirs)
     # the same lines in the same order through all twelve passes
     start = [k for k, (_, n) in enumerate(real) if n == 2510][0]

@@ -27,8 +27,11 @@ RUNS = {
 # 09a5595 and c55c261 (BASCOM's X = constant and double arithmetic, measured costs);
 # issue 19's single costs by value (PRINT by its characters and value, INPUT by the
 # typed line: CONTROL's and SQBODE's logs moved with it too), and BRUN's start-up
-# before the first line (every listing's log later by its measured start-up)
-TEACH_EVENTS_SHA256 = "5cb77a4619df579a34747189d35cea6fb1c8af3dc0369292e59c271dc65bef87"
+# before the first line (every listing's log later by its measured start-up); INPUT of
+# a string or an integer, IF R$ = "...", FOR's limit (a constant, an integer, an
+# element) and elements indexed by a single, as the real TEACH's trace and the
+# oracle's lines measure them
+TEACH_EVENTS_SHA256 = "4fc4fcfa6d385c640be3739f173aba4c66c817b02fa04d034a169bfc6b07b6c3"
 
 
 @pytest.mark.parametrize("name", sorted(RUNS))

@@ -31,6 +31,8 @@ def _model(statement: str, v: dict) -> int | None:
         return sc.fn_value_cost(statement[2:5], v["A"])[1] + sc.LINE1
     if statement == "PRINT A":
         return sc.print_number(v["A"]) + PRINT_LINE
+    if statement == "A=Z%":
+        return sc.csng(v["Z%"]) + sc.LINE1
     return None
 
 
@@ -48,8 +50,8 @@ def test_the_measured_shapes_are_all_there():
     samples (so the test above cannot pass on an empty file)."""
     shapes = {r[0] for r in MODELLED}
     assert {"C=A*B", "C=A+B", "C=A-B", "C=A/B", "C=A^B", "C=SIN(A)", "C=COS(A)",
-            "C=ATN(A)", "C=EXP(A)", "C=SQR(A)", "PRINT A"} <= shapes
-    assert len(MODELLED) >= 350
+            "C=ATN(A)", "C=EXP(A)", "C=SQR(A)", "PRINT A", "A=Z%"} <= shapes
+    assert len(MODELLED) >= 370
 
 
 def _run_lines(tmp_path, source: str, typed: str = "") -> dict[int, int]:
@@ -157,3 +159,27 @@ def test_the_fast_forms_are_the_feature_forms():
         assert sc.sub(a, b) == sc.add_line(-b if b else 0.0, a, True) - sc.LINE2
         if b:
             assert sc.div(a, b) == sc.div_line(a, b) - sc.LINE2
+
+
+def test_string_and_integer_input_and_string_compare_by_their_text(tmp_path):
+    """INPUT R$, INPUT T% and IF R$ = "YES" THEN n for every measured typed line
+    (bascom_string_lines.csv): INPUT T% exact, INPUT R$ within 7 % (the string space's
+    state moves the real one), the compare within 2.5 %."""
+    with open(MEASURED.parent / "bascom_string_lines.csv", newline="") as f:
+        rows = [(r["statement"], r["typed"], int(r["tstates"])) for r in
+                csv.DictReader(line for line in f if not line.startswith("#"))]
+    lines, typed, n = [], [], 100
+    for statement, text, _ in rows:
+        if statement.startswith("INPUT"):
+            typed.append(text)
+            lines.append(f"{n} {statement}")
+        else:
+            lines.append(f"{n} {statement} THEN {n + 10}")
+        n += 10
+    got = _run_lines(tmp_path, "\n".join(lines + [f"{n} END"]) + "\n",
+                     "".join(t + "\n" for t in typed))
+    for k, (statement, text, measured) in enumerate(rows):
+        ours = got[100 + 10 * k]
+        bound = 0 if "T%" in statement else 0.07 if "R$" in statement and \
+            statement.startswith("INPUT") else 0.025
+        assert abs(ours - measured) <= bound * measured, (statement, text, ours, measured)

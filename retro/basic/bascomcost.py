@@ -180,3 +180,21 @@ def charge_if(c, s: m.If) -> bool:
     if dyn:
         c.em.emit(f"{CLOCK} += " + " + ".join(dyn))
     return True
+
+
+def charge_for(c, s: m.For, type_: str) -> None:
+    """BASCOM's FOR beyond loopcost's (measured with a single variable limit): a
+    constant limit is not moved (``FOR.constlimit``); an integer limit of a single
+    index is converted ($CSNG by its value, sngcost.csng)."""
+    if c.dialect != "bascom" or type_ != "sng":
+        return
+    if isinstance(s.end, m.Num):
+        c.em.cost(_P["FOR.constlimit"])
+    elif isinstance(s.end, m.Var) and c.resolve(s.end.name)[1] == "int":
+        c.em.emit(f"{CLOCK} += CSNG_({c.exprs.as_type(s.end, 'int')})")
+    elif _element(c, s.end) is not None:
+        # FOR J = 1 TO F%(I): the element's code and $CINA by I (its static cost, as
+        # expr_cost charged it, taken back), then $CSNG by the element's value
+        static, sub = _element(c, s.end)
+        c.em.cost(static - (_P["load.int"] + _P["index.int"] + _P["load.sng"] + _P["op.conv"]))
+        c.em.emit(f"{CLOCK} += CINA_({sub}) + CSNG_({c.exprs.as_type(s.end, 'int')})")

@@ -81,6 +81,7 @@ class ProgramCompiler:
         self.array_dims: dict[str, int] = {}
         self.static_bytes = 0               # BASCOM: the bytes its arrays take
         self.load_messages: list[str] = []  # MBASIC: printed as the program is loaded
+        self.cina_line: list = [None, set()]  # BASCOM: a line's indexes converted (exprcost)
 
     # ---------------------------------------------------------------- names and types
     def resolve(self, name: str) -> tuple[str, str]:

@@ -199,6 +199,11 @@ def _pair(c, e, leaves: list):
         if e.op == "^":
             return removed + p["fn.POW"], f"SC_.pow({left[1]}, {right[1]})"
         removed += p[_OPKEY[e.op]]
+        if e.op in ("+", "-"):
+            # a constant added is loaded from memory as a variable is (TEACH's IT =
+            # IT + 1 costs the line C=A+B: 146 T over an LXI's load.const)
+            removed -= sum(p["load.sng"] - p["load.const"] for x in (e.left, e.right)
+                           if isinstance(x, m.Num))
         k = _power_of_two(e.right) if e.op == "/" else None
         if k is not None:
             # a divide by a constant power of two is a multiply by its inverse (the
@@ -228,15 +233,71 @@ def _dynamic(e) -> bool:
     return False
 
 
+# an integer array element indexed by one single variable: LXI H,I / CALL $CINA /
+# DAD H / LXI D,A% / DAD D / MOV E,M / INX H / MOV D,M (bascomcost._element)
+_ELEMENT = 10 + 10 + 10 + 10 + 7 + 5 + 7
+
+
+def _element(c, e):
+    """The subscript's Python text for ``A%(I)`` with a single ``I``, else None."""
+    if (isinstance(e, m.Index) and c.resolve(e.name)[1] == "int" and len(e.subscripts) == 1
+            and isinstance(e.subscripts[0], m.Var)
+            and c.resolve(e.subscripts[0].name)[1] == "sng"):
+        return c.exprs.compile(e.subscripts[0]).code
+    return None
+
+
+def _element_terms(c, e) -> tuple[int, list[str]]:
+    """``A%(I)``: its 8080 code and $CINA by I's value, the conversion once a line (the
+    real TEACH's ``IF B%(I) < 0 AND C%(I) > 0`` converts I once, and the THEN of ``IF
+    A%(I) > 127 THEN A%(I) = A%(I) - 255`` adds 75 T, not a second $CINA)."""
+    p = c.profile
+    sub = _element(c, e)
+    static = p["load.int"] + p["index.int"] + p["load.sng"] + p["op.conv"]
+    seen = c.cina_line
+    if seen[0] != c.current_line:
+        seen[0], seen[1] = c.current_line, set()
+    if sub in seen[1]:
+        return static - _ELEMENT, []
+    seen[1].add(sub)
+    return static - _ELEMENT, [f"CINA_({sub})"]
+
+
+def _has_element(c, e) -> bool:
+    if _element(c, e) is not None:
+        return True
+    if isinstance(e, m.Binary):
+        return _has_element(c, e.left) or _has_element(c, e.right)
+    if isinstance(e, m.Unary):
+        return _has_element(c, e.operand)
+    if isinstance(e, m.Func):
+        return any(_has_element(c, a) for a in e.args)
+    return False
+
+
 def terms(c, e) -> tuple[int, list[str]]:
     """(static T-states to take off, Python texts of the T-states to add) for ``e``:
-    its largest modelled single subexpressions."""
-    if e is None or c.dialect != "bascom" or not _dynamic(e):
+    its largest modelled single subexpressions, and integer elements indexed by a
+    single."""
+    if e is None or c.dialect != "bascom":
         return 0, []
-    leaves: list = []
-    got = _pair(c, e, leaves)
-    if got is not None:
-        return got[0], [_site(f"SC_.t({got[1]})", leaves)]
+    if _element(c, e) is not None:
+        return _element_terms(c, e)
+    if (isinstance(e, m.Binary) and e.op in ("=", "<>") and isinstance(e.right, m.Str)
+            and isinstance(e.left, m.Var) and c.resolve(e.left.name)[1] == "str"):
+        # IF R$ = "YES": the whole line by the characters compared (the IF's own
+        # cost stays in the profile's row)
+        p = c.profile
+        return (p["load.str"] + p["load.const"] + p["op.str"],
+                [f"STRCMP_({c.exprs.compile(e.left).code}, {e.right.text!r}) - {p['IF']}"])
+    dynamic = _dynamic(e)
+    if not dynamic and not _has_element(c, e):
+        return 0, []
+    if dynamic:
+        leaves: list = []
+        got = _pair(c, e, leaves)
+        if got is not None:
+            return got[0], [_site(f"SC_.t({got[1]})", leaves)]
     removed, out = 0, []
     children = (e.left, e.right) if isinstance(e, m.Binary) else \
         (e.operand,) if isinstance(e, m.Unary) else \

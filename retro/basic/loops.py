@@ -12,6 +12,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
+from . import bascomcost
 from . import model as m
 from .exprs import NOCONST, CompileFault
 from .names import BREAK, BUDGET, CLOCK, STACK
@@ -91,6 +92,7 @@ def _for(c, s: m.For):
     extra += 0 if isinstance(s.end, (m.Num, m.Var)) else expr_cost(c, s.end)[0]
     extra += expr_cost(c, s.step)[0] if s.step is not None else 0
     c.em.cost(extra)
+    bascomcost.charge_for(c, s, type_)
     names = _for_names(c, s)
     var = c.scalar(key)
     names.update(key=key, var=var, type=type_)

@@ -140,7 +140,8 @@ class Run:
         if dialect == "bascom":          # value-dependent IF costs (bascomcost.py)
             from . import bascomcost
             from .exprcost import SC
-            ns.update(CINA_=bascomcost.cina, SCJ_=bascomcost.sng_compare_jump, SC_=SC)
+            ns.update(CINA_=bascomcost.cina, SCJ_=bascomcost.sng_compare_jump, SC_=SC,
+                      CSNG_=sngcost.csng, STRCMP_=sngcost.string_compare)
         self.line_starts: list[tuple[int, int]] = []    # (T-state, line): --line-trace
         ns["LT_"] = lambda line, t, starts=self.line_starts: starts.append((t, line))
         if dialect == "bascom":
@@ -572,7 +573,7 @@ class Run:
             if line_input:
                 return (text,)
             if self.dialect == "bascom":     # the runtime reads the line by its text
-                self.ns[CLOCK] += sngcost.input_line(text)
+                self.ns[CLOCK] += sngcost.input_line(text, types)
             try:
                 return parse_input(text, types)
             except ValueError:

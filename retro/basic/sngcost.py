@@ -318,11 +318,33 @@ def fin_features(text: str) -> dict[str, int]:
 _FIN = _coef("rt.FIN.")
 
 
+_INSTR, _ININT, _STRCMP = _coef("rt.INSTR."), _coef("rt.ININT."), _coef("rt.STRCMP.")
+
+
 @lru_cache(maxsize=1024)
-def input_line(text: str) -> int:
+def input_line(text: str, types: tuple = ("sng", "sng")) -> int:
     """T-states of an INPUT statement (the prompt, the line and its values) for the
-    typed line ``text``."""
+    typed line ``text`` and the targets' ``types``: one string or one integer as
+    measured (bascom_string_lines.csv), numbers by the reading's path (rt.FIN.*)."""
+    if types == ("str",):
+        return _INSTR["base"] + _INSTR["char"] * len(text)
+    body = text.strip()
+    if types == ("int",) and body.lstrip("-").isdigit():
+        digits = len(body.lstrip("-"))
+        return _ININT["base"] + _ININT["digit"] * digits + \
+            _ININT["sign"] * (len(body) - digits)
     return _dot(_FIN, fin_features(text))
+
+
+def string_compare(a: str, b: str) -> int:
+    """``IF a$ = b$ THEN n`` (the whole line): the characters compared, and one string
+    ending inside the other (or both)."""
+    k, m = 0, min(len(a), len(b))
+    while k < m and a[k] == b[k]:
+        k += 1
+    if k < m:
+        return _STRCMP["base"] + _STRCMP["char"] * (k + 1)
+    return _STRCMP["base"] + _STRCMP["char"] * m + (_STRCMP["end"] if m else 0)
 
 
 # --------------------------------------------------------------------------- fast forms
@@ -478,3 +500,17 @@ def _div_fast(a: float, b: float, q: float) -> int:
 
 
 _refresh()
+
+
+# --------------------------------------------------------------------------- CSNG
+_CSNG = _coef("rt.CSNG.")
+
+
+def csng(i: int) -> int:
+    """Integer to single ($CSNG) as the profile charges it (the line ``A=Z%`` less
+    ``LINE1``): NORMAL's shifts, a whole byte at once while the high byte is zero."""
+    if not i:
+        return _CSNG["zero"] - LINE1
+    b = abs(i).bit_length()
+    t = _CSNG["hi"] + _CSNG["bit"] * (15 - b) if b > 8 else _CSNG["lo"] + _CSNG["bit"] * (8 - b)
+    return t + (_CSNG["pos"] if i > 0 else 0) - LINE1
