@@ -374,5 +374,5 @@ def _compile_listing(program, exc: basic.CompileError) -> list[str]:
         out.append(f"      ^ {code} {BASCOM_COMPILE.get(code, '')}")
     for target in sorted(set(undefined)):
         out.append(f"Line {target:05d} is undefined")
-    out.append(f"{len(exc.errors):05d} Fatal Error(s)")
+    out.append(f"{exc.fatal:05d} Fatal Error(s)")
     return out

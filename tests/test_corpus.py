@@ -25,7 +25,6 @@ CASES = sorted(p.stem for p in CORPUS.glob("*.bas"))
 # Cases where retro still differs from the real binary, and why (strict: a case that
 # starts to pass must leave this list).
 KNOWN = {
-    ("fre_values", "mbasic"): "MBASIC's memory (FRE) is not modelled",
     ("using_no_field", "bascom"): "PRINT USING without a field: BASCOM prints the text "
                                   "twice, then Type Mismatch; not followed yet",
     ("math_sin_bytes", "mbasic"): "MKS$ of a zero result keeps the FAC's leftover "
@@ -36,11 +35,23 @@ KNOWN = {
                                   "mantissa bytes (LOG(1#)); not modelled",
     ("mem_gosub_mbasic_plain", "bascom"): "the real stack ran into the program's data "
                                           "(19400 levels, then 'Overflow at line 12505')",
-    ("fre_strings", "mbasic"): "MBASIC's memory (FRE) is not modelled",
-    ("string_space_fill", "mbasic"): "MBASIC's memory (FRE) is not modelled",
+    ("fre_variable_sizes", "mbasic"): "FRE counts the variables met so far in the text, "
+                                      "not those the run made (a GOSUB to a later line), "
+                                      "and keeps no garbage strings",
+    ("fre_string_garbage", "mbasic"): "MBASIC's garbage strings (freed only by FRE(\"\") "
+                                      "or a collection) are not modelled",
+    ("string_space_out", "mbasic"): "Out of string space is not modelled",
+    ("string_space_out", "bascom"): "Out of String Space is not modelled",
+    ("fre_variable_sizes", "bascom"): "BASCOM's string space (FRE(\"\")) is not modelled",
+    ("fre_string_garbage", "bascom"): "BASCOM's string space (FRE(\"\")) is not modelled",
+    ("fre_clear_dummy", "bascom"): "BASCOM's string space (FRE(\"\")) is not modelled",
     ("string_space_fill", "bascom"): "BASCOM's string space (FRE(\"\")) is not modelled",
     ("tan_small", "bascom"): "BASCOM's single divide keeps a quotient near 2^-127 that "
                              "MBASIC's FDIV flushes to 0 (TAN(1E-8)); not modelled",
+    ("bascom_fold_more", "mbasic"): "MKS$ of a zero quotient keeps the FAC's leftover "
+                                    "mantissa bytes (0,0,32,0); not modelled",
+    ("val_str_edge", "bascom"): "BASCOM's VAL of a 21-digit string ends one unit lower "
+                                "in the 16th digit than MBASIC's; not followed yet",
     ("mem_for_gosub_deep", "bascom"): "BASCOM's stack with FOR loops inside the GOSUBs "
                                       "(19292 levels, not 19335) is not modelled",
 }

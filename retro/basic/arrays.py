@@ -8,6 +8,7 @@ letting them alias other variables (documented difference).
 
 from __future__ import annotations
 
+from . import memory
 from .errors import BasicError
 
 _ZERO = {"int": 0, "sng": 0.0, "str": ""}
@@ -46,7 +47,7 @@ class BasicArray:
         if self.checked:
             # MBASIC's array in memory: a size over 64K is a subscript out of range, one
             # over what is left, Out of memory (MEMORY: the bytes all arrays hold)
-            nbytes = size * ELEMENT_BYTES[self.type] + 5 + 2 * len(bounds)
+            nbytes = memory.array_bytes(self.name, self.type, bounds)
             if size * ELEMENT_BYTES[self.type] > 0xFFFF:
                 raise BasicError("BS")
             if MEMORY["used"] + nbytes > MEMORY["free"]:
@@ -80,7 +81,8 @@ class BasicArray:
         for s, b, k in zip(subs, self.bounds, self.strides):
             if not self.lo <= s <= b:
                 if self.checked:
-                    raise BasicError("BS")
+                    # MBASIC: a negative subscript is refused as it is made an integer
+                    raise BasicError("FC" if s < 0 else "BS")
                 return None
             flat += s * k
         return flat

@@ -11,8 +11,10 @@ runtime are in ``names.py``; the result is a ``program.CompiledProgram``.
 
 from __future__ import annotations
 
+import re
+
 from ..numbers import mbf
-from . import datastmts, loops, names, ops, statements, timing
+from . import datastmts, loops, memory, names, ops, statements, timing
 from . import model as m
 from .emitter import Emitter
 from .errors import CompileError, LinkError
@@ -62,6 +64,7 @@ class ProgramCompiler:
         self.data: list[tuple[int, str]] = []
         self.calls: list[tuple[str, int, int]] = []
         self.errors: list[tuple[int, str, str]] = []
+        self.warnings = 0                           # of the errors, those only warnings
         self.em = Emitter()
         self.line_labels: dict[int, int] = {}
         self.exprs = ExprCompiler(self)
@@ -174,12 +177,14 @@ class ProgramCompiler:
         self.em.emit("END(True)")            # past the last line
         self.em.reachable = False
         self.errors += self.end_errors
-        if any(code != "UL" for _, code, _ in self.errors):
+        if self.warnings == len(self.errors):
+            self.errors = []                 # warnings only: the program compiles
+        if any(code not in ("UL", "SI") for _, code, _ in self.errors):
             # BASCOM checks the line numbers only when nothing else failed: measured,
             # FOR left open or a syntax error plus a GOTO 100 lists no line 100
             self.errors = [e for e in self.errors if e[1] != "UL"]
         if self.errors:
-            raise CompileError(self.errors)
+            raise CompileError(self.errors, len(self.errors) - self.warnings)
         if self.static_bytes > LINK_LIMIT:
             raise LinkError(f"L80: the program's arrays ({self.static_bytes} bytes) do not "
                             "fit in memory; the real linker stops too")
@@ -192,12 +197,19 @@ class ProgramCompiler:
                                    self.for_loops, self.data, self.calls, start,
                                    self.line_labels, self.functions, program.line_numbers(),
                                    self.stmt_entries, dict(self.em.owners), self.switches,
-                                   load_messages=self.load_messages)
+                                   load_messages=self.load_messages,
+                                   text_bytes=memory.program_bytes(program.lines),
+                                   literals=_literals(program, self.data))
         if self.dialect == "bascom":        # BRUN's start-up before the first line
             from .startup import SIZES, bascom_startup
             data = self.static_bytes + sum(SIZES.get(t, 4) for t in self.scalars.values())
             compiled.startup = bascom_startup(program, data)
         return compiled
+
+    def warn(self, code: str, detail: str = "") -> None:
+        """A BASCOM warning: listed with the errors when there are some, never fatal."""
+        self.errors.append((self.current_line, code, detail))
+        self.warnings += 1
 
     def fault(self, code: str, detail: str = "") -> None:
         """A compile-time error: BASCOM lists it; MBASIC meets it when the line runs."""
@@ -206,6 +218,16 @@ class ProgramCompiler:
         else:
             self.em.flush()
             self.em.emit(f"ERR({code!r})")
+
+
+def _literals(program: m.Program, data) -> frozenset:
+    """Strings that live in the program's text (a variable holding one takes no string
+    space in MBASIC): the quoted constants and the DATA items."""
+    found = set()
+    for ln in program.lines:
+        found.update(re.findall(r'"([^"]*)"?', ln.text))
+    found.update(d[1] for d in data)
+    return frozenset(found)
 
 
 def _uses(program: m.Program, cls) -> bool:

@@ -45,6 +45,8 @@ def _dim(c, s: m.Dim):
     charge(c, "DIM")
     for name, bounds in s.arrays:
         key, _ = c.resolve(name)
+        if c.dialect == "bascom" and key in c.dimmed:
+            raise CompileFault("DD")        # before any count of subscripts (measured)
         if c.dialect == "bascom" and c.array_dims.setdefault(key, len(bounds)) != len(bounds):
             raise CompileFault("BS")
         if c.dialect == "bascom":
@@ -72,7 +74,10 @@ def _dim(c, s: m.Dim):
 
 def _erase(c, s: m.Erase):
     if c.dialect == "bascom":
-        raise CompileFault("SI")     # BASCOM 5.30 has no ERASE: "statement illegal"
+        # BASCOM 5.30 has no ERASE: "statement illegal", a warning -- not counted among
+        # the fatal errors, and the program runs without it (measured: 10 ERASE A runs)
+        c.warn("SI", c.line_obj.text)
+        return
     charge(c, "other")
     for name in s.names:
         c.em.emit(f"{c.array(c.resolve(name)[0])}.erase()")

@@ -118,8 +118,9 @@ class BasicError(Exception):
 class CompileError(Exception):
     """Errors BASCOM reports while compiling: a list of (line, code, text)."""
 
-    def __init__(self, errors: list[tuple[int, str, str]]):
-        super().__init__(f"{len(errors)} fatal error(s)")
+    def __init__(self, errors: list[tuple[int, str, str]], fatal: int | None = None):
+        self.fatal = len(errors) if fatal is None else fatal    # the rest are warnings
+        super().__init__(f"{self.fatal} fatal error(s)")
         self.errors = errors
 
 

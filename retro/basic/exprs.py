@@ -12,8 +12,8 @@ from __future__ import annotations
 
 from ..numbers import mbf
 from ..numbers.errors import DivisionByZero, MathError
+from . import memory, ops
 from . import model as m
-from . import ops
 
 RANK = {"int": 0, "sng": 1, "dbl": 2}
 # Functions whose value may be a double though their static type is single (VAL of a
@@ -194,6 +194,10 @@ class ExprCompiler:
             if recip is not None:       # BASCOM: a/k is a * (1/k), 1/k made by the compiler
                 return self._arith("DMUL", self.prog.ns_fn("DMUL"),
                                    [self.convert(a, "dbl"), self.const(recip, "dbl")], "dbl")
+        if (t == "sng" and self.prog.dialect == "bascom" and b.type == "sng"
+                and op in ("+", "*") and a.const is not NOCONST and b.const is NOCONST
+                and not b.code.startswith(DYNAMIC)):
+            return self._linear(op, b, ops.to_s(a.const))    # 24+I, 3*I: as I+24, I*3
         prefix = {"int": "I", "sng": "S", "dbl": "D"}[t]
         name = prefix + {"+": "ADD", "-": "SUB", "*": "MUL", "/": "DIV"}[op]
         return self._arith(name, self.prog.ns_fn(name), [self.convert(a, t),
@@ -219,8 +223,8 @@ class ExprCompiler:
         times a constant plus a constant, ``t*k + c``, and works the constant operand into
         k and c: ``/b`` multiplies by the reciprocal 1/b it made, ``*b`` multiplies k and
         c, ``+b`` and ``-b`` go into c.  So ``(I-24)/5`` runs as ``I*(1/5) - 24*(1/5)``
-        and ``(I-24.1)*3.3`` as ``I*3.3 - 79.53``; ``(24-I)/5`` and ``-(I-24)/5`` keep
-        the term whole."""
+        and ``(I-24.1)*3.3`` as ``I*3.3 - 79.53``; ``24+I`` and ``3*I`` are taken as
+        ``I+24`` and ``I*3``; ``(24-I)/5`` and ``-(I-24)/5`` keep the term whole."""
         term, k, c = a.lin if a.lin is not None else (a.code, None, None)
         try:
             if op in ("+", "-"):
@@ -319,6 +323,10 @@ class ExprCompiler:
             compiled.append(c)
         if name == "INSTR" and (compiled[0].type == "str") != (len(compiled) == 2):
             raise CompileFault("TM")
+        if name == "FRE" and self.prog.dialect == "mbasic":
+            # the variables met so far in the text, as those the run has made by now
+            made = sum(memory.scalar_bytes(py[1:], t) for py, t in self.prog.scalars.items())
+            return Compiled(f"F_FRE({compiled[0].code}, {made})", "sng")
         fold = ops.FUNCTIONS.get(name) if name != "VAL" else None   # VAL: DYNAMIC
         if self.prog.dialect == "bascom":
             fold = {"INSTR": ops.f_instr_bascom, "MID$": ops.f_mid_bascom,

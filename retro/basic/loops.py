@@ -96,6 +96,8 @@ def _for(c, s: m.For):
     names = _for_names(c, s)
     var = c.scalar(key)
     names.update(key=key, var=var, type=type_)
+    lim = c.exprs.compile(s.end).const
+    names["const_lim"] = lim if type(lim) is int else None
     em = c.em
     em.emit(f"{var} = {c.exprs.as_type(s.start, type_)}")
     em.emit(f"{names['lim']} = {c.exprs.as_type(s.end, type_)}")
@@ -166,6 +168,13 @@ def _next(c, s: m.Next):
         key = c.resolve(name)[0] if name is not None else None
         type_ = entry["type"] if entry else (c.resolve(name)[1] if name else "sng")
         em.flush()
+        if (c.dialect == "bascom" and type_ == "int" and entry is not None
+                and entry.get("const_lim") is not None
+                and type(entry.get("const_step")) is int
+                and not -32768 <= entry["const_lim"] + entry["const_step"] <= 32767):
+            # the compiler works out the index past a constant limit: FOR I%=1 TO 32767
+            # is refused at its NEXT (measured)
+            raise CompileFault("OV")
         if entry is not None and entry.get("body") is not None:
             var = entry["var"]
             add = {"int": "IADD", "sng": "SADD", "dbl": "DADD"}[type_]

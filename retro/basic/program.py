@@ -38,6 +38,8 @@ class CompiledProgram:
     owners: dict[int, int | None] = field(default_factory=dict)
     switches: frozenset = frozenset()
     load_messages: list[str] = field(default_factory=list)   # MBASIC's, at LOAD
+    text_bytes: int = 0           # MBASIC: the crunched program's bytes (memory.py)
+    literals: frozenset = frozenset()   # string constants and DATA text: no string space
     code: object = None           # the compiled ``source`` (a code object), once made
     startup: int = 0              # T-states before the first line (BASCOM: BRUN's)
 

@@ -14,9 +14,9 @@ from fractions import Fraction
 from functools import partial
 
 from ..machine.errors import MachineFault
-from ..numbers import fin, mathfn, using
+from ..numbers import fin, mathfn, mbf, using
 from ..numbers.errors import DivisionByZero, IllegalFunctionCall, MathError, Overflow
-from . import loopcost, ops, sngcost
+from . import loopcost, memory, ops, sngcost
 from .arrays import BasicArray
 from .console import Console, UserBreak
 from .errors import (
@@ -109,6 +109,10 @@ class Run:
         ns.update(ops.Arith(self._soft_fault, dialect).namespace())
         for name, fn in ops.FUNCTIONS.items():
             ns[builtin(name)] = fn
+        if dialect == "mbasic":
+            # VAL of a number too big: MBASIC says Overflow and goes on with the largest
+            # double (measured); BASCOM stops there
+            ns[builtin("VAL")] = self._val_soft
         ns[CLOCK] = 0
         ns[BUDGET] = max_tstates if max_tstates is not None else float("inf")
         ns[STACK] = []
@@ -372,6 +376,13 @@ class Run:
         raise BasicError(BY_NUMBER.get(n, n))
 
     # ------------------------------------------------------------ statements' helpers
+    def _val_soft(self, text: str):
+        try:
+            return ops.f_val(text)
+        except Overflow as e:
+            self._soft_fault(e)
+            return -mbf.MAX_D if text.lstrip(" ").startswith("-") else mbf.MAX_D
+
     def _err(self, code: str, line: int | None = None):
         raise BasicError(code, line)
 
@@ -472,12 +483,27 @@ class Run:
             raise BasicError("FC")
         return k if 1 <= k <= n else 0
 
-    def _fre(self, x=0) -> float:
-        """FRE: no BASIC heap is modelled; the figure BASCOM printed as "Bytes Free".
-        The BASCOM runtime's FRE of a number is 0 (tests/corpus/fre_values)."""
-        if self.dialect == "bascom" and not isinstance(x, str):
-            return 0.0
-        return 21788.0
+    def _fre(self, x=0, made: int = 0) -> float:
+        """FRE.  MBASIC: its free bytes as memory.py counts them, ``made`` the bytes of
+        the variables made so far (the compiler's count); string space holds only the
+        live strings (no garbage is kept).  BASCOM: FRE of a number is 0
+        (tests/corpus/fre_values); of a string, the figure BASCOM printed as "Bytes
+        Free" (its string space is not modelled)."""
+        if self.dialect == "bascom":
+            return 21788.0 if isinstance(x, str) else 0.0
+        from . import arrays
+        literals = self.compiled.literals
+        strings = 0
+        for py, type_ in self.compiled.scalars.items():
+            if type_ == "str":
+                v = self.ns[py]
+                if v not in literals:
+                    strings += len(v)
+        for v in self.ns.values():
+            if isinstance(v, BasicArray) and v.type == "str":
+                strings += sum(len(e) for e in v.data if e not in literals)
+        return float(memory.EMPTY_FREE - self.compiled.text_bytes - made
+                     - arrays.MEMORY["used"] - strings)
 
     def _stack_full(self, line=None, more: int | None = None):
         """Is there room on the stack for another GOSUB (or ``more`` bytes)?  STACK_BYTES."""

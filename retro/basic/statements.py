@@ -188,7 +188,9 @@ def jump_to_line(c, number: int) -> None:
 
 # ---------------------------------------------------------------- assignment, output
 def _let(c, s: m.Let):
-    _, type_ = c.resolve(s.target.name)
+    key, type_ = c.resolve(s.target.name)
+    if isinstance(s.target, m.Var):
+        c.scalar(key)           # MBASIC makes the variable before it works out the value
     if not bascomcost.charge_let(c, s, type_):
         charge(c, f"LET.{type_}", s.expr, *(getattr(s.target, "subscripts", None) or []))
     value = guarded(c, c.exprs.as_type(s.expr, type_))

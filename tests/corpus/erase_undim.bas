@@ -1,0 +1,2 @@
+10 ERASE A
+20 PRINT "X"

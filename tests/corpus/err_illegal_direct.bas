@@ -1,0 +1,2 @@
+10 DEF FNA(X)=X+1
+20 PRINT FNA(1,2)

@@ -1,0 +1,7 @@
+10 A$="ABCDEFGH"
+20 LSET A$="XY"
+30 PRINT "[";A$;"]"
+40 RSET A$="12"
+50 PRINT "[";A$;"]"
+60 RSET A$="1234567890"
+70 PRINT "[";A$;"]"

@@ -1,0 +1,8 @@
+10 P=10000:R=.075/12:N=36
+20 M=P*R/(1-(1+R)^-N)
+30 PRINT "PAYMENT";M
+40 B=P
+50 FOR I=1 TO 6
+60 IN=B*R:B=B-(M-IN)
+70 PRINT USING "## #####.## ####.##";I;B;IN
+80 NEXT
