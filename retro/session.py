@@ -125,7 +125,6 @@ class Session:
             cache.store(text, spec.dialect, cache_key, self.compiled)
         lines, echo = self._inputs(stdin)
         self.machine, self.link, self.arm = self._machine()
-        self._check_calls()
         self.console = basic.Console(out=self.stdout, lines=lines,
                                      echo=echo if spec.echo is None else spec.echo)
         if lines is None:
@@ -272,17 +271,6 @@ class Session:
 
     def _machine(self):
         return build_machine(self.spec)
-
-    def _check_calls(self) -> None:
-        """L80 would not link a CALL to a routine that no machine provides."""
-        calls = self.compiled.calls
-        missing = sorted({name for name, _n, _line in calls if not self.machine.has(name)})
-        if missing:
-            where = {name: line for name, _n, line in reversed(calls)}
-            report = [f"retro: CALL {name} in line {where[name]}: no machine routine {name} "
-                      f"is linked (L80 would stop with {name} an undefined global)"
-                      for name in missing]
-            raise SessionError(report[0][len("retro: "):], 1, report)
 
     def _hand(self):
         """The hand at INPUT (``--poses`` and ``!`` commands), with the arm."""

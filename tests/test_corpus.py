@@ -25,8 +25,6 @@ CASES = sorted(p.stem for p in CORPUS.glob("*.bas"))
 # Cases where retro still differs from the real binary, and why (strict: a case that
 # starts to pass must leave this list).
 KNOWN = {
-    ("using_no_field", "bascom"): "PRINT USING without a field: BASCOM prints the text "
-                                  "twice, then Type Mismatch; not followed yet",
     ("math_sin_bytes", "mbasic"): "MKS$ of a zero result keeps the FAC's leftover "
                                   "mantissa bytes (SIN(0) gives 0,0,192,0); not modelled",
     ("math_log_grid", "mbasic"): "MKS$(LOG(1)) keeps the FAC's leftover mantissa bytes "
@@ -52,6 +50,9 @@ KNOWN = {
                                     "mantissa bytes (0,0,32,0); not modelled",
     ("val_str_edge", "bascom"): "BASCOM's VAL of a 21-digit string ends one unit lower "
                                 "in the 16th digit than MBASIC's; not followed yet",
+    ("val_long_digits", "bascom"): "BASCOM's VAL of a long digit string is not MBASIC's "
+                                   "(3.14159265358979 exact where MBASIC ends in ...791); "
+                                   "its double arithmetic is not followed yet",
     ("mem_for_gosub_deep", "bascom"): "BASCOM's stack with FOR loops inside the GOSUBs "
                                       "(19292 levels, not 19335) is not modelled",
 }

@@ -77,8 +77,6 @@ def test_refusals_carry_their_exit_status_and_message(tmp_path):
         Session(RunSpec("10 X = 1 / 0\n", plant="none"))
     assert refused.value.status == 1
     assert refused.value.report[-1] == "00001 Fatal Error(s)"
-    with pytest.raises(SessionError, match="CALL NOSUCH in line 10: no machine routine"):
-        Session(RunSpec("10 CALL NOSUCH\n", plant="none"))
     with pytest.raises(UsageError, match="need plant 'dino'"):
         Session(RunSpec("TEACH", plant="none", poses="axis1=80\n"))
     with pytest.raises(UsageError, match="unknown engine"):

@@ -177,6 +177,9 @@ class ProgramCompiler:
         self.em.emit("END(True)")            # past the last line
         self.em.reachable = False
         self.errors += self.end_errors
+        if self.dialect == "bascom":
+            # measured: 20 then 10 is SQ at line 10 (MBASIC just puts the lines in order)
+            self.errors[:0] = [(ln.number, "SQ", ln.text) for ln in program.out_of_order]
         if self.warnings == len(self.errors):
             self.errors = []                 # warnings only: the program compiles
         if any(code not in ("UL", "SI") for _, code, _ in self.errors):

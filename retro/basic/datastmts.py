@@ -174,8 +174,10 @@ def _call(c, s: m.Call):
             backs.append(None)
     c.em.flush()
     tup = lambda items: "(" + "".join(f"{v}, " for v in items) + ")"   # noqa: E731
+    # MBASIC's CALL A jumps to the address A holds (0000H: CP/M's warm boot)
+    where = c.exprs.as_type(m.Var(s.name), "sng") if c.dialect == "mbasic" else "None"
     c.em.emit(f"_r = CALL({s.name!r}, {tup(values)}, {tup(keys)}, {tuple(types)!r}, "
-              f"{c.current_line})")
+              f"{c.current_line}, {where})")
     for i, back in enumerate(backs):
         if back is None:
             continue

@@ -96,6 +96,7 @@ BASCOM_COMPILE = {
     "BS": "Bad subscript (DIM bounds must be constants)",
     "ND": "Array not dimensioned",
     "FD": "Function already defined",
+    "SQ": "Sequence error (a line number not above the one before it)",
 }
 
 
@@ -129,7 +130,12 @@ class LinkError(Exception):
 
 
 class ProgramEnd(Exception):
-    """END, or falling off the last line."""
+    """END, or falling off the last line; ``boot``: a jump to 0000H (CP/M's warm boot)
+    ended it, so no runtime printed its last CRLF."""
+
+    def __init__(self, boot: bool = False):
+        super().__init__("boot" if boot else "end")
+        self.boot = boot
 
 
 class ProgramStop(Exception):

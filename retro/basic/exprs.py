@@ -99,6 +99,8 @@ class ExprCompiler:
         try:
             value = fn(*args)
         except MathError as exc:
+            if isinstance(exc, DivisionByZero) and type_ == "int":
+                return None     # measured: BASCOM refuses 5/0 but compiles 5\0
             if self.prog.dialect == "bascom":
                 raise CompileFault("/0" if isinstance(exc, DivisionByZero) else "OV")
             return None
@@ -289,7 +291,9 @@ class ExprCompiler:
             if c.type == "str":
                 raise CompileFault("TM")
             t = "int" if name == "SGN" else c.type
-            return self._call_fold(name, ops.FUNCTIONS[name], [c], t)
+            fn = ops.f_abs_bascom if name == "ABS" and self.prog.dialect == "bascom" \
+                else ops.FUNCTIONS[name]
+            return self._call_fold(name, fn, [c], t)
         if name in ("CINT", "CSNG", "CDBL"):
             want = {"CINT": "int", "CSNG": "sng", "CDBL": "dbl"}[name]
             c = self.compile(args[0])

@@ -131,6 +131,7 @@ class Files:
     def __init__(self, folder: Path | None, dialect: str):
         self.folder = Path(folder) if folder is not None else Path(".")
         self.dialect = dialect
+        self.known: set = set()          # numbers OPENed or CLOSEd so far
         self.open_files: dict[int, object] = {}
         self.field_keys: dict[str, tuple[RandomFile, int, int]] = {}
 
@@ -157,8 +158,11 @@ class Files:
     def get(self, n, modes: str):
         f = self.open_files.get(n)
         if f is None:
-            if self.dialect == "bascom" and 1 <= n <= 255:
-                raise BasicError("OM")       # what the real runtime answers
+            if self.dialect == "bascom" and 1 <= n <= 255 and n not in self.known:
+                # what the real runtime answers for a number never opened or closed (it
+                # makes a file's block at its first OPEN or CLOSE; after that: Bad
+                # File Mode, measured with CLOSE #3: PRINT #3)
+                raise BasicError("OM")
             self._number(n)
             raise BasicError("BM")
         if f.mode not in modes:
@@ -171,6 +175,7 @@ class Files:
         if mode not in ("O", "I", "R"):
             raise BasicError("BM")
         self._number(n)
+        self.known.add(n)
         if n in self.open_files:
             raise BasicError("AO")
         path = self.path(name)
@@ -189,6 +194,7 @@ class Files:
         self.open_files[n] = f
 
     def close(self, numbers) -> None:
+        self.known.update(numbers)
         for n in (numbers or sorted(self.open_files)):
             f = self.open_files.pop(n, None)
             if f is None:
@@ -202,8 +208,7 @@ class Files:
         path = self.path(name)
         if not path.exists():
             raise BasicError("FF")
-        if any(getattr(f, "path", None) == path for f in self.open_files.values()):
-            raise BasicError("AO")
+        # an open file is not looked for (measured, both: OPEN then KILL is no error)
         path.unlink()
 
     def rename(self, old: str, new: str) -> None:

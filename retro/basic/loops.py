@@ -25,6 +25,7 @@ class LoopInfo:
     guess: dict = field(default_factory=dict)        # (id(Next), var index) -> For
     labelled_nexts: set = field(default_factory=set)
     wrong_next: dict = field(default_factory=dict)   # id(For) -> line of a NEXT naming another
+    reused_var: set = field(default_factory=set)     # id(For) inside an open FOR of its variable
     wend_of: dict = field(default_factory=dict)      # id(While) -> Wend
     while_of: dict = field(default_factory=dict)     # id(Wend) -> While
 
@@ -49,6 +50,8 @@ def match_loops(program: m.Program) -> LoopInfo:
     whiles: list[m.While] = []
     for number, s in _all_statements(program):
         if isinstance(s, m.For):
+            if any(f.var == s.var for f in fors):
+                info.reused_var.add(id(s))
             fors.append(s)
         elif isinstance(s, m.Next):
             names = s.vars or [None]
@@ -86,6 +89,8 @@ def _for(c, s: m.For):
     key, type_ = c.resolve(s.var)
     if type_ == "str" or (type_ == "dbl" and c.dialect == "mbasic"):
         raise CompileFault("TM")        # BASCOM takes a double index, MBASIC does not
+    if c.dialect == "bascom" and id(s) in c.loop_info.reused_var:
+        raise CompileFault("FN")        # measured: FOR I inside FOR I is refused
     # loopcost.for_setup_cost covers a literal start and a plain variable limit, as
     # measured; anything more elaborate adds its own expression cost
     extra = 0 if isinstance(s.start, m.Num) else expr_cost(c, s.start)[0]
@@ -190,7 +195,8 @@ def _next(c, s: m.Next):
             em.emit(f"    _r = NEXTSLOW({key!r}, {c.current_line})")
             em.emit("    if _r is not None: return _r")
         else:
-            if c.dialect == "bascom":
+            if c.dialect == "bascom" and not (f is not None
+                                              and id(f) in c.loop_info.reused_var):
                 raise CompileFault("FN")     # the compiler pairs every NEXT with a FOR
             em.emit(f"_r = NEXTSLOW({key!r}, {c.current_line})")
             em.emit("if _r is not None: return _r")

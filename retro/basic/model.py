@@ -352,6 +352,8 @@ class Line:
 class Program:
     lines: list            # of Line, ascending line numbers
     source_name: str = "<program>"
+    out_of_order: list = field(default_factory=list)   # lines whose number was not above
+                                                       # the one before them in the text
 
     def line_numbers(self) -> list[int]:
         return [ln.number for ln in self.lines]

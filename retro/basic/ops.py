@@ -144,6 +144,29 @@ def _bascom_int_ops() -> dict:
     return {"IADD": IADD, "ISUB": ISUB, "IMUL": IMUL, "INEG": INEG}
 
 
+def bascom_checked_int_ops() -> dict:
+    """BASCOM code compiled with /D: integer arithmetic checks for overflow (measured:
+    30000+30000 is Overflow at line 20 under /D, -5536 without)."""
+
+    def check(r: int) -> int:
+        if not -32768 <= r <= 32767:
+            raise BasicError("OV")
+        return r
+
+    def IADD(a, b):
+        return check(a + b)
+
+    def ISUB(a, b):
+        return check(a - b)
+
+    def IMUL(a, b):
+        return check(a * b)
+
+    def INEG(a):
+        return check(-a)
+    return {"IADD": IADD, "ISUB": ISUB, "IMUL": IMUL, "INEG": INEG}
+
+
 def _int2(fn):
     def op(a, b):
         return fn(to_i(a), to_i(b))
@@ -181,6 +204,13 @@ def l_not(a):
 
 
 # ------------------------------------------------------------------ numeric functions
+def f_abs_bascom(x):
+    """BASCOM: ABS of the integer -32768 is an Overflow (measured), not 32768."""
+    if type(x) is int and x == -32768:
+        raise BasicError("OV")
+    return f_abs(x)
+
+
 def f_abs(x):
     t = type(x)
     if t is int:

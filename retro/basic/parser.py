@@ -448,6 +448,8 @@ def parse_program(source: str, name: str = "<program>") -> m.Program:
     """Parse a whole program text (LF or CRLF, optional ^Z end)."""
     source = source.split("\x1a", 1)[0]
     lines: dict[int, m.Line] = {}
+    out_of_order: list[m.Line] = []
+    last = -1
     for index, raw in enumerate(source.splitlines()):
         if not raw.strip():
             continue
@@ -459,4 +461,8 @@ def parse_program(source: str, name: str = "<program>") -> m.Program:
             raise ParseError(f"line {index + 1}: line number {number} is above 65529", index)
         # Typed in again, a line number replaces the earlier line (MBASIC does so).
         lines[number] = m.Line(number, text.rstrip("\r"), parse_statements(text.rstrip("\r")))
-    return m.Program([lines[k] for k in sorted(lines)], source_name=name)
+        if number <= last:
+            out_of_order.append(lines[number])      # BASCOM: a sequence error (SQ)
+        last = max(last, number)
+    return m.Program([lines[k] for k in sorted(lines)], source_name=name,
+                     out_of_order=out_of_order)

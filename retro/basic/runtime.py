@@ -161,9 +161,13 @@ class Run:
                       F_INSTR=ops.f_instr_bascom, F_CONCAT=ops.concat_bascom,
                       F_HEX_S=partial(ops.f_hex, wrap=True),
                       F_OCT_S=partial(ops.f_oct, wrap=True),
-                      F_MID_S=ops.f_mid_bascom,
+                      F_MID_S=ops.f_mid_bascom, F_ABS=ops.f_abs_bascom,
                       # BASCOM: an EXP overflow, a 0^-1 stop the program
                       EXP=ns["REXP"], POW=ns["RPOW"])
+        if dialect == "bascom" and "D" in compiled.switches:
+            checked_ops = ops.bascom_checked_int_ops()
+            ns.update(checked_ops)
+            ns.update(("R" + k, v) for k, v in checked_ops.items())
         ns.update(compiled.constants)
         for py, type_ in compiled.scalars.items():
             ns[py] = ZERO[type_]
@@ -215,8 +219,12 @@ class Run:
             self.con.newline()
         try:
             self._loop()
-        except ProgramEnd:
-            self._finish()
+        except ProgramEnd as end:
+            if end.boot:
+                self.files.close_all()
+                self.con.flush()
+            else:
+                self._finish()
             return Outcome("end")
         except ProgramStop as stop:
             self._stopped(stop.line)
@@ -360,6 +368,8 @@ class Run:
         if not self.in_trap:
             raise BasicError("RE")
         self.in_trap = False
+        if self.dialect == "mbasic":
+            self.err = 0       # measured: after RESUME NEXT, ERR is 0 and ERL stays
         if where >= 0:
             return where
         entries = self.compiled.stmt_entries
@@ -390,7 +400,7 @@ class Run:
         """PRINT USING: the text, or what came out before its error, then the error."""
         con = dest if dest is not None else self.con
         try:
-            text = using.print_using(fmt, values)
+            text = using.print_using(fmt, values, self.dialect == "bascom")
         except using.UsingError as exc:
             con.write(exc.partial)
             raise BasicError(exc.code) from None
@@ -520,7 +530,9 @@ class Run:
             e = stack[i]
             if type(e) is int:
                 break
-            if e.key == fs.key:
+            # MBASIC drops only this FOR's own earlier entry (measured: FOR I inside
+            # FOR I, the outer NEXT I still finds its loop); BASCOM refuses that nesting
+            if e is fs if self.dialect == "mbasic" else e.key == fs.key:
                 del stack[i:]
                 break
         stack.append(fs)
@@ -638,9 +650,20 @@ class Run:
         self.data_ptr = next((i for i, d in enumerate(data) if d[0] >= line), len(data))
 
     # -- the machine
-    def _call(self, name: str, values: tuple, keys: tuple, types: tuple, line: int):
+    def _call(self, name: str, values: tuple, keys: tuple, types: tuple, line: int,
+              where=None):
         if self.machine is None or not self.machine.has(name):
-            raise BasicError("FC", line, f"no machine routine {name}")
+            # No routine of that name.  BASCOM: L80 links the program with NAME an
+            # undefined global, at 0000H; MBASIC: the variable holds the address.  A
+            # jump to 0000H is CP/M's warm boot: the program ends, the CCP's prompt
+            # follows (the real runs: tests/corpus/call_*)
+            if self.dialect == "bascom" or where == 0:
+                if self.dialect == "mbasic":
+                    self.con.newline()
+                    self.con.write("A>")
+                raise ProgramEnd(boot=True)
+            raise BasicError("FC", line, f"no machine routine {name} (an address "
+                                         "retro cannot run)")
         try:
             return self.machine.call(name, values, keys, types, self)
         except MachineFault as fault:        # the machine's refusal, as BASIC reports it

@@ -271,8 +271,13 @@ def _numeric_field(fmt: str, i: int, plus: bool):
     return flags, lead, frac, j
 
 
-def print_using(fmt: str, values) -> str:
-    """The text PRINT USING fmt; values... prints (without the final new line)."""
+def print_using(fmt: str, values, bascom: bool = False) -> str:
+    """The text PRINT USING fmt; values... prints (without the final new line).
+
+    A format with no field for the values: MBASIC prints its text once, then Illegal
+    function call; the BASCOM runtime prints it twice, then Type Mismatch (measured:
+    ``"ABC";1`` gives ABCABC, ``"_#_#";1`` gives ####)."""
+    passes = 0
     out: list[str] = []
     vals = list(values)
     n = len(fmt)
@@ -343,7 +348,11 @@ def print_using(fmt: str, values) -> str:
         if ended:
             return "".join(out)
         if not used:
-            raise UsingError("FC", "".join(out))
+            passes += 1
+            if not bascom:
+                raise UsingError("FC", "".join(out))
+            if passes == 2:
+                raise UsingError("TM", "".join(out))
 
 
 __all__ = ["print_using", "format_number", "UsingError"]

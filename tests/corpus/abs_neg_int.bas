@@ -1,0 +1,3 @@
+10 A%=-32768
+20 PRINT ABS(A%)
+30 PRINT -A%

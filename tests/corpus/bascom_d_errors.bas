@@ -1,0 +1,4 @@
+10 DIM A(3)
+20 PRINT "X"
+30 A(4)=1
+40 PRINT "Y"

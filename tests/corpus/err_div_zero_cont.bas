@@ -1,0 +1,4 @@
+10 A=5/0
+20 PRINT "CONT";A
+30 B%=5\0
+40 PRINT "NO"

@@ -1,0 +1,2 @@
+10 OPEN "O",#1,"W.DAT"
+20 INPUT #1,A

@@ -1,0 +1,5 @@
+10 A$=STR$(123)
+20 B=VAL(A$)+1
+30 PRINT A$;B;LEN(A$)
+40 C$=STR$(-1.5)+STR$(2E10)
+50 PRINT C$

@@ -1,0 +1,7 @@
+10 A$=""
+20 FOR I=1 TO 26:A$=A$+CHR$(64+I):NEXT
+30 PRINT A$
+40 PRINT MID$(A$,5,5);RIGHT$(A$,3);LEFT$(A$,2)
+50 B$=A$:MID$(B$,1,3)="abc"
+60 PRINT B$
+70 PRINT INSTR(A$,"XYZ");LEN(A$+A$)

@@ -1,0 +1,10 @@
+10 PRINT USING "$$###.##";12.5;-3
+20 PRINT USING "**###";-12
+30 PRINT USING "###,.##";1234.5
+40 PRINT USING "#.###^^^^";.000123
+50 PRINT USING "+.##^^^^";-123
+60 PRINT USING "##%";5
+70 PRINT USING "_#_#";1
+80 PRINT USING "\ \ & !";"ABCDEF";"XY";"Q"
+90 PRINT USING "###.#";999.99
+100 PRINT USING "#####.##-";-12.345
