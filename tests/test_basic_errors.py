@@ -62,12 +62,14 @@ def test_bascom_message(tmp_path, capsys, name, program, mbasic, bascom):
 
 
 def test_unknown_call_names_the_routine(tmp_path, capsys):
+    # the real L80 links FROBNICATE as an undefined global at 0000H and the program
+    # warm-boots there (tests/corpus/call_zero): retro ends so, status 4, and says why
     path = tmp_path / "call.bas"
-    path.write_text("10 PRINT 1\n20 CALL FROBNICATE(A%)\n")
+    path.write_text("10 PRINT 1\n20 CALL FROBNICATE(A%)\n30 PRINT 2\n")
     status, out = run_basic(path, "bascom")
     err = capsys.readouterr().err
-    assert status == 1 and out == ""
-    assert "FROBNICATE" in err and "line 20" in err
+    assert status == 4 and out == " 1 \n"
+    assert "FROBNICATE" in err and "line 20" in err and "warm boot" in err
 
 
 def test_soft_faults_continue_in_mbasic(tmp_path):

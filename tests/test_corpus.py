@@ -58,6 +58,12 @@ KNOWN = {
 }
 
 
+# Cases whose program jumps to 0000H, CP/M's warm boot (a CALL of a routine nothing
+# provides): retro's status 4 (README).  A BASCOM program's END is a jump there too, so
+# its stripped output cannot tell; the list says it.
+WARM_BOOTS = {"call_zero", "call_args_unlinked"}
+
+
 def _switches(case: str) -> str:
     sw = CORPUS / f"{case}.switches"
     return sw.read_text().strip() if sw.exists() else ""
@@ -121,7 +127,7 @@ def test_case(case, dialect, tmp_path, capsys, request):
         assert compile_codes(err) == compile_codes(expected), err
         return
     assert normalise_address(out) == normalise_address(expected)
-    assert status == expected_status(expected, dialect), err
+    assert status == (4 if case in WARM_BOOTS else expected_status(expected, dialect)), err
 
 
 def test_the_corpus_is_big_enough():

@@ -130,12 +130,7 @@ class LinkError(Exception):
 
 
 class ProgramEnd(Exception):
-    """END, or falling off the last line; ``boot``: a jump to 0000H (CP/M's warm boot)
-    ended it, so no runtime printed its last CRLF."""
-
-    def __init__(self, boot: bool = False):
-        super().__init__("boot" if boot else "end")
-        self.boot = boot
+    """END, or falling off the last line."""
 
 
 class ProgramStop(Exception):

@@ -219,12 +219,8 @@ class Run:
             self.con.newline()
         try:
             self._loop()
-        except ProgramEnd as end:
-            if end.boot:
-                self.files.close_all()
-                self.con.flush()
-            else:
-                self._finish()
+        except ProgramEnd:
+            self._finish()
             return Outcome("end")
         except ProgramStop as stop:
             self._stopped(stop.line)
@@ -655,13 +651,16 @@ class Run:
         if self.machine is None or not self.machine.has(name):
             # No routine of that name.  BASCOM: L80 links the program with NAME an
             # undefined global, at 0000H; MBASIC: the variable holds the address.  A
-            # jump to 0000H is CP/M's warm boot: the program ends, the CCP's prompt
-            # follows (the real runs: tests/corpus/call_*)
+            # jump to 0000H is CP/M's warm boot: the program ends there (status 4), and
+            # after MBASIC the CCP's prompt shows (the real runs: tests/corpus/call_*)
             if self.dialect == "bascom" or where == 0:
                 if self.dialect == "mbasic":
                     self.con.newline()
                     self.con.write("A>")
-                raise ProgramEnd(boot=True)
+                why = ("L80 links it as an undefined global at 0000H"
+                       if self.dialect == "bascom" else f"{name} is 0")
+                raise WarmBoot(f"CALL {name} in line {line}: no routine {name} is linked "
+                               f"({why}): the jump to 0000H is CP/M's warm boot")
             raise BasicError("FC", line, f"no machine routine {name} (an address "
                                          "retro cannot run)")
         try:

@@ -1,0 +1,2 @@
+10 A$=INKEY$
+20 PRINT LEN(A$);"[";A$;"]"

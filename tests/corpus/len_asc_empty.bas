@@ -1,0 +1,2 @@
+10 PRINT LEN("")
+20 PRINT ASC("")

@@ -1,0 +1,6 @@
+10 FOR N=0 TO 10 STEP 5
+20 B$="":M=N
+30 IF M=0 THEN B$="0"
+40 WHILE M>0:B$=CHR$(48+(M MOD 2))+B$:M=M\2:WEND
+50 PRINT N;B$;" ";HEX$(N);" ";OCT$(N)
+60 NEXT

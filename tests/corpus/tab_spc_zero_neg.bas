@@ -1,0 +1,3 @@
+10 PRINT "A";TAB(-1);"B"
+20 PRINT "C";SPC(-3);"D"
+30 PRINT TAB(255);"E"

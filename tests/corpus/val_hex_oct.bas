@@ -1,0 +1,2 @@
+10 PRINT VAL("&HFF");VAL("&O17");VAL("&H");VAL("&")
+20 PRINT VAL("12E");VAL("1E-");VAL("1.2.3");VAL("--1")
