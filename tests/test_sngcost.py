@@ -3,6 +3,7 @@ the oracle's measured lines (retro/data/measured/bascom_sng_lines.csv and
 bascom_input_lines.csv), and TRIDENT2 against the real program's line trace."""
 
 import csv
+from functools import cache
 
 import pytest
 from conftest import REPO
@@ -33,6 +34,8 @@ def _model(statement: str, v: dict) -> int | None:
         return sc.print_number(v["A"]) + PRINT_LINE
     if statement == "A=Z%":
         return sc.csng(v["Z%"]) + sc.LINE1
+    if statement == "Z%=A":
+        return sc.cint(v["A"]) + sc.LINE_INT
     return None
 
 
@@ -50,8 +53,8 @@ def test_the_measured_shapes_are_all_there():
     samples (so the test above cannot pass on an empty file)."""
     shapes = {r[0] for r in MODELLED}
     assert {"C=A*B", "C=A+B", "C=A-B", "C=A/B", "C=A^B", "C=SIN(A)", "C=COS(A)",
-            "C=ATN(A)", "C=EXP(A)", "C=SQR(A)", "PRINT A", "A=Z%"} <= shapes
-    assert len(MODELLED) >= 370
+            "C=ATN(A)", "C=EXP(A)", "C=SQR(A)", "PRINT A", "A=Z%", "Z%=A"} <= shapes
+    assert len(MODELLED) >= 390
 
 
 def _run_lines(tmp_path, source: str, typed: str = "") -> dict[int, int]:
@@ -75,6 +78,7 @@ def test_retro_charges_the_measured_lines_as_modelled(tmp_path):
     within 1 % of the real program's."""
     rows = [r for r in ROWS if r[0] in ("C=A*B", "C=A+B", "C=A/B", "C=SIN(A)", "C=EXP(A)",
                                          "C=A^B", "PRINT A")][::7]
+    rows += [r for r in ROWS if r[0] in ("Z%=A", "A=Z%")][::3]
     rows += [r for r in ROWS if r[0].startswith('PRINT "')]
     lines, n = [], 100
     for statement, values, _ in rows:
@@ -183,3 +187,50 @@ def test_string_and_integer_input_and_string_compare_by_their_text(tmp_path):
         bound = 0 if "T%" in statement else 0.07 if "R$" in statement and \
             statement.startswith("INPUT") else 0.025
         assert abs(ours - measured) <= bound * measured, (statement, text, ours, measured)
+
+
+SHAPES = REPO / "retro" / "data" / "measured" / "TRIDENT2.shapes.bascom.csv"
+
+
+@cache
+def _shape_lines(tmp):
+    """(source line, measured, retro's) for every sample of TRIDENT2.shapes.bascom.csv,
+    run through retro run --line-trace in the same generated program."""
+    with open(SHAPES, newline="") as f:
+        rows = list(csv.DictReader(line for line in f if not line.startswith("#")))
+    lines, n = [], 100
+    for r in rows:
+        statement = r["statement"].replace("GOTO n", f"GOTO {n + 10}")
+        lines += [f"{n} {r['setup']}", f"{n + 1} {statement}"]
+        n += 10
+    got = _run_lines(tmp, "\n".join(lines + [f"{n} END"]) + "\n")
+    return [(int(r["source"]), int(r["tstates"]), got[101 + 10 * k]) for k, r in enumerate(rows)]
+
+
+OFF_SHAPES = {118: "D/(2*W): -1.3 to +0.9 %", 150: "P = 3.14159265# - ATN(Y/S): -3.3 % "
+              "(a double subtract, one measured sample)", 180: "+1.4 to +1.8 %",
+              190: "+2.0 to +2.2 %", 320: "(3.14159265# - ATN(ABS(F/G)))/Y: -2 to -4 % "
+              "(a double divide, one measured sample)", 330: "-0.2 to -1.04 %",
+              340: "IF ABS(M-1) < .001: -8 to -12 % (the compare not by path)",
+              350: "IF M < 1: -13 to -25 % (the compare not by path)",
+              360: "B = A+(B-A)/2: +0.2 %, two samples +2.7 and +5.2 %"}
+
+
+@pytest.fixture(scope="module")
+def shape_lines(tmp_path_factory):
+    return _shape_lines(tmp_path_factory.mktemp("shapes"))
+
+
+@pytest.mark.parametrize("source", [117, 130, 140, 155, 390])
+def test_trident2_shapes_within_one_percent(shape_lines, source):
+    for s, measured, ours in shape_lines:
+        if s == source:
+            assert abs(ours - measured) <= 0.01 * measured, (s, ours, measured)
+
+
+@pytest.mark.parametrize("source", sorted(OFF_SHAPES))
+@pytest.mark.xfail(strict=True, reason="not yet within 1 % in every context: see OFF_SHAPES")
+def test_trident2_shapes_not_yet_within_one_percent(shape_lines, source):
+    for s, measured, ours in shape_lines:
+        if s == source:
+            assert abs(ours - measured) <= 0.01 * measured, (s, OFF_SHAPES[s], ours, measured)

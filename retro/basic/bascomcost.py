@@ -168,6 +168,21 @@ def charge_let(c, s: m.Let, type_: str) -> bool:
     return True
 
 
+def charge_conversion(c, s: m.Let, type_: str) -> None:
+    """``Z% = A`` with a single ``A``: $CINT by A's value (sngcost.cint); ``A = Z%``:
+    $CSNG by Z%'s (sngcost.csng); the profile charged the load and the store (the
+    static loads differ from the measured lines' by what csng/cint take off)."""
+    if c.dialect != "bascom" or not isinstance(s.expr, m.Var):
+        return
+    source = c.resolve(s.expr.name)[1]
+    if type_ == "int" and source == "sng":
+        c.em.emit(f"{CLOCK} += CINT_({c.exprs.compile(s.expr).code})")
+    elif type_ == "sng" and source == "int":
+        # the line A=Z% is LINE1 + csng; the profile charged LET.sng + load.int
+        c.em.cost(_P["load.sng"] - _P["load.int"])
+        c.em.emit(f"{CLOCK} += CSNG_({c.exprs.compile(s.expr).code})")
+
+
 def charge_if(c, s: m.If) -> bool:
     """Charge a modelled BASCOM IF line's condition (True), or do nothing (False)."""
     if c.dialect != "bascom":

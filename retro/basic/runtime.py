@@ -145,7 +145,8 @@ class Run:
             from . import bascomcost
             from .exprcost import SC
             ns.update(CINA_=bascomcost.cina, SCJ_=bascomcost.sng_compare_jump, SC_=SC,
-                      CSNG_=sngcost.csng, STRCMP_=sngcost.string_compare)
+                      CSNG_=sngcost.csng, CINT_=sngcost.cint,
+                      STRCMP_=sngcost.string_compare)
         self.line_starts: list[tuple[int, int]] = []    # (T-state, line): --line-trace
         ns["LT_"] = lambda line, t, starts=self.line_starts: starts.append((t, line))
         if dialect == "bascom":

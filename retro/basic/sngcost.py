@@ -514,3 +514,18 @@ def csng(i: int) -> int:
     b = abs(i).bit_length()
     t = _CSNG["hi"] + _CSNG["bit"] * (15 - b) if b > 8 else _CSNG["lo"] + _CSNG["bit"] * (8 - b)
     return t + (_CSNG["pos"] if i > 0 else 0) - LINE1
+
+
+# --------------------------------------------------------------------------- CINT
+_CINT = _coef("rt.CINT.")
+LINE_INT = _P["LET.int"] + _P["load.sng"]      # Z%=A less the conversion
+
+
+def cint(x: float) -> int:
+    """Single to integer, rounding ($CINT), as the profile charges it (the line
+    ``Z%=A`` less ``LINE_INT``): loopcost's FADD of .5 and shift, and the glue by the
+    result's sign."""
+    from .loopcost import _cint_bascom
+    r = mbf.cint_s(x) if -32768.5 < x < 32767.5 else 0
+    key = "zero" if r == 0 else "pos" if r > 0 else "m1" if r == -1 else "neg"
+    return _cint_bascom(x) + _CINT[key] - LINE_INT

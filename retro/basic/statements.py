@@ -193,6 +193,7 @@ def _let(c, s: m.Let):
         c.scalar(key)           # MBASIC makes the variable before it works out the value
     if not bascomcost.charge_let(c, s, type_):
         charge(c, f"LET.{type_}", s.expr, *(getattr(s.target, "subscripts", None) or []))
+        bascomcost.charge_conversion(c, s, type_)
     value = guarded(c, c.exprs.as_type(s.expr, type_))
     assign(c, s.target, lambda t: value, c.current_line)
 
