@@ -138,6 +138,31 @@ def test_double_math_errors():
     assert dmathb.dpow(d, Fraction(0), Fraction(5, 2)) == 0
 
 
+def test_what_else_changes_the_byte():
+    """PRINT/STR$/INT/FIX/CINT of a double, as retro's BASCOM built-ins model them;
+    the other statements measured leave the byte (bascom_double_effects.csv)."""
+    from retro.basic import ops
+    from retro.basic.names import builtin
+    rows = _rows("bascom_double_effects.csv")
+    assert len({r["op"] for r in rows}) == 20 and len(rows) == 600
+    d = dblb.Doubles()
+    eff = ops.bascom_double_effects(d)
+    single = 1.2345
+    calls = {"PRINT A": ("FMT", "a"), "S$=STR$(A)": (builtin("STR$"), "a"),
+             "Z=INT(A)": (builtin("INT"), "a"), "Z=FIX(A)": (builtin("FIX"), "a"),
+             "I%=CINT(A)": ("TO_I", "a"), "I%=A": ("TO_I", "a"),
+             "PRINT T!": ("FMT", single), "S$=STR$(T!)": (builtin("STR$"), single)}
+    bad = []
+    for r in rows:
+        assert _h(d.dadd(_d(r["v"]), _d(r["w"]))) == r["add"]
+        name, arg = calls.get(r["op"], (None, None))
+        if name:
+            eff[name](_d(r["a"]) if arg == "a" else arg)
+        if _h(d.ddiv(_d(r["x"]), _d(r["y"]))) != r["div"]:
+            bad.append(r["op"])
+    assert not bad
+
+
 def _probe():
     sys_path = str(REPO / "tools")
     import sys

@@ -11,14 +11,16 @@ with the ``X/Y`` after it, what it leaves in the runtime's extension byte (the d
 rounds on it).  The ``ext`` set fixes X and Y and sets the byte to 0..255 with ``V+W``
 before ``X/Y``.  The ``math`` set (``tests/data/bascom_double_math.csv``) measures LOG,
 SQR, EXP, SIN, COS, TAN and ATN of double arguments, the ``pow`` set
-(``..._pow.csv``) X^Y.
+(``..._pow.csv``) X^Y, the ``effects`` set (``..._effects.csv``) which other
+statements change the extension byte.
 
-    RETRO_BINARIES=/work/bin83 python tools/bascom_double_probe.py [chain|ext|math|pow]
+    RETRO_BINARIES=/work/bin83 python tools/bascom_double_probe.py [chain|ext|math|pow|effects]
 """
 
 from __future__ import annotations
 
 import random
+import re
 import sys
 from fractions import Fraction
 from pathlib import Path
@@ -62,10 +64,11 @@ def measure(records, names, stmts):
                              max_tstates=100_000_000_000)
     if kind != "end":
         raise RuntimeError(f"the probe ended with {kind}: {text[-300:]}")
-    out = [line.split() for line in text.split("\n") if line.strip()]
-    if len(out) != len(records) or any(len(o) != len(stmts) for o in out):
+    words = [w for w in text.split() if re.fullmatch(r"[0-9A-F]{16}", w)]  # not PRINT's
+    n = len(stmts)
+    if len(words) != n * len(records):
         raise RuntimeError("unexpected probe output")
-    return [list(r) + o for r, o in zip(records, out)]
+    return [list(r) + words[i * n:(i + 1) * n] for i, r in enumerate(records)]
 
 
 def _num(rng, neg, e, m=None):
@@ -144,6 +147,24 @@ def pow_records(rng):
     return recs
 
 
+# statements between an add that sets the extension byte and the divide that shows it
+EFFECTS = ["PRINT A", "S$=STR$(A)", "Z=INT(A)", "Z=FIX(A)", "I%=CINT(A)", "I%=A",
+           "S!=CSNG(A)", "Z=CDBL(T!)", "Z=-A", "Z=ABS(A)", "Z=A", "Q=-(A>X)",
+           "T!=T!+U!", "PRINT T!", "S$=STR$(T!)", "Z=I%", "Z=T!", "Z=A*0", "Z=A+0",
+           'Z=VAL("2")']
+
+
+def effect_records(rng, n=30):
+    """V + W leaves a random byte j (as in ``ext``); A random; X, Y random."""
+    recs = []
+    for _ in range(n):
+        x, y = _num(rng, False, 129), _num(rng, False, 129)
+        w = Fraction(256 + rng.randrange(256), 2 ** 63)
+        recs.append(tuple(hexd(v) for v in (x, y, Fraction(1), w,
+                                              _num(rng, False, 129 + rng.randint(-3, 3)))))
+    return recs
+
+
 def _write(path: Path, head: list[str], cols: list[str], rows) -> None:
     with open(path, "w") as f:
         for line in head:
@@ -154,7 +175,7 @@ def _write(path: Path, head: list[str], cols: list[str], rows) -> None:
 
 
 def main(argv) -> int:
-    which = argv[1:] or ["chain", "ext", "math", "pow"]
+    which = argv[1:] or ["chain", "ext", "math", "pow", "effects"]
     made = "made by tools/bascom_double_probe.py on the real BASCOM 5.30a + L80 + BRUN"
     if "chain" in which:
         rows = measure(chain_records(random.Random(18)), ["X", "Y", "A", "B"], CHAIN)
@@ -185,6 +206,24 @@ def main(argv) -> int:
         _write(REPO / "tests/data/bascom_double_pow.csv",
                [made + " (seed 21).", "Per record: Z=X^Y; MKD$(Z), hex bytes in memory order."],
                ["x", "y", "pow"], rows)
+    if "effects" in which:
+        recs = effect_records(random.Random(22))
+        rows = []
+        for k in range(0, len(EFFECTS), 4):
+            group = EFFECTS[k:k + 4]
+            stmts = ["T!=1.2345: U!=3.4567: I%=7"]
+            for op in group:
+                stmts += ["Z=V+W", op, "Z=X/Y"]
+            for r in measure(recs, ["X", "Y", "V", "W", "A"], stmts):
+                for i, op in enumerate(group):
+                    rows.append([op] + r[:5] + [r[5 + 1 + 3 * i], r[5 + 3 + 3 * i]])
+        _write(REPO / "tests/data/bascom_double_effects.csv",
+               [made + " (seed 22).",
+                "Per op, each record: T!=1.2345: U!=3.4567: I%=7 once, then Z=V+W (leaves "
+                "j in the extension byte, as in bascom_double_ext.csv),",
+                "the op, Z=X/Y; add and div are MKD$(Z) after the add and after the divide. "
+                "Four ops to a program, in the order listed."],
+               ["op", "x", "y", "v", "w", "a", "add", "div"], rows)
     return 0
 
 

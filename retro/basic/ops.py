@@ -16,6 +16,7 @@ from ..numbers import dblb, fin, fout, mathb, mathfn, mbf
 from ..numbers.errors import MathError, Overflow
 from ..numbers.values import to_d, to_i, to_s  # noqa: F401  (ops.to_i etc.)
 from .errors import BasicError
+from .names import builtin
 
 
 def is_int(x) -> bool:
@@ -462,3 +463,37 @@ FUNCTIONS = {
     "CONCAT": concat,
     "MKI$": f_mki, "MKS$": f_mks, "MKD$": f_mkd, "CVI": f_cvi, "CVS": f_cvs, "CVD": f_cvd,
 }
+
+
+def bascom_double_effects(doubles) -> dict:
+    """BASCOM: what leaves BASLIB's double extension byte (``dblb``) changed, by the
+    namespace name to replace (``F_`` names are built-ins).
+
+    Measured (docs/BASCOM_MATH.md, through what a following ``X#/Y#`` rounds on):
+    PRINT, STR$, INT and FIX of a double leave bit 7 clear (retro: 0); CINT of a double,
+    and an integer assignment of one, leave what an add of 1/2 to it leaves.  CSNG,
+    CDBL, ABS, negation, compares, single arithmetic and PRINT or STR$ of other types
+    leave the byte alone.
+    """
+    from fractions import Fraction
+
+    half = Fraction(1, 2)
+
+    def wrap(fn, effect):
+        def op(x):
+            if type(x) is Fraction:
+                effect(x)
+            return fn(x)
+        op.__name__ = fn.__name__
+        return op
+
+    def clear(_x):
+        doubles.ext = 0
+
+    def half_add(x):
+        doubles.dadd(x, half)
+
+    out = {builtin(name): wrap(FUNCTIONS[name], clear) for name in ("INT", "FIX", "STR$")}
+    out["FMT"] = wrap(fmt, clear)
+    out["TO_I"] = wrap(to_i, half_add)
+    return out

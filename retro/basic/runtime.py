@@ -155,6 +155,7 @@ class Run:
             doubles = ns["RDDIV"].__self__
             ns.update({"D" + k: partial(fn, doubles) for k, fn in dmathb.FUNCTIONS.items()})
             ns["DPOW"] = partial(dmathb.dpow, doubles)
+            ns.update(ops.bascom_double_effects(doubles))
             # the raw multiply stays MBASIC's (the fast path); on its overflow the
             # guarded code redoes the statement with SMUL, which gives BASCOM's product
             ns.update(SMUL=ops.Arith(self._soft_fault, dialect).soft2(ops.smul_bascom))
