@@ -73,8 +73,13 @@ def expected_status(text: str, dialect: str) -> int:
         hits = len(re.findall(r" at (address [0-9A-F]{4}|line \d+)", text.replace("\n", "")))
         stops = len(re.findall(r"^STOP at address", text, re.M))
         return 1 if hits > stops else 0
-    return 1 if any(not m.group(0).startswith("Break in")
-                    for m in MBASIC_ERROR.finditer(text)) else 0
+    if any(not m.group(0).startswith("Break in") for m in MBASIC_ERROR.finditer(text)):
+        return 1
+    # under a small WIDTH the message wraps: its lines joined end with it
+    from retro.basic.errors import MESSAGES
+    joined = text.replace("\n", "")
+    return 1 if any(re.search(re.escape(msg) + r" in \d+$", joined)
+                    for _n, msg in MESSAGES.values()) else 0
 
 
 _ADDRESS = re.compile("".join(c + "\n?" for c in " at address ") + "([0-9A-F]\n?){4}")

@@ -114,10 +114,15 @@ def _for(c, s: m.For):
         value = 1 if step is None else step.const
         names["const_step"] = value
         names["const_sgn"] = (value > 0) - (value < 0)
+        if c.dialect == "bascom" and not value:
+            names["const_sgn"] = 1      # BASCOM: STEP 0 counts up (measured: it loops)
         em.emit(f"{names['sgn']} = {names['const_sgn']}")
     else:
         names["const_sgn"] = names["const_step"] = None
-        em.emit(f"{names['sgn']} = ({names['step']} > 0) - ({names['step']} < 0)")
+        if c.dialect == "bascom":
+            em.emit(f"{names['sgn']} = -1 if {names['step']} < 0 else 1")
+        else:
+            em.emit(f"{names['sgn']} = ({names['step']} > 0) - ({names['step']} < 0)")
     em.flush()
     if type_ == "dbl":
         # no measurement of a double loop: charged as the single loop of its values

@@ -75,6 +75,9 @@ def _wait(c, s: m.Wait):
 
 def _width(c, s: m.Width):
     charge(c, "other", s.width)
+    k = c.exprs.compile(s.width).const
+    if c.dialect == "bascom" and type(k) in (int, float) and not 0 <= k <= 255:
+        raise CompileFault("OV")        # measured: WIDTH 300 is refused, a byte
     c.em.emit(f"WIDTH_({c.exprs.as_type(s.width, 'int')})")
 
 

@@ -384,12 +384,19 @@ def f_mid_bascom(s: str, start, n=None) -> str:
 
 
 def _word(x, wrap: bool) -> int:
-    """HEX$/OCT$'s argument: -32768..65535 as 16 bits; past that Overflow (MBASIC);
-    BASCOM truncates (HEX$(1.6) is 1) and keeps the low 16 bits."""
+    """HEX$/OCT$'s argument: -32768..65535 as 16 bits; past that Overflow (MBASIC).
+    BASCOM takes 32768 and above less 65536, then truncates to an integer, Overflow
+    outside -32768..32767 (measured: HEX$(1.6) 1, HEX$(-1.5) FFFF, HEX$(65535.4) 0,
+    HEX$(65536) 0, HEX$(-32769) Overflow)."""
     if wrap:
         from fractions import Fraction
         q = Fraction(x)
-        return int(q) & 0xFFFF
+        if q >= 32768:
+            q -= 65536
+        v = int(q)
+        if not -32768 <= v <= 32767:
+            raise Overflow(None)
+        return v & 0xFFFF
     v = _whole(x)
     if not -32768 <= v <= 65535 and not wrap:
         raise Overflow(None)

@@ -179,7 +179,8 @@ def jump_to_line(c, number: int) -> None:
     label = c.label_of_line(number)
     if label is None:
         if c.dialect == "bascom":
-            raise CompileFault("UL", str(number))
+            # measured: GOTO 65530 is a syntax error (no line can have that number)
+            raise CompileFault("SN" if number > 65529 else "UL", str(number))
         c.em.emit("ERR('UL')")
         c.em.reachable = c.em.indent > 1
         return

@@ -1,0 +1,2 @@
+10 OPEN "R",#1,"F.DAT",10
+20 FIELD #1,6 AS A$,6 AS B$

@@ -1,0 +1,2 @@
+10 FOR I=5 TO 2
+20 PRINT I

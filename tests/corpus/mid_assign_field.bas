@@ -1,0 +1,6 @@
+10 A$="HELLO WORLD"
+20 MID$(A$,7,5)="THERE"
+30 PRINT A$
+40 MID$(A$,1)="J"
+50 PRINT A$
+60 MID$(A$,12,1)="X"

@@ -1,0 +1,5 @@
+10 D$="12/25/1983"
+20 P1=INSTR(D$,"/"):P2=INSTR(P1+1,D$,"/")
+30 M=VAL(LEFT$(D$,P1-1)):D=VAL(MID$(D$,P1+1,P2-P1-1)):Y=VAL(MID$(D$,P2+1))
+40 PRINT M;D;Y
+50 PRINT USING "##-##-####";M;D;Y

@@ -1,0 +1,7 @@
+10 DIM N$(5)
+20 FOR I=1 TO 5:READ N$(I):NEXT
+30 FOR I=1 TO 4:FOR J=I+1 TO 5
+40 IF N$(J)<N$(I) THEN SWAP N$(I),N$(J)
+50 NEXT J,I
+60 FOR I=1 TO 5:PRINT N$(I);" ";:NEXT:PRINT
+70 DATA pear,Apple,banana,apple,Cherry

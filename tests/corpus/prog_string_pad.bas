@@ -1,0 +1,4 @@
+10 DEF FNP$(S$,N)=LEFT$(S$+SPACE$(N),N)
+20 DEF FNR$(S$,N)=RIGHT$(SPACE$(N)+S$,N)
+30 PRINT "[";FNP$("AB",5);"][";FNR$("CD",5);"]"
+40 PRINT "[";FNP$("TOOLONGTEXT",4);"]"

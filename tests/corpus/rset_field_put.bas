@@ -1,0 +1,8 @@
+10 OPEN "R",#1,"RS.DAT",8
+20 FIELD #1,4 AS A$,4 AS B$
+30 RSET A$="7":LSET B$="XY"
+40 PUT #1,1
+50 GET #1,1
+60 PRINT "[";A$;"][";B$;"]"
+70 A$="Z":PRINT LEN(A$)
+80 CLOSE

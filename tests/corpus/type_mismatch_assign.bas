@@ -1,0 +1,3 @@
+10 PRINT "START"
+20 A$=5
+30 PRINT A$
