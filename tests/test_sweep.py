@@ -6,6 +6,7 @@ covers its first fully extended stop (TEACH's 240/79 at position 1) and nothing 
 
 import csv
 import math
+import os
 import sys
 
 import pytest
@@ -183,6 +184,31 @@ def test_two_dask_workers_give_exactly_the_serial_rows(tmp_path, capsys):
     assert (tmp_path / "dask" / "results.csv").read_text() == serial
     rows = _rows(tmp_path / "serial" / "results.csv")
     assert len(rows) == 6 and sum(bool(r["error"]) for r in rows) == 2     # zeta 1.2 twice
+
+
+@pytest.mark.skipif(not sys.platform.startswith("linux"), reason="workers are forked on Linux")
+def test_local_workers_are_forked_frozen_and_without_dasks_profiler(monkeypatch):
+    pytest.importorskip("distributed", reason="dask.distributed: pip install '.[cluster]'")
+    real = sweep_point.evaluate
+
+    def seen(study, names, values, key):      # runs in a worker only if it was forked
+        import gc
+        import os
+
+        from distributed import get_worker
+        row = real(study, names, values, key)
+        callbacks = get_worker().periodic_callbacks
+        row["error"] = (f"pid {os.getpid()} profile {'profile' in callbacks} "
+                        f"frozen {gc.get_freeze_count() > 0}")
+        return row
+    monkeypatch.setattr(sweep_point, "evaluate", seen)
+    rows = sweep(TEACH, vary={"wn": [7.8, 8.6]}, inputs=SAVED, engine="dask", workers=2,
+                 max_virtual_seconds=0.5)
+    assert len(rows) == 2
+    for r in rows:
+        assert r["error"].startswith("pid "), f"not a forked worker: {r['error']!r}"
+        pid, profile, frozen = r["error"].split()[1::2]
+        assert int(pid) != os.getpid() and profile == "False" and frozen == "True", r["error"]
 
 
 def test_an_existing_cluster_by_its_scheduler_address(tmp_path, capsys):
