@@ -337,6 +337,11 @@ class BDOS:
         return DIRECTORY_CODE
 
     def _rename(self, fcb):
+        # DRI's rename (function 23) renames every directory entry of the old name and
+        # checks nothing about the new one; two entries may then share a name, which a
+        # host folder cannot hold, so an existing new name is replaced here.  MBASIC's
+        # and BRUN's NAME open the new name first (function 15, traced under DRI's
+        # BDOS) and say File already exists themselves, so they never get here so.
         old = self._file(fcb)
         mem = self.sys.mem
         new = name11(mem, fcb + 16)

@@ -1,0 +1,3 @@
+10 LINE INPUT "NAME, AGE: ";L$
+20 P=INSTR(L$,",")
+30 PRINT "NAME=";LEFT$(L$,P-1);" AGE=";VAL(MID$(L$,P+1))

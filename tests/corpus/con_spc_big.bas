@@ -1,0 +1,2 @@
+10 PRINT "A";SPC(100);"B"
+20 PRINT SPC(255);"C"

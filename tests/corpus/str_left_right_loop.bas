@@ -1,0 +1,2 @@
+10 A$="ABCDEF"
+20 FOR I=0 TO 7:PRINT "[";LEFT$(A$,I);"|";RIGHT$(A$,I);"]":NEXT

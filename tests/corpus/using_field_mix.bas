@@ -1,0 +1,4 @@
+10 PRINT USING "NAME: \        \ AGE: ###";"JONATHAN SMITH";42
+20 PRINT USING "!.!.";"JOHN";"QUINCY"
+30 PRINT USING "&=###.#";"PI";3.14159
+40 PRINT USING "**#,###.##";1234.5;-5
