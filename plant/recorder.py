@@ -160,7 +160,10 @@ def sample_many(arm, ts, t_end: float | None = None) -> list[tuple[float, dict]]
     """``[(t, arm.sample(t)) for t in ts]``, computed at once; ``ts`` sorted, each at or
     after the flexible axis's commit time and before any later command.  Commits the
     recorder's state (flexible axis, integrators) to the last breakpoint <= ts[-1]
-    (with no samples, to the last breakpoint <= ``t_end``)."""
+    (with no samples, to the last breakpoint <= ``t_end``).
+
+    Long, and kept so: one vectorised pass (commit points, then every sample from its
+    commit) whose stages share a dozen arrays; the self-contained stages are apart."""
     ts = np.asarray(ts, float)
     if len(ts) == 0 and t_end is None:
         return []
