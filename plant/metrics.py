@@ -61,13 +61,6 @@ def residual_peak(t, v, t_last: float, window: float = WINDOW_S,
     return float(np.max(np.abs(_inside(t, v, t_last, window, settled))))
 
 
-def peak_to_peak(t, v, t_last: float, window: float = WINDOW_S) -> float:
-    t = np.asarray(t, float)
-    v = np.asarray(v, float)
-    inside = (t >= t_last) & (t <= t_last + window)
-    return float(v[inside].max() - v[inside].min())
-
-
 # ---------------------------------------------------------------- the figures' metrics (retro
 # figures)
 # One definition each, used by every figure of ``retro figures`` and by the tests.

@@ -76,11 +76,6 @@ def _range(lo, hi, open_lo) -> str:
     return f"{'(' if open_lo else '['}{lo:g}, {hi:g}]"
 
 
-def positive(text: str) -> float:
-    """A finite number > 0."""
-    return number_in(0.0, None, open_lo=True)(text)
-
-
 def whole_in(lo: int, hi: int):
     """A whole number in lo..hi."""
     def check(text: str) -> int:

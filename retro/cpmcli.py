@@ -21,7 +21,7 @@ from . import cliargs
 from .realengine import LineEnds, typed_keys
 from .runargs import machine_options
 
-USAGE, FAILED, BUDGET, WARMBOOT, INTERRUPTED = 2, 1, 3, 4, 130
+USAGE, FAILED, BUDGET, INTERRUPTED = 2, 1, 3, 130
 _ADDRESS = re.compile(r"(?<= at address )[0-9A-F]{4}")
 
 

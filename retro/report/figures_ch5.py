@@ -40,7 +40,7 @@ FAR_LEFT_X = 5.0
 INSENSITIVE_PCT = 50.0
 
 
-def _plot(out, fmt, fid, title, j, sw, T12_label, csv_extra=()):
+def _plot(out, fmt, fid, title, j, sw, T12_label):
     n = int(4.0 / DT)
     t, y, y0 = j["t"][:n], j["y"][:n], j["y0"][:n]
     write_csv(out / f"fig_{fid.replace('.', '_')}.csv", ["t_s", "y_compensated", "y_uncompensated"],
