@@ -188,7 +188,9 @@ def test_the_machine_owns_the_clock_and_a_run_counts_on_it():
     m.clock.advance(500)                      # time passed before the program started
     compiled = compile_program(parse_program("10 CALL PORTS\n20 X = 1\n"), "bascom")
     run = Run(compiled, "bascom", Console(out=io.StringIO(), lines=iter([])), machine=m)
-    assert run.tstates == m.clock.tstates == 500
+    # the run starts with BRUN's start-up before its first line (retro/basic/startup.py)
+    assert compiled.startup > 0
+    assert run.tstates == m.clock.tstates == 500 + compiled.startup
     run.run()
     assert run.tstates == m.clock.tstates > 500 + 27
     assert m.bus.events[0].tstates > 500      # PORTS' OUT, on the same count

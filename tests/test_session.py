@@ -30,8 +30,9 @@ RUNS = {
 # before the first line (every listing's log later by its measured start-up); INPUT of
 # a string or an integer, IF R$ = "...", FOR's limit (a constant, an integer, an
 # element) and elements indexed by a single, as the real TEACH's trace and the
-# oracle's lines measure them
-TEACH_EVENTS_SHA256 = "4fc4fcfa6d385c640be3739f173aba4c66c817b02fa04d034a169bfc6b07b6c3"
+# oracle's lines measure them; an integer element with constant subscripts set to a
+# constant (LXI H / SHLD)
+TEACH_EVENTS_SHA256 = "135df3c67e3d711bae66696e55a752f5b47fb7b90c0dd1e028eca13bd3661fe9"
 
 
 @pytest.mark.parametrize("name", sorted(RUNS))

@@ -60,9 +60,8 @@ def test_the_same_positions_and_valve_outs_and_end(runs):
     assert all(abs(a - b) <= 0.02 * b for a, b in pairs)
 
 
-@pytest.mark.xfail(strict=True, reason="3 of 11,898 gaps are 0.8-1.5 % off: the first "
-                   "(the INPUTs and the saved routine's set-up, +0.9 %), two around "
-                   "subroutine 7000/8000 (-0.8 %, +1.5 %)")
+@pytest.mark.xfail(strict=True, reason="2 of 11,898 gaps are 0.8-1.5 % off: two around "
+                   "subroutines 7000/8000 (-0.8 %, +1.5 %)")
 def test_every_gap_between_valve_outs_within_half_a_percent(runs):
     (_, ours), (_, real) = runs
     for k, (a, b) in enumerate(zip(_gaps(ours), _gaps(real))):

@@ -155,9 +155,18 @@ def charge_let(c, s: m.Let, type_: str) -> bool:
     """``X = constant``: with a single X BASCOM keeps the constant in memory and moves
     it as it moves a variable (``$FASA``: 313 T, as ``A = B``); with an integer X it is
     LXI H / SHLD, a minus folded into the constant (26 T; bascom_if_shapes.csv's
-    ``I=k`` and ``E%=k`` lines).  True when charged."""
+    ``I=k`` and ``E%=k`` lines; an integer element with constant subscripts too).  True
+    when charged."""
     k = _const(s.expr)
-    if c.dialect != "bascom" or not isinstance(s.target, m.Var) or k is None:
+    if c.dialect != "bascom" or k is None:
+        return False
+    if isinstance(s.target, m.Index):
+        # A%(1) = 91: the element's address is a constant too, LXI H / SHLD as for
+        # E% = k (the real TEACH's saved routine, lines 600-818: 26 T each)
+        if not (type_ == "int" and type(k) is int
+                and all(type(_const(x)) is int for x in s.target.subscripts)):
+            return False
+    elif not isinstance(s.target, m.Var):
         return False
     if type_ == "sng":
         c.em.cost(_P["LET.sng"] + _P["load.sng"])
