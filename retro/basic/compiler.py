@@ -65,6 +65,7 @@ class ProgramCompiler:
         self.calls: list[tuple[str, int, int]] = []
         self.errors: list[tuple[int, str, str]] = []
         self.warnings = 0                           # of the errors, those only warnings
+        self.array_first_use: dict = {}             # key -> (line, text) of its first use
         self.em = Emitter()
         self.line_labels: dict[int, int] = {}
         self.exprs = ExprCompiler(self)
@@ -109,6 +110,8 @@ class ProgramCompiler:
                 raise CompileFault("BS")
         py = "a" + key
         self.arrays[py] = (key, {"i": "int", "s": "sng", "d": "dbl", "t": "str"}[key[0]])
+        if key not in self.array_first_use and self.line_obj is not None:
+            self.array_first_use[key] = (self.current_line, self.line_obj.text)
         return py
 
     def constant(self, value) -> str:

@@ -234,8 +234,7 @@ class ExprCompiler:
                 c = add if c is None else mbf.sadd(c, add)
             else:
                 if op == "/":
-                    if not b:
-                        return None          # left to the division (its /0)
+                    # making 1/0 is the compiler's Division by zero (measured: X/0)
                     b = mbf.sdiv(1.0, b)
                 k = b if k is None else mbf.smul(k, b)
                 c = None if c is None else mbf.smul(c, b)

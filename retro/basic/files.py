@@ -291,7 +291,16 @@ class Files:
         start = (rec - 1) * f.reclen
         if put:
             if len(f.data) < start:       # records skipped over: never written
-                f.data.extend(bytes([EMPTY]) * (start - len(f.data)))
+                # whole CP/M sectors skipped hold the formatted E5H; the rest of the
+                # sector the file ended in, and the start of the one written now, are
+                # the runtime's zeroed buffer (measured: record 1 of 8 bytes after a PUT
+                # of record 3 reads 0; a skipped 128-byte record reads 229)
+                end = len(f.data)
+                tail = min(-end % RECORD, start - end)
+                head = min(start % RECORD, start - end - tail)
+                f.data.extend(bytes(tail))
+                f.data.extend(bytes([EMPTY]) * (start - end - tail - head))
+                f.data.extend(bytes(head))
             f.data[start:start + f.reclen] = f.buffer
         else:
             chunk = f.data[start:start + f.reclen]

@@ -24,8 +24,14 @@ def _mid_assign(c, s: m.MidAssign):
 
 def _option_base(c, s: m.OptionBase):
     charge(c, "other")
-    if c.dialect == "bascom" and c.__dict__.get("dimmed"):
-        raise CompileFault("DD")          # after a DIM the arrays are laid out
+    if c.dialect == "bascom" and (c.__dict__.get("dimmed") or c.array_first_use):
+        # after a DIM, or a use, the arrays are laid out; an array only used so far is
+        # then "not dimensioned" where it was used (measured: A(1)=1 then OPTION BASE 1
+        # is ND at the use, DD here)
+        for key, (line, text) in c.array_first_use.items():
+            if key not in c.dimmed:
+                c.errors.append((line, "ND", text))
+        raise CompileFault("DD")
     c.option_base = s.base
     c.em.emit(f"OPTBASE_({s.base})")
 

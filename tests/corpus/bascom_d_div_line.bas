@@ -1,0 +1,3 @@
+10 A=0
+20 PRINT "X"
+30 PRINT 5/A

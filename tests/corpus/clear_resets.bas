@@ -1,0 +1,5 @@
+10 A=5:B$="X":DIM C(3):C(1)=7
+20 CLEAR
+30 PRINT A;"[";B$;"]";C(1)
+40 DIM C(20)
+50 PRINT "REDIM OK"

@@ -1,0 +1,2 @@
+10 PRINT "Q"
+20 ERROR 100

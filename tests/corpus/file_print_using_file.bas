@@ -1,0 +1,4 @@
+10 OPEN "O",#1,"U.TXT"
+20 PRINT #1,USING "##.## & !";3.14159;"AB";"CD"
+30 CLOSE
+40 OPEN "I",#1,"U.TXT":LINE INPUT #1,L$:PRINT "[";L$;"]":CLOSE

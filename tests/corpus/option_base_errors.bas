@@ -1,0 +1,1 @@
+10 OPTION BASE 2

@@ -1,0 +1,4 @@
+10 A#=1.1:B#=2.2
+20 PRINT A#+B#;A#*B#;B#/A#;B#-A#
+30 C=A#+B#:PRINT C
+40 PRINT A#=1.1;CSNG(A#)=1.1

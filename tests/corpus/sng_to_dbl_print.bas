@@ -1,0 +1,3 @@
+10 A=0.1:B#=A:PRINT B#
+20 C#=0.1#:PRINT C#;CSNG(C#)
+30 D#=1/3:PRINT D#
