@@ -15,8 +15,8 @@ keeps what it did: the console output, the variables, the bus events, the arm's 
     ['WHEN', 'T1', '=', '.114063']
 
 Problems with the spec itself (a file that cannot be read, a bad pose, a BASCOM compile
-error, a CALL to a routine that is not linked) raise ``SessionError``, which carries the
-exit status the command line gives them and the lines it prints on stderr.
+error) raise ``SessionError``, which carries the exit status the command line gives them
+and the lines it prints on stderr.
 
 ``RunSpec(engine='real')`` runs the real BASCOM/L80 or MBASIC instead
 (``retro/realengine.py``, ``RETRO_BINARIES``) on the same machine and recorders; there
