@@ -44,8 +44,6 @@ KNOWN = {
     ("fre_string_garbage", "bascom"): "BASCOM's string space (FRE(\"\")) is not modelled",
     ("fre_clear_dummy", "bascom"): "BASCOM's string space (FRE(\"\")) is not modelled",
     ("string_space_fill", "bascom"): "BASCOM's string space (FRE(\"\")) is not modelled",
-    ("tan_small", "bascom"): "BASCOM's single divide keeps a quotient near 2^-127 that "
-                             "MBASIC's FDIV flushes to 0 (TAN(1E-8)); not modelled",
     ("bascom_fold_more", "mbasic"): "MKS$ of a zero quotient keeps the FAC's leftover "
                                     "mantissa bytes (0,0,32,0); not modelled",
     ("val_str_edge", "bascom"): "BASCOM's VAL of a 21-digit string ends one unit lower "
@@ -53,6 +51,11 @@ KNOWN = {
     ("val_long_digits", "bascom"): "BASCOM's VAL of a long digit string is not MBASIC's "
                                    "(3.14159265358979 exact where MBASIC ends in ...791); "
                                    "its double arithmetic is not followed yet",
+    ("tiny_quotients", "mbasic"): "results near 2^-128: MKS$ of a zero keeps the FAC's "
+                                  "leftover bytes, a product of exponent byte 1; not "
+                                  "modelled",
+    ("tiny_quotients", "bascom"): "results near 2^-128 (exponent byte 1 and below) and "
+                                  "zeros' leftover bytes; not modelled",
     ("mem_for_gosub_deep", "bascom"): "BASCOM's stack with FOR loops inside the GOSUBs "
                                       "(19292 levels, not 19335) is not modelled",
 }

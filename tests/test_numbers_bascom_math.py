@@ -80,8 +80,9 @@ def test_retro_matches_every_measured_result():
     assert not bad, f"{len(bad)} of {len(ROWS)} differ, e.g. {bad[:5]}"
 
 
-@pytest.mark.xfail(strict=True, reason="FDIV underflow of a 2^-126 dividend (see test)")
 def test_tan_of_tiny_arguments():
+    # SIN's 2^-126 value over COS: BASCOM's divide keeps the quotient MBASIC's FDIV
+    # flushes (mathb.sdiv_bascom)
     rows = [r for r in ROWS if _known_difference(r)]
     assert rows and all(_retro(r) == r["result"] for r in rows)
 

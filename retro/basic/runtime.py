@@ -14,7 +14,7 @@ from fractions import Fraction
 from functools import partial
 
 from ..machine.errors import MachineFault
-from ..numbers import fin, mathfn, mbf, using
+from ..numbers import fin, mathb, mathfn, mbf, using
 from ..numbers.errors import DivisionByZero, IllegalFunctionCall, MathError, Overflow
 from . import loopcost, memory, ops, sngcost
 from .arrays import BasicArray
@@ -159,6 +159,8 @@ class Run:
             # the raw multiply stays MBASIC's (the fast path); on its overflow the
             # guarded code redoes the statement with SMUL, which gives BASCOM's product
             ns.update(SMUL=ops.Arith(self._soft_fault, dialect).soft2(ops.smul_bascom))
+            ns.update(SDIV=ops.Arith(self._soft_fault, dialect).soft2(mathb.sdiv_bascom),
+                      RSDIV=mathb.sdiv_bascom)
             ns.update(IMOD=ops.imod_bascom, RIMOD=ops.imod_bascom,
                       F_INSTR=ops.f_instr_bascom, F_CONCAT=ops.concat_bascom,
                       F_HEX_S=partial(ops.f_hex, wrap=True),

@@ -31,8 +31,9 @@ from __future__ import annotations
 
 import math
 
-from . import errors, mathfn
+from . import errors, mathfn, mbf
 from .mathfn import _evaluate, _exp2, _poly, _polyx  # noqa: F401  (shared machinery)
+from .sng import s_from_float
 
 _h = float.fromhex
 
@@ -150,8 +151,22 @@ def scos(x: float) -> float:
     return _evaluate(_cos, x)
 
 
+def sdiv_bascom(a: float, b: float) -> float:
+    """a / b as the BASCOM runtime divides: MBASIC's FDIV, except that a quotient
+    FDIV flushes to 0 on its exponent check is kept when it is a single of exponent
+    byte 2 or more (measured through MKS$: 1E-38/1 keeps 1E-38, 1E-38/2 is 0;
+    TAN(1E-8) is SIN's 2^-126 value over COS, 9.23231E-39)."""
+    q = mbf.sdiv(a, b)
+    if q or not a:
+        return q
+    r = s_from_float(a / b)
+    return r if abs(r) >= 2.0 ** -127 else 0.0
+
+
 def _tan(run, x: float) -> float:
-    return run.div(_sin(run, x), _cos(run, x))
+    s, c = _sin(run, x), _cos(run, x)
+    q = run.div(s, c)
+    return q if q or not s else sdiv_bascom(s, c)
 
 
 def stan(x: float) -> float:
