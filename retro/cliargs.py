@@ -133,7 +133,9 @@ def output_dir(text: str) -> Path:
 
 
 def folder(text: str) -> Path:
-    """A folder that exists."""
+    """A folder that exists (an empty name is none: not the current folder)."""
+    if not text:
+        raise argparse.ArgumentTypeError("an empty name is no folder")
     path = Path(text)
     if not path.is_dir():
         raise argparse.ArgumentTypeError(f"{text}: no such folder" if not path.exists()

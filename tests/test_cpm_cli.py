@@ -2,6 +2,8 @@
 
 from pathlib import Path
 
+import pytest
+
 from retro.cli import main
 from retro.machine.asm80 import assemble
 
@@ -84,3 +86,16 @@ def test_oracle_compare_says_where_the_interpreter_differs():
     assert verdict.startswith("differs at output line 2")
     refused = compare_with_interpreter("10 A=1/0\n", "bascom", [], RealRun("", "refused"))
     assert refused == "same (both refuse)"
+
+
+def test_an_empty_drive_name_is_a_usage_error(tmp_path, capsys, monkeypatch):
+    """``--drive ""`` is no folder: it must not make the current folder drive A: (and
+    copy PROGRAM.COM into it)."""
+    (tmp_path / "T.COM").write_bytes(bytes([0xC9]))                       # RET
+    here = tmp_path / "here"
+    here.mkdir()
+    monkeypatch.chdir(here)
+    with pytest.raises(SystemExit) as refused:
+        main(["cpm", str(tmp_path / "T.COM"), "--drive", "", "--plant", "none"])
+    assert refused.value.code == 2 and "an empty name is no folder" in capsys.readouterr().err
+    assert list(here.iterdir()) == []
