@@ -1,0 +1,8 @@
+10 DIM I$(10),P(10)
+20 N=0
+30 READ A$,B:IF A$="*" THEN 60
+40 N=N+1:I$(N)=A$:P(N)=B:GOTO 30
+60 T=0:FOR K=1 TO N:PRINT USING "\        \ $$##.##";I$(K);P(K):T=T+P(K):NEXT
+70 PRINT USING "TOTAL      $$###.##";T
+80 PRINT USING "TAX 6%     $$###.##";T*.06
+90 DATA MILK,1.29,BREAD,.99,EGGS,2.5,CHEESE,4.75,*,0
