@@ -151,8 +151,17 @@ def test_the_fast_forms_are_the_feature_forms():
 
     from retro.numbers import mbf
     r = random.Random(19)
-    for k in range(5000):
-        a, b = (mbf.sadd(r.choice((1, -1)) * r.uniform(.5, 1) * 2.0 ** r.randint(-20, 20), 0.0)
+    for k in range(20000):
+        if k % 2:
+            a, b = (mbf.sadd(r.choice((1, -1)) * r.uniform(.5, 1) * 2.0 ** r.randint(-20, 20),
+                             0.0) for _ in range(2))
+        else:
+            # mantissas of few bits or all ones: NORMAL's byte-wise finish, the rounding
+            # carried through whole bytes
+            a, b = (r.choice((1, -1)) * 2.0 ** r.randint(-44, -4) * (
+                ((1 << 23) | sum(1 << r.randrange(24) for _ in range(r.randint(0, 3))))
+                if r.random() < .5 else
+                (0xFFFFFF ^ sum(1 << r.randrange(23) for _ in range(r.randint(0, 2)))))
                 for _ in range(2))
         if k % 9 == 0:
             b = -a

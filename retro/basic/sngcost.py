@@ -165,9 +165,15 @@ class _Costed:
         self.t = self.na = self.ns = self.nm = self.nd = 0
         self.whole = None
 
+    # each operation's _safe written out: a call less per operation
     def add(self, a, b):
         self.na += 1
-        r = _safe(_sadd, a, b)
+        try:
+            r = _sadd(a, b)
+        except errors.MathError as e:
+            if e.fatal:
+                raise
+            r = e.value if e.value is not None else 0.0
         self.t += _add_fast(a, b, False, r) - LINE2
         return r
 
@@ -175,18 +181,33 @@ class _Costed:
         self.ns += 1
         if self.whole is None and b == int(b):
             self.whole = b
-        r = _safe(_ssub, a, b)
+        try:
+            r = _ssub(a, b)
+        except errors.MathError as e:
+            if e.fatal:
+                raise
+            r = e.value if e.value is not None else 0.0
         self.t += _add_fast(-b if b else 0.0, a, True, r) - LINE2
         return r
 
     def mul(self, a, b):
         self.nm += 1
         self.t += _mul_fast(b, a) - LINE2
-        return _safe(_smul, a, b)
+        try:
+            return _smul(a, b)
+        except errors.MathError as e:
+            if e.fatal:
+                raise
+            return e.value if e.value is not None else 0.0
 
     def div(self, a, b):
         self.nd += 1
-        q = _safe(_sdiv, a, b)
+        try:
+            q = _sdiv(a, b)
+        except errors.MathError as e:
+            if e.fatal:
+                raise
+            q = e.value if e.value is not None else 0.0
         self.t += _div_fast(a, b, q) - LINE2
         return q
 
@@ -360,80 +381,13 @@ def _m24(x: float) -> tuple[int, int]:
     return int(_ldexp(abs(f), 24)), e + 128
 
 
-def _fadd_t(rm: int, re: int, fm: int, fe: int, unlike: bool) -> int:
-    """loopcost._fadd's T-states (BASCOM: no fast shift) for non-zero operands given as
-    (mantissa, exponent): ``r`` in the registers, ``f`` in the FAC."""
-    t = 55                                        # 14 + 27 + 14
-    if fe < re:
-        t += 239                                  # the swap
-        rm, re, fm, fe = fm, fe, rm, re
-    n = fe - re
-    t += 7
-    if n >= 25:
-        return t + 11
-    t += 169 + 56 + 49 * (n >> 3) + 80 * (n & 7) + 29     # UNPACK, SHIFTR, MOV ORA LXI JP
-    v = (rm << 8) >> n                            # c,d,e and the rounding byte b
-    b = v & 0xFF
-    if not unlike:
-        t += 95
-        s = fm + (v >> 8)
-        if s >> 24:
-            t += 140
-            b = ((s & 1) << 7) | (b >> 1)
-            s >>= 1
-        m = s
-    else:
-        t += 71
-        r = (fm << 8) - v
-        if r < 0:
-            t += 115
-            r = -r
-        else:
-            t += 11
-        t += 14
-        sh = 0
-        while True:                               # NORMAL: whole zero bytes
-            t += 24
-            if r >> 24:
-                break
-            t += 49
-            r = (r << 8) & 0xFFFFFFFF
-            sh -= 8
-            if sh == -32:
-                return t + 27
-        small = False
-        while not r & 0x80000000:
-            t += 33
-            if not r & 0xFFFFFF:
-                k = 8 - (r >> 24).bit_length()
-                t += 5 + 19 * (k + 1) + 24
-                sh -= k
-                r = ((r >> 24) << k) << 24
-                small = True
-                break
-            t += 43
-            sh -= 1
-            r = (r << 1) & 0xFFFFFFFF
-        if not small:
-            t += 10
-        t += 29 + (44 if sh else 0)
-        b = r & 0xFF
-        m = r >> 8
-    t += 135
-    if b & 0x80:
-        e = m & 0xFF
-        d = (m >> 8) & 0xFF
-        c = (m >> 16) & 0xFF
-        t += 11 + (11 if e != 0xFF else 21 if d != 0xFF else 31 if c != 0xFF else 53)
-    return t
-
-
 def _refresh() -> None:
     """Bind the fitted constants to module globals (the fast forms read them; the fit
     tool calls this after it changes the dicts)."""
     global _M_ZERO_LEFT, _M_ZERO_RIGHT, _M_BASE, _M_BYTE, _M_BIT, _M_NORM, _M_ROUND
     global _M_NEG, _M_LEFTNEG, _A_ZERO_LEFT, _A_ZERO_RIGHT, _A_CANCEL, _A_SUB, _A_NORM
     global _A_SHIFTED, _A_PATH, _D_ZERO, _D_BASE, _D_BIT, _D_BELOW, _D_NEG
+    global _M_BYTE2, _M_BYTE3
     m, a, d = (lambda k: _MUL.get(k, 0)), (lambda k: _ADD.get(k, 0)), (lambda k: _DIV.get(k, 0))
     _M_ZERO_LEFT, _M_ZERO_RIGHT, _M_BASE, _M_BYTE, _M_BIT = (
         m("zero.left"), m("zero.right"), m("base"), m("byte"), m("bit"))
@@ -445,23 +399,107 @@ def _refresh() -> None:
                for u in (False, True) for w in (False, True) for n in (False, True)}
     _D_ZERO, _D_BASE, _D_BIT, _D_BELOW, _D_NEG = (
         d("zero"), d("base"), d("bit"), d("below"), d("neg"))
+    _M_BYTE2, _M_BYTE3 = _M_BASE + 2 * _M_BYTE, _M_BASE + 3 * _M_BYTE
+
+
+# the alignment before FADD's add (UNPACK, SHIFTR, MOV ORA LXI JP) by the shift n
+_ALIGN = tuple(169 + 56 + 49 * (n >> 3) + 80 * (n & 7) + 29 for n in range(25))
 
 
 def _add_fast(reg: float, fac: float, sub: bool, r: float) -> int:
-    """``fac + reg`` (``reg`` negated already for a subtract) whose result is ``r``."""
+    """``fac + reg`` (``reg`` negated already for a subtract) whose result is ``r``:
+    loopcost._fadd's T-states for BASCOM (no fast shift; ``r`` in the registers, ``f``
+    in the FAC after the swap) and the glue, written out on the 24-bit mantissas (a
+    function's cost runs a dozen of these): NORMAL's bit loop in one step unless the
+    low bytes run out on the way."""
     if not reg or not fac:
         return _A_ZERO_LEFT if not fac else _A_ZERO_RIGHT
     if not r:
         return _A_CANCEL
-    fr, ee = _frexp(reg)
+    fr, re_ = _frexp(reg)
     ff, fe = _frexp(fac)
     unlike = (reg < 0) != (fac < 0)
-    t = _fadd_t(int(_ldexp(abs(fr), 24)), ee, int(_ldexp(abs(ff), 24)), fe, unlike) + \
-        _A_PATH[unlike, fe < ee, r < 0]
-    if sub:
-        t += _A_SUB
+    swap = fe < re_
+    t = _A_PATH[unlike, swap, r < 0] + (_A_SUB if sub else 0)
+    if swap:
+        t += 294                                  # 14 + 27 + 14, the swap
+        fr, re_, ff, fe = ff, fe, fr, re_
+    else:
+        t += 55
+    n = fe - re_
+    if n >= 25:
+        t += 18
+    else:
+        t += 7 + _ALIGN[n]
+        v = (int(abs(fr) * 16777216.0) << 8) >> n     # c,d,e and the rounding byte b
+        fm = int(abs(ff) * 16777216.0)
+        if not unlike:
+            s = fm + (v >> 8)
+            if s >> 24:
+                t += 95 + 140 + 135
+                b = ((s & 1) << 7) | (v & 0xFE) >> 1
+                m = s >> 1
+            else:
+                t += 95 + 135
+                b = v & 0xFF
+                m = s
+        else:
+            w = (fm << 8) - v
+            if w < 0:
+                t += 71 + 115 + 14
+                w = -w
+            else:
+                t += 71 + 11 + 14
+            # NORMAL: whole zero bytes first (w is not zero: the result is not)
+            t += 24
+            sh = 0
+            while not w >> 24:
+                t += 73
+                w = (w << 8) & 0xFFFFFFFF
+                sh -= 8
+                if sh == -32:                   # (only for operands not singles)
+                    shift = max(re_, fe) - _frexp(r)[1]
+                    return t + 3 + (_A_NORM * shift + _A_SHIFTED if shift > 0 else 0)
+            k = 32 - w.bit_length()                     # bits to shift
+            if k and not w & ((1 << (25 - k)) - 1):
+                # the low bytes run out on the way: the byte-wise finish
+                small = False
+                while not w & 0x80000000:
+                    t += 33
+                    if not w & 0xFFFFFF:
+                        j = 8 - (w >> 24).bit_length()
+                        t += 5 + 19 * (j + 1) + 24
+                        sh -= j
+                        w = ((w >> 24) << j) << 24
+                        small = True
+                        break
+                    t += 43
+                    sh -= 1
+                    w = (w << 1) & 0xFFFFFFFF
+                if not small:
+                    t += 10
+            else:
+                t += 76 * k + 10
+                sh -= k
+                w = (w << k) & 0xFFFFFFFF
+            t += 29 + (44 if sh else 0) + 135
+            b = w & 0xFF
+            m = w >> 8
+            shift = max(re_, fe) - _frexp(r)[1]
+            if shift > 0:
+                t += _A_NORM * shift + _A_SHIFTED
+        if b & 0x80:
+            if m & 0xFF != 0xFF:
+                t += 22
+            elif m & 0xFF00 != 0xFF00:
+                t += 32
+            elif m & 0xFF0000 != 0xFF0000:
+                t += 42
+            else:
+                t += 64
+        return t
     if unlike:
-        shift = max(ee, fe) - _frexp(r)[1]
+        shift = max(re_, fe) - _frexp(r)[1]
         if shift > 0:
             t += _A_NORM * shift + _A_SHIFTED
     return t
@@ -470,14 +508,17 @@ def _add_fast(reg: float, fac: float, sub: bool, r: float) -> int:
 def _mul_fast(fac: float, reg: float) -> int:
     if not fac or not reg:
         return _M_ZERO_LEFT if not fac else _M_ZERO_RIGHT
-    ma = int(_ldexp(abs(_frexp(fac)[0]), 24))
-    p = ma * int(_ldexp(abs(_frexp(reg)[0]), 24))
-    t = _M_BASE + _M_BYTE * (1 + ((ma & 0xFF) != 0) + ((ma & 0xFF00) != 0)) + \
-        _M_BIT * ma.bit_count()
+    ma = int(abs(_frexp(fac)[0]) * 16777216.0)
+    p = ma * int(abs(_frexp(reg)[0]) * 16777216.0)
+    t = _M_BYTE3 if ma & 0xFF else _M_BYTE2
+    if not ma & 0xFF00:
+        t -= _M_BYTE
+    t += _M_BIT * ma.bit_count()
     if p < 0x800000000000:
         t += _M_NORM
-        p <<= 1
-    if (p >> 23) & 1:
+        if (p >> 22) & 1:
+            t += _M_ROUND
+    elif (p >> 23) & 1:
         t += _M_ROUND
     if fac < 0:
         t += _M_LEFTNEG
@@ -491,7 +532,7 @@ def _mul_fast(fac: float, reg: float) -> int:
 def _div_fast(a: float, b: float, q: float) -> int:
     if not a or not q:
         return _D_ZERO
-    t = _D_BASE + _D_BIT * int(_ldexp(abs(_frexp(q)[0]), 24)).bit_count()
+    t = _D_BASE + _D_BIT * int(abs(_frexp(q)[0]) * 16777216.0).bit_count()
     if abs(_frexp(a)[0]) < abs(_frexp(b)[0]):
         t += _D_BELOW
     if (a < 0) != (b < 0):
