@@ -243,3 +243,41 @@ def test_trident2_shapes_not_yet_within_one_percent(shape_lines, source):
     for s, measured, ours in shape_lines:
         if s == source:
             assert abs(ours - measured) <= 0.01 * measured, (s, OFF_SHAPES[s], ours, measured)
+
+
+def test_a_costed_function_leaves_the_raw_functions_value():
+    """The compiled code's raw SIN ... ^ read the value a costed run of the same argument
+    left (sngcost.VALUES): it is what the raw function computes; a run with a fault (EXP's
+    overflow, LOG of a negative) leaves none, so the raw function computes and raises."""
+    import random
+
+    from retro.numbers import errors, mathb, mathfn
+    raw = {"SIN": mathb.ssin, "COS": mathb.scos, "TAN": mathb.stan, "ATN": mathb.satn,
+           "SQR": mathb.ssqr, "LOG": mathb.slog, "EXP": mathb.sexp, "POW": mathb.spow}
+    r = random.Random(14)
+    hits = 0
+    for _ in range(3000):
+        name = r.choice(sorted(raw))
+        args = tuple(mathfn.frcsng(r.choice((1, -1)) * r.uniform(.5, 1) * 2.0 ** r.randint(-30, 8))
+                     for _ in range(2 if name == "POW" else 1))
+        sc.VALUES.clear()
+        sc.fn_value_cost.cache_clear()
+        sc.fn_value_cost(name, *args)
+        if (name, *args) in sc.VALUES:
+            hits += 1
+            assert sc.VALUES[(name, *args)] == raw[name](*args), (name, args)
+    assert hits > 2000
+    for name, args in (("EXP", (100.0,)), ("LOG", (-1.0,)), ("POW", (0.0, -1.0))):
+        sc.VALUES.clear()
+        sc.fn_value_cost.cache_clear()
+        sc.fn_value_cost(name, *args)
+        assert not sc.VALUES
+        with pytest.raises(errors.MathError):
+            raw[name](*args)
+    shared = sc.shared_functions({k: raw[n] for n, k in sc._SHARED.items()})
+    sc.VALUES[("SIN", 1.0)] = 0.25                  # read, not computed
+    try:
+        assert shared["RSIN"](1.0) == 0.25 and shared["RSIN"](2.0) == mathb.ssin(2.0)
+    finally:
+        sc.VALUES.clear()
+    assert shared["EXP"] is shared["REXP"]

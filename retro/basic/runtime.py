@@ -168,6 +168,7 @@ class Run:
                       F_MID_S=ops.f_mid_bascom, F_ABS=ops.f_abs_bascom,
                       # BASCOM: an EXP overflow, a 0^-1 stop the program
                       EXP=ns["REXP"], POW=ns["RPOW"])
+            ns.update(sngcost.shared_functions(ns))     # a value the costing computed
         if dialect == "bascom" and "D" in compiled.switches:
             checked_ops = ops.bascom_checked_int_ops()
             ns.update(checked_ops)

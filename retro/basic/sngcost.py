@@ -157,13 +157,15 @@ _sadd, _ssub, _smul, _sdiv = mbf.sadd, mbf.ssub, mbf.smul, mbf.sdiv
 class _Costed:
     """A ``run`` for retro.numbers.mathb's routines: each operation charged as above
     (mathb passes the register operand first, the FAC second), counted by kind, and
-    the first whole number subtracted (the routine's INT) kept."""
+    the first whole number subtracted (the routine's INT) kept; ``fault``: a soft fault
+    happened (the value is then not what the raw function gives)."""
 
-    __slots__ = ("t", "na", "ns", "nm", "nd", "whole")
+    __slots__ = ("t", "na", "ns", "nm", "nd", "whole", "fault")
 
     def __init__(self):
         self.t = self.na = self.ns = self.nm = self.nd = 0
         self.whole = None
+        self.fault = False
 
     # each operation's _safe written out: a call less per operation
     def add(self, a, b):
@@ -173,6 +175,7 @@ class _Costed:
         except errors.MathError as e:
             if e.fatal:
                 raise
+            self.fault = True
             r = e.value if e.value is not None else 0.0
         self.t += _add_fast(a, b, False, r) - LINE2
         return r
@@ -186,6 +189,7 @@ class _Costed:
         except errors.MathError as e:
             if e.fatal:
                 raise
+            self.fault = True
             r = e.value if e.value is not None else 0.0
         self.t += _add_fast(-b if b else 0.0, a, True, r) - LINE2
         return r
@@ -198,6 +202,7 @@ class _Costed:
         except errors.MathError as e:
             if e.fatal:
                 raise
+            self.fault = True
             return e.value if e.value is not None else 0.0
 
     def div(self, a, b):
@@ -207,11 +212,13 @@ class _Costed:
         except errors.MathError as e:
             if e.fatal:
                 raise
+            self.fault = True
             q = e.value if e.value is not None else 0.0
         self.t += _div_fast(a, b, q) - LINE2
         return q
 
     def overflow(self, value):
+        self.fault = True
         return value
 
     def path(self) -> str:
@@ -268,7 +275,49 @@ def fn_value_cost(name: str, *args: float) -> tuple[float, int]:
         value, run = fn_path(name, *args)
     except errors.MathError as e:
         return (e.value if e.value is not None else 0.0), _glue(name, "")
+    if not run.fault:
+        if len(VALUES) >= 4096:
+            VALUES.clear()
+        VALUES[(name, *args)] = value
     return value, _glue(name, run.path()) + run.t + _dot(_INT, int_features(run.whole))
+
+
+# The compiled code charges a function (above) just before it computes it: the costed
+# run's value, when no fault happened in it, is the raw function's (the same operations
+# in the same order), so the raw function reads it instead of computing it again.
+VALUES: dict = {}
+_SHARED = {"SIN": "RSIN", "COS": "RCOS", "TAN": "RTAN", "ATN": "RATN", "SQR": "RSQR",
+           "LOG": "RLOG", "EXP": "REXP", "POW": "RPOW"}
+
+
+def _shared1(name: str, fn):
+    get = VALUES.get
+
+    def raw(x):
+        v = get((name, x))
+        return fn(x) if v is None else v
+    raw.__name__ = fn.__name__
+    return raw
+
+
+def _shared2(name: str, fn):
+    get = VALUES.get
+
+    def raw(x, y):
+        v = get((name, x, y))
+        return fn(x, y) if v is None else v
+    raw.__name__ = fn.__name__
+    return raw
+
+
+def shared_functions(ns: dict) -> dict:
+    """The raw single functions of the compiled code's namespace ``ns`` (RSIN ...), each
+    taking the value a costed run of the same argument left (else computing it), and
+    BASCOM's EXP and ``^``, which are the raw ones."""
+    out = {raw: (_shared2 if name == "POW" else _shared1)(name, ns[raw])
+           for name, raw in _SHARED.items()}
+    out.update(EXP=out["REXP"], POW=out["RPOW"])
+    return out
 
 
 # --------------------------------------------------------------------------- PRINT
