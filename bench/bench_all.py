@@ -17,6 +17,8 @@ Figures (goal in brackets):
   TEACH          the saved routine on the arm (101.6 virtual s): times real time
                  without a chart [>= 200x], and the whole command with --chart [< 2 s]
   8080 core      emulated MHz on bench_i8080.py's mixed loop              [>= 30 MHz]
+                 and per CPU second on CPUTEST.COM (bench_cputest.py; from the
+                 folder RETRO_CPU_TESTS names, skipped without it)         [>= 30 MHz]
   figures        ``retro figures`` wall [< 30 s] and its first progress line [<= 2 s]
 """
 
@@ -198,6 +200,15 @@ def i8080(args) -> None:
     import bench_i8080
     mhz = bench_i8080.main(1.0 if args.quick else 2.5)
     row("8080 core, emulated MHz", f"{mhz:.2f} MHz", "goal >= 30 MHz", mhz >= 30)
+    import bench_cputest
+    got = bench_cputest.measure("CPUTEST.COM")
+    if got is None:
+        row("8080 core, CPUTEST.COM", "skipped", f"set {bench_cputest.ENV}", None)
+    else:
+        tstates, cpu_s, mhz, passed = got
+        row("8080 core, CPUTEST.COM", f"{mhz:.2f} MHz per CPU s ({cpu_s:.1f} s)",
+            "goal >= 30 MHz" + ("" if passed else "; the exerciser FAILED"),
+            mhz >= 30 and passed)
 
 
 def figures(args) -> None:

@@ -31,8 +31,10 @@ bus must use the stamp it is given.)  Anything emulating these I/O
 instructions in Python (e.g. the machine layer's emulation of AXES) must
 stamp an OUT/IN the same way: start-of-instruction count + 10.
 
-A bus (or anything else) may call ``cpu.stop(reason)``: ``run()`` then
-returns ``reason`` after the current instruction.  If the bus raises, the
+A bus may call ``cpu.stop(reason)`` from IN/OUT: ``run()`` then returns
+``reason`` after that instruction.  (IN and OUT are the only calls out of the
+core during ``run()``; its fast loop checks for a stop only after them, EI
+and HLT.)  If the bus raises, the
 exception propagates out of ``run()``/``step()`` and ``cycles`` stays at the
 start of the instruction that raised.
 
@@ -42,7 +44,7 @@ form carrying text, length and T-states).
 """
 
 from . import i8080_ops_alu, i8080_ops_ctl, i8080_ops_data  # noqa: F401  (fill ROOM)
-from .i8080_room import FLAG_KEEP, FLAG_ONE, OPERAND_WORDS, ROOM
+from .i8080_room import COUNT_BITS, COUNT_MASK, FLAG_KEEP, FLAG_ONE, OPERAND_WORDS, ROOM
 
 DISPATCH, CYCLES, CYCLES_TAKEN, ENTRIES = ROOM.build()
 
@@ -54,16 +56,17 @@ HALT = "halt"
 
 _NEVER = 1 << 62
 # What run()'s fast table returns for an instruction that reads cpu.cycles
-# (IN and OUT stamp the bus with it, EI records it): above any limit, so the
-# inner loop ends and run() executes the real handler with cpu.cycles set.
-_STAMPED = 1 << 64
+# (IN and OUT stamp the bus with it, EI records it) or may stop the run (the
+# bus of IN/OUT, HLT): above any limit, so the inner loop ends and run()
+# executes the real handler with cpu.cycles set and rereads the limit.
+_STAMPED = 1 << 110          # above any step-word sum run() compares (_NEVER << COUNT_BITS)
 
 
 def _needs_stamp(cpu):
     return _STAMPED            # cpu.pc stays past the opcode for the real handler
 
 
-FAST_DISPATCH = tuple(_needs_stamp if e.text.split()[0] in ("IN", "OUT", "EI")
+FAST_DISPATCH = tuple(_needs_stamp if e.text.split()[0] in ("IN", "OUT", "EI", "HLT")
                       else e.handler for e in ENTRIES)
 
 
@@ -190,7 +193,7 @@ class I8080:
             return 0
         pc = self.pc
         self.pc = (pc + 1) & 0xFFFF
-        n = DISPATCH[self.mem[pc]](self)
+        n = DISPATCH[self.mem[pc]](self) >> COUNT_BITS
         self.cycles += n
         self.instructions += 1
         return n
@@ -213,59 +216,59 @@ class I8080:
         if max_instructions is not None and max_instructions <= 0:
             return MAX_INSTRUCTIONS
         self._stop_reason = None
+        self._limit = _NEVER       # stop() drops it below zero
         mem = self.mem
         table = DISPATCH
-        cyc = self.cycles
-        cyc_end = _NEVER if max_cycles is None else cyc + max_cycles
-        self._limit = cyc_end
-        count = 0
+        base = self.cycles
+        cyc_end = _NEVER if max_cycles is None else base + max_cycles
+        # every handler returns its step word (T-states << COUNT_BITS | 1), so
+        # ``acc`` counts this run's T-states and instructions in one sum
+        acc = 0
         try:
             if max_instructions is None:
-                # the common case: the fast table leaves cpu.cycles alone; the
-                # few instructions that read it return _STAMPED, which ends
-                # the inner loop, and then run with their stamp set
+                # the common case: the fast table leaves cpu.cycles alone and
+                # calls nothing outside the core; the few instructions that
+                # read cpu.cycles or may stop() (IN, OUT, EI, HLT) return
+                # _STAMPED, which ends the inner loop, and then run with their
+                # stamp set, so only there can a stop() come
                 fast = FAST_DISPATCH
                 until = -1 if until_pc is None else until_pc
+                end = (cyc_end - base) << COUNT_BITS
                 while True:
                     if until < 0:
-                        while True:
+                        while acc < end:
                             pc = self.pc
                             self.pc = (pc + 1) & 0xFFFF
-                            cyc += fast[mem[pc]](self)
-                            count += 1
-                            if cyc >= self._limit:     # the budget, or a stop()
-                                break
+                            acc += fast[mem[pc]](self)
                     else:
-                        while True:
+                        while acc < end:
                             pc = self.pc
                             self.pc = (pc + 1) & 0xFFFF
-                            cyc += fast[mem[pc]](self)
-                            count += 1
-                            if cyc >= self._limit or self.pc == until:
+                            acc += fast[mem[pc]](self)
+                            if self.pc == until:
                                 break
-                    if cyc < _STAMPED:
+                    if acc < _STAMPED:
                         break
-                    cyc -= _STAMPED
-                    count -= 1
-                    self.cycles = cyc      # start-of-instruction stamp for I/O
-                    cyc += table[mem[pc]](self)
-                    count += 1
-                    if cyc >= self._limit or self.pc == until:
+                    acc -= _STAMPED
+                    self.cycles = base + (acc >> COUNT_BITS)   # start-of-instruction stamp
+                    acc += table[mem[pc]](self)
+                    if self._limit < 0 or acc >= end or self.pc == until:
                         break
             else:
+                end = (cyc_end - base) << COUNT_BITS
                 count_end = max_instructions
                 until = -1 if until_pc is None else until_pc
                 while True:
-                    self.cycles = cyc
+                    self.cycles = base + (acc >> COUNT_BITS)
                     pc = self.pc
                     self.pc = (pc + 1) & 0xFFFF
-                    cyc += table[mem[pc]](self)
-                    count += 1
-                    if cyc >= self._limit or count >= count_end or self.pc == until:
+                    acc += table[mem[pc]](self)
+                    if (self._limit < 0 or acc >= end or acc & COUNT_MASK >= count_end
+                            or self.pc == until):
                         break
         finally:
-            self.cycles = cyc
-            self.instructions += count
+            self.cycles = cyc = base + (acc >> COUNT_BITS)
+            self.instructions += acc & COUNT_MASK
             self._limit = _NEVER
         if self._stop_reason:
             return self._stop_reason
@@ -289,7 +292,7 @@ class I8080:
             raise ValueError("interrupt instruction must be one byte (RST n)")
         self.inte = False
         self.halted = False
-        n = DISPATCH[opcode](self)
+        n = DISPATCH[opcode](self) >> COUNT_BITS
         self.cycles += n
         self.instructions += 1
         return n
