@@ -14,7 +14,7 @@ Flag rules, as the 8080 (not the 8085 or Z80) sets them:
 The S, Z and P bits come from the precomputed SZP table.
 """
 
-from .i8080_room import DCR_F, INR_F, REGS, ROOM, SZP
+from .i8080_room import DCR_F, INR_F, REGS, ROOM, SZP, compiled
 
 # ---- the eight accumulator operations --------------------------------------
 # Each is the source of a statement block that takes A in ``a`` and the
@@ -132,13 +132,13 @@ def cmp(n, s):
 
 @ROOM.family("INR {d}", 5, [(0x04 | d << 3, dict(d=d)) for d in REGS])
 def inr_r(n, d):
-    def run(cpu):
-        r = cpu.r
-        x = (r[d] + 1) & 0xFF
-        r[d] = x
-        cpu.f = (cpu.f & 1) | INR_F[x]
-        return n
-    return run
+    return compiled("""def run(cpu):
+    r = cpu.r
+    x = (r[%d] + 1) & 0xFF
+    r[%d] = x
+    cpu.f = (cpu.f & 1) | INR_F[x]
+    return %d
+""" % (d, d, n), "inr", INR_F=INR_F)
 
 
 @ROOM.op(0x34, "INR M", 10)
@@ -156,13 +156,13 @@ def inr_m(n):
 
 @ROOM.family("DCR {d}", 5, [(0x05 | d << 3, dict(d=d)) for d in REGS])
 def dcr_r(n, d):
-    def run(cpu):
-        r = cpu.r
-        x = (r[d] - 1) & 0xFF
-        r[d] = x
-        cpu.f = (cpu.f & 1) | DCR_F[x]
-        return n
-    return run
+    return compiled("""def run(cpu):
+    r = cpu.r
+    x = (r[%d] - 1) & 0xFF
+    r[%d] = x
+    cpu.f = (cpu.f & 1) | DCR_F[x]
+    return %d
+""" % (d, d, n), "dcr", DCR_F=DCR_F)
 
 
 @ROOM.op(0x35, "DCR M", 10)

@@ -7,9 +7,15 @@ the T-state count at the END of the instruction (``cpu.cycles`` holds the
 count at its start while a handler runs).
 """
 
-from .i8080_room import CONDITIONS, ROOM, tstates
+from .i8080_room import CONDITIONS, ROOM, compiled, tstates
 
 _CC = [(c, dict(cc=c)) for c in range(8)]
+
+
+def _holds(cc):
+    """The Python test of condition ``cc`` on the flag byte ``cpu.f``."""
+    _, mask, want = CONDITIONS[cc]
+    return ("cpu.f & %d" if want else "not cpu.f & %d") % mask
 
 
 # ---- jumps ------------------------------------------------------------------
@@ -27,17 +33,15 @@ def jmp(n):
 
 @ROOM.family("J{cc} a16", 10, [(0xC2 | c << 3, p) for c, p in _CC])
 def jcc(n, cc):
-    _, mask, want = CONDITIONS[cc]
-
-    def run(cpu):
-        pc = cpu.pc
-        if cpu.f & mask == want:
-            m = cpu.mem
-            cpu.pc = m[pc] | m[(pc + 1) & 0xFFFF] << 8
-        else:
-            cpu.pc = (pc + 2) & 0xFFFF
-        return n
-    return run
+    return compiled("""def run(cpu):
+    pc = cpu.pc
+    if %s:
+        m = cpu.mem
+        cpu.pc = m[pc] | m[(pc + 1) & 0xFFFF] << 8
+    else:
+        cpu.pc = (pc + 2) & 0xFFFF
+    return %d
+""" % (_holds(cc), n), "jump")
 
 
 @ROOM.op(0xE9, "PCHL", 5)
@@ -72,23 +76,21 @@ def call(n):
 
 @ROOM.family("C{cc} a16", 11, [(0xC4 | c << 3, p) for c, p in _CC], taken=17)
 def ccc(n, t, cc):
-    _, mask, want = CONDITIONS[cc]
-
-    def run(cpu):
-        pc = cpu.pc
-        if cpu.f & mask != want:
-            cpu.pc = (pc + 2) & 0xFFFF
-            return n
-        m = cpu.mem
-        back = (pc + 2) & 0xFFFF
-        sp = (cpu.sp - 1) & 0xFFFF
-        m[sp] = back >> 8
-        sp = (sp - 1) & 0xFFFF
-        m[sp] = back & 0xFF
-        cpu.sp = sp
-        cpu.pc = m[pc] | m[(pc + 1) & 0xFFFF] << 8
-        return t
-    return run
+    return compiled("""def run(cpu):
+    pc = cpu.pc
+    if not (%s):
+        cpu.pc = (pc + 2) & 0xFFFF
+        return %d
+    m = cpu.mem
+    back = (pc + 2) & 0xFFFF
+    sp = (cpu.sp - 1) & 0xFFFF
+    m[sp] = back >> 8
+    sp = (sp - 1) & 0xFFFF
+    m[sp] = back & 0xFF
+    cpu.sp = sp
+    cpu.pc = m[pc] | m[(pc + 1) & 0xFFFF] << 8
+    return %d
+""" % (_holds(cc), n, t), "call")
 
 
 @ROOM.op(0xC9, "RET", 10)
@@ -105,17 +107,15 @@ def ret(n):
 
 @ROOM.family("R{cc}", 5, [(0xC0 | c << 3, p) for c, p in _CC], taken=11)
 def rcc(n, t, cc):
-    _, mask, want = CONDITIONS[cc]
-
-    def run(cpu):
-        if cpu.f & mask != want:
-            return n
-        m = cpu.mem
-        sp = cpu.sp
-        cpu.pc = m[sp] | m[(sp + 1) & 0xFFFF] << 8
-        cpu.sp = (sp + 2) & 0xFFFF
-        return t
-    return run
+    return compiled("""def run(cpu):
+    if not (%s):
+        return %d
+    m = cpu.mem
+    sp = cpu.sp
+    cpu.pc = m[sp] | m[(sp + 1) & 0xFFFF] << 8
+    cpu.sp = (sp + 2) & 0xFFFF
+    return %d
+""" % (_holds(cc), n, t), "return")
 
 
 @ROOM.family("RST {k}", 11, [(0xC7 | k << 3, dict(k=k)) for k in range(8)])
