@@ -281,3 +281,14 @@ def test_a_costed_function_leaves_the_raw_functions_value():
     finally:
         sc.VALUES.clear()
     assert shared["EXP"] is shared["REXP"]
+
+
+def test_the_routines_int_and_path_as_the_feature_forms():
+    """fn_value_cost's INT and path written out: the feature forms' numbers."""
+    for whole in (None, 0, 0.0, 1.0, -1.0, 7.0, -300.0, 65535.0):
+        assert sc._int_cost(whole) == sc._dot(sc._INT, sc.int_features(whole))
+    run = sc._Costed()
+    for na, ns, nm, nd in ((0, 0, 0, 0), (3, 0, 5, 0), (1, 2, 3, 4), (0, 12, 0, 1)):
+        run.na, run.ns, run.nm, run.nd = na, ns, nm, nd
+        assert run.path() == "".join(f"{k}{v}" for k, v in
+                                     (("a", na), ("s", ns), ("m", nm), ("d", nd)) if v)

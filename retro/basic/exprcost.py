@@ -26,39 +26,50 @@ _OPKEY = {"+": "op.sng.add", "-": "op.sng.add", "*": "op.sng.mul", "/": "op.sng.
 
 _add, _mul, _div = sngcost._add_fast, sngcost._mul_fast, sngcost._div_fast
 _LINE2 = sngcost.LINE2
-
-
-def _safe(op, a, b):
-    try:
-        return op(a, b)
-    except errors.MathError as e:
-        return e.value if e.value is not None else 0.0
+_sadd, _ssub, _smul, _sdiv = mbf.sadd, mbf.ssub, mbf.smul, mbf.sdiv
 
 
 class Costs:
     """The runtime side: each method takes (value, T) pairs and gives one."""
 
+    # a fault gives its value (or 0) and goes on, as the runtime does
     @staticmethod
     def add(p, q):
-        r = _safe(mbf.sadd, p[0], q[0])
-        return r, p[1] + q[1] + _add(q[0], p[0], False, r) - _LINE2
+        a, b = p[0], q[0]
+        try:
+            r = _sadd(a, b)
+        except errors.MathError as e:
+            r = e.value if e.value is not None else 0.0
+        return r, p[1] + q[1] + _add(b, a, False, r) - _LINE2
 
     @staticmethod
     def sub(p, q):
-        r = _safe(mbf.ssub, p[0], q[0])
-        b = q[0]
-        return r, p[1] + q[1] + _add(-b if b else 0.0, p[0], True, r) - _LINE2
+        a, b = p[0], q[0]
+        try:
+            r = _ssub(a, b)
+        except errors.MathError as e:
+            r = e.value if e.value is not None else 0.0
+        return r, p[1] + q[1] + _add(-b if b else 0.0, a, True, r) - _LINE2
 
     @staticmethod
     def mul(p, q):
-        return _safe(mbf.smul, p[0], q[0]), p[1] + q[1] + _mul(p[0], q[0]) - _LINE2
+        a, b = p[0], q[0]
+        try:
+            r = _smul(a, b)
+        except errors.MathError as e:
+            r = e.value if e.value is not None else 0.0
+        return r, p[1] + q[1] + _mul(a, b) - _LINE2
 
     @staticmethod
     def div(p, q):
-        if not q[0]:
+        a, b = p[0], q[0]
+        if not b:
             return 0.0, p[1] + q[1]
-        r = _safe(mbf.sdiv, p[0], q[0])
-        return r, p[1] + q[1] + _div(p[0], q[0], r) - _LINE2
+        try:
+            r = _sdiv(a, b)
+        except errors.MathError as e:
+            r = e.value if e.value is not None else 0.0
+        return r, p[1] + q[1] + _div(a, b, r) - _LINE2
 
     @staticmethod
     def pow(p, q):

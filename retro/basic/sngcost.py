@@ -222,8 +222,9 @@ class _Costed:
         return value
 
     def path(self) -> str:
-        return "".join(f"{k}{v}" for k, v in (("a", self.na), ("s", self.ns),
-                                               ("m", self.nm), ("d", self.nd)) if v)
+        na, ns, nm, nd = self.na, self.ns, self.nm, self.nd
+        return ((f"a{na}" if na else "") + (f"s{ns}" if ns else "") +
+                (f"m{nm}" if nm else "") + (f"d{nd}" if nd else ""))
 
 
 ROUTINES = {"SIN": mathb._sin, "COS": mathb._cos, "TAN": mathb._tan, "ATN": mathb._atn,
@@ -279,7 +280,17 @@ def fn_value_cost(name: str, *args: float) -> tuple[float, int]:
         if len(VALUES) >= 4096:
             VALUES.clear()
         VALUES[(name, *args)] = value
-    return value, _glue(name, run.path()) + run.t + _dot(_INT, int_features(run.whole))
+    return value, _glue(name, run.path()) + run.t + _int_cost(run.whole)
+
+
+def _int_cost(whole) -> int:
+    """``_dot(_INT, int_features(whole))`` without the dict."""
+    if whole is None:
+        return 0
+    if not whole:
+        return _INT.get("zero", 0)
+    return _INT.get("bit", 0) * int(abs(whole)).bit_length() + (
+        _INT.get("neg", 0) if whole < 0 else 0)
 
 
 # The compiled code charges a function (above) just before it computes it: the costed
