@@ -44,7 +44,7 @@ form carrying text, length and T-states).
 """
 
 from . import i8080_ops_alu, i8080_ops_ctl, i8080_ops_data  # noqa: F401  (fill ROOM)
-from .i8080_room import COUNT_BITS, COUNT_MASK, FLAG_KEEP, FLAG_ONE, OPERAND_WORDS, ROOM
+from .i8080_room import FLAG_KEEP, FLAG_ONE, OPERAND_WORDS, ROOM
 
 DISPATCH, CYCLES, CYCLES_TAKEN, ENTRIES = ROOM.build()
 
@@ -59,7 +59,7 @@ _NEVER = 1 << 62
 # (IN and OUT stamp the bus with it, EI records it) or may stop the run (the
 # bus of IN/OUT, HLT): above any limit, so the inner loop ends and run()
 # executes the real handler with cpu.cycles set and rereads the limit.
-_STAMPED = 1 << 110          # above any step-word sum run() compares (_NEVER << COUNT_BITS)
+_STAMPED = 1 << 64
 
 
 def _needs_stamp(cpu):
@@ -193,7 +193,7 @@ class I8080:
             return 0
         pc = self.pc
         self.pc = (pc + 1) & 0xFFFF
-        n = DISPATCH[self.mem[pc]](self) >> COUNT_BITS
+        n = DISPATCH[self.mem[pc]](self)
         self.cycles += n
         self.instructions += 1
         return n
@@ -219,11 +219,9 @@ class I8080:
         self._limit = _NEVER       # stop() drops it below zero
         mem = self.mem
         table = DISPATCH
-        base = self.cycles
-        cyc_end = _NEVER if max_cycles is None else base + max_cycles
-        # every handler returns its step word (T-states << COUNT_BITS | 1), so
-        # ``acc`` counts this run's T-states and instructions in one sum
-        acc = 0
+        cyc = self.cycles
+        cyc_end = _NEVER if max_cycles is None else cyc + max_cycles
+        count = 0
         try:
             if max_instructions is None:
                 # the common case: the fast table leaves cpu.cycles alone and
@@ -233,42 +231,47 @@ class I8080:
                 # stamp set, so only there can a stop() come
                 fast = FAST_DISPATCH
                 until = -1 if until_pc is None else until_pc
-                end = (cyc_end - base) << COUNT_BITS
                 while True:
                     if until < 0:
-                        while acc < end:
+                        while True:
                             pc = self.pc
                             self.pc = (pc + 1) & 0xFFFF
-                            acc += fast[mem[pc]](self)
-                    else:
-                        while acc < end:
-                            pc = self.pc
-                            self.pc = (pc + 1) & 0xFFFF
-                            acc += fast[mem[pc]](self)
-                            if self.pc == until:
+                            cyc += fast[mem[pc]](self)
+                            count += 1
+                            if cyc >= cyc_end:
                                 break
-                    if acc < _STAMPED:
+                    else:
+                        while True:
+                            pc = self.pc
+                            self.pc = (pc + 1) & 0xFFFF
+                            cyc += fast[mem[pc]](self)
+                            count += 1
+                            if cyc >= cyc_end or self.pc == until:
+                                break
+                    if cyc < _STAMPED:
                         break
-                    acc -= _STAMPED
-                    self.cycles = base + (acc >> COUNT_BITS)   # start-of-instruction stamp
-                    acc += table[mem[pc]](self)
-                    if self._limit < 0 or acc >= end or self.pc == until:
+                    cyc -= _STAMPED
+                    count -= 1
+                    self.cycles = cyc      # start-of-instruction stamp for I/O
+                    cyc += table[mem[pc]](self)
+                    count += 1
+                    if self._limit < 0 or cyc >= cyc_end or self.pc == until:
                         break
             else:
-                end = (cyc_end - base) << COUNT_BITS
                 count_end = max_instructions
                 until = -1 if until_pc is None else until_pc
                 while True:
-                    self.cycles = base + (acc >> COUNT_BITS)
+                    self.cycles = cyc
                     pc = self.pc
                     self.pc = (pc + 1) & 0xFFFF
-                    acc += table[mem[pc]](self)
-                    if (self._limit < 0 or acc >= end or acc & COUNT_MASK >= count_end
+                    cyc += table[mem[pc]](self)
+                    count += 1
+                    if (self._limit < 0 or cyc >= cyc_end or count >= count_end
                             or self.pc == until):
                         break
         finally:
-            self.cycles = cyc = base + (acc >> COUNT_BITS)
-            self.instructions += acc & COUNT_MASK
+            self.cycles = cyc
+            self.instructions += count
             self._limit = _NEVER
         if self._stop_reason:
             return self._stop_reason
@@ -292,7 +295,7 @@ class I8080:
             raise ValueError("interrupt instruction must be one byte (RST n)")
         self.inte = False
         self.halted = False
-        n = DISPATCH[opcode](self) >> COUNT_BITS
+        n = DISPATCH[opcode](self)
         self.cycles += n
         self.instructions += 1
         return n

@@ -2,12 +2,12 @@
 opcodes as the 8080 executes them (08/10/18/20/28/30/38 NOP, CB JMP, D9 RET,
 DD/ED/FD CALL).
 
-I/O stamping: IN/OUT call the bus with ``cpu.cycles`` + their 10 T-states,
-the T-state count at the END of the instruction (``cpu.cycles`` holds the
+I/O stamping: IN/OUT call the bus with ``cpu.cycles + n``, the T-state count
+at the END of the instruction (``cpu.cycles`` holds the
 count at its start while a handler runs).
 """
 
-from .i8080_room import CONDITIONS, ROOM, compiled, tstates
+from .i8080_room import CONDITIONS, ROOM, compiled
 
 _CC = [(c, dict(cc=c)) for c in range(8)]
 
@@ -139,24 +139,20 @@ def rst(n, k):
 
 @ROOM.op(0xDB, "IN p8", 10)
 def in_(n):
-    end = tstates(n)
-
     def run(cpu):
         pc = cpu.pc
         cpu.pc = (pc + 1) & 0xFFFF
-        cpu.r[7] = cpu.bus.io_in(cpu.mem[pc], cpu.cycles + end) & 0xFF
+        cpu.r[7] = cpu.bus.io_in(cpu.mem[pc], cpu.cycles + n) & 0xFF
         return n
     return run
 
 
 @ROOM.op(0xD3, "OUT p8", 10)
 def out(n):
-    end = tstates(n)
-
     def run(cpu):
         pc = cpu.pc
         cpu.pc = (pc + 1) & 0xFFFF
-        cpu.bus.io_out(cpu.mem[pc], cpu.r[7], cpu.cycles + end)
+        cpu.bus.io_out(cpu.mem[pc], cpu.r[7], cpu.cycles + n)
         return n
     return run
 
@@ -165,12 +161,10 @@ def out(n):
 
 @ROOM.op(0xFB, "EI", 4)
 def ei(n):
-    end = tstates(n)
-
     def run(cpu):
         cpu.inte = True
         # an interrupt is accepted only after the instruction following EI
-        cpu.ei_at = cpu.cycles + end
+        cpu.ei_at = cpu.cycles + n
         return n
     return run
 

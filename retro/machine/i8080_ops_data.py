@@ -5,46 +5,46 @@ are kept as two byte registers: pair number p is r[2p] (high) / r[2p+1]
 (low) for B, D, H.  Timings: Intel 8080 Microcomputer Systems User's Manual.
 """
 
-from .i8080_room import FLAG_KEEP, FLAG_ONE, REGS, ROOM
+from .i8080_room import FLAG_KEEP, FLAG_ONE, REGS, ROOM, compiled
 
 # ---- 8-bit moves ---------------------------------------------------------
 
 @ROOM.family("MOV {d},{s}", 5,
              [(0x40 | d << 3 | s, dict(d=d, s=s)) for d in REGS for s in REGS])
 def mov_r_r(n, d, s):
-    def run(cpu):
-        r = cpu.r
-        r[d] = r[s]
-        return n
-    return run
+    return compiled("""def run(cpu):
+    r = cpu.r
+    r[%d] = r[%d]
+    return %d
+""" % (d, s, n), "mov")
 
 
 @ROOM.family("MOV {d},M", 7, [(0x46 | d << 3, dict(d=d)) for d in REGS])
 def mov_r_m(n, d):
-    def run(cpu):
-        r = cpu.r
-        r[d] = cpu.mem[r[4] << 8 | r[5]]
-        return n
-    return run
+    return compiled("""def run(cpu):
+    r = cpu.r
+    r[%d] = cpu.mem[r[4] << 8 | r[5]]
+    return %d
+""" % (d, n), "mov")
 
 
 @ROOM.family("MOV M,{s}", 7, [(0x70 | s, dict(s=s)) for s in REGS])
 def mov_m_r(n, s):
-    def run(cpu):
-        r = cpu.r
-        cpu.mem[r[4] << 8 | r[5]] = r[s]
-        return n
-    return run
+    return compiled("""def run(cpu):
+    r = cpu.r
+    cpu.mem[r[4] << 8 | r[5]] = r[%d]
+    return %d
+""" % (s, n), "mov")
 
 
 @ROOM.family("MVI {d},d8", 7, [(0x06 | d << 3, dict(d=d)) for d in REGS])
 def mvi_r(n, d):
-    def run(cpu):
-        pc = cpu.pc
-        cpu.r[d] = cpu.mem[pc]
-        cpu.pc = (pc + 1) & 0xFFFF
-        return n
-    return run
+    return compiled("""def run(cpu):
+    pc = cpu.pc
+    cpu.r[%d] = cpu.mem[pc]
+    cpu.pc = (pc + 1) & 0xFFFF
+    return %d
+""" % (d, n), "mvi")
 
 
 @ROOM.op(0x36, "MVI M,d8", 10)

@@ -5,10 +5,7 @@ assembler text, its T-states (and the taken-branch T-states for conditional
 CALL/RET) and the opcode(s) it occupies.  The decorated function is a
 *factory*: called once per opcode with the declared T-states ``n`` (and
 ``t`` for the taken count) plus the variant parameters (register numbers,
-condition codes...), it returns the handler ``run(cpu) -> n``.  The ``n`` (and ``t``) a factory is
-given, and its handler returns, is the *step word* ``T-states << COUNT_BITS |
-1``: the T-states and the one instruction executed in one number, so the run
-loop counts both with a single addition (``tstates(n)`` is the T-states).
+condition codes...), it returns the handler ``run(cpu) -> T-states``.
 Behaviour, name and timing therefore live side by side, and the same
 declaration fills the dispatch table, the cycle tables and the disassembly
 table (see ``ROOM.build()``).
@@ -51,22 +48,6 @@ SZP = tuple(_szp(v) for v in range(256))
 INR_F = tuple(SZP[v] | (FLAG_AC if v & 0x0F == 0x00 else 0) for v in range(256))
 DCR_F = tuple(SZP[v] | (FLAG_AC if v & 0x0F != 0x0F else 0) for v in range(256))
 
-# A handler's result: T-states in the high bits, one instruction in the low
-# COUNT_BITS (no run() executes 2**40 instructions, so the count never carries).
-COUNT_BITS = 40
-COUNT_MASK = (1 << COUNT_BITS) - 1
-
-
-def step_word(tstates):
-    """What a handler returns for an instruction of ``tstates`` T-states."""
-    return tstates << COUNT_BITS | 1
-
-
-def tstates(word):
-    """The T-states of a step word (see ``step_word``)."""
-    return word >> COUNT_BITS
-
-
 def compiled(source, label, **scope):
     """Compile ``source`` (``def run(cpu): ...``) and return ``run``.
 
@@ -87,7 +68,7 @@ class Entry(NamedTuple):
     length: int
     cycles: int          # T-states (not-taken count for conditional CALL/RET)
     taken: int           # T-states when a conditional CALL/RET is taken
-    handler: object      # run(cpu) -> step word (T-states << COUNT_BITS | 1)
+    handler: object      # run(cpu) -> T-states
     undocumented: bool
 
 
@@ -113,9 +94,9 @@ class Room:
                 names = _display(params)
                 shown = text.format(**names)
                 if taken is None:
-                    handler = factory(n=step_word(cycles), **params)
+                    handler = factory(n=cycles, **params)
                 else:
-                    handler = factory(n=step_word(cycles), t=step_word(taken), **params)
+                    handler = factory(n=cycles, t=taken, **params)
                 self._add(Entry(opcode, shown, _length(shown), cycles,
                                 cycles if taken is None else taken, handler,
                                 undocumented))
