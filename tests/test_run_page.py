@@ -295,9 +295,13 @@ def test_teach_page_shows_the_pot_bytes_read(teach_browser, teach_page):
 def test_screenshot(teach_browser, tmp_path):
     """The README's picture (TEACH going to position 14, close-coupled); to docs/ on request."""
     browser = teach_browser
+    # the time of the console chunk that completes "POSITION  14": PRINT "POSITION";I
+    # may be two chunks, the number written later (its conversion costs T-states)
     t14 = browser.evaluate("(() => { const d = JSON.parse(document.getElementById('retro-data')"
-                           ".textContent); "
-                           "return d.console.find(c => c[1].includes('POSITION  14'))[0]; })()")
+                           ".textContent); let s = ''; "
+                           "for (const c of d.console) { s += c[1]; "
+                           "if (s.includes('POSITION  14')) return c[0]; } })()")
+    assert isinstance(t14, (int, float))
     browser.evaluate(f"retroPage.seek({t14 + 4.0})")      # the close-coupled dither
     h = browser.evaluate("document.body.scrollHeight")
     png = tmp_path / "run-page.png"
