@@ -115,8 +115,10 @@ def dsub(a: Fraction, b: Fraction) -> Fraction:
     return dadd(a, -b)
 
 
-def dmul(a: Fraction, b: Fraction) -> Fraction:
-    """a * b as MBASIC's DMULT computes it."""
+def dmul(a: Fraction, b: Fraction, pack=None) -> Fraction:
+    """a * b as MBASIC's DMULT computes it: 64 bits of the product kept, then ``pack``
+    (sign, exponent, those bits) rounds them; MBASIC's rounding by default, BASCOM's
+    (``dblb``, which also keeps the extension byte) when it passes its own."""
     if not a or not b:
         return D_ZERO
     na, ea, ma = _ddec(a)
@@ -133,7 +135,7 @@ def dmul(a: Fraction, b: Fraction) -> Fraction:
         e -= 1
         if not e:
             return D_ZERO
-    return _round_pack(neg, e, x)
+    return (pack or _round_pack)(neg, e, x)
 
 
 def ddiv(a: Fraction, b: Fraction) -> Fraction:

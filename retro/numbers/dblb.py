@@ -28,6 +28,7 @@ from __future__ import annotations
 
 from fractions import Fraction
 
+from . import dbl
 from .dbl import D_ZERO, MAX_D, _ddec, _denc, _ovf
 from .errors import DivisionByZero
 
@@ -106,23 +107,7 @@ class Doubles:
 
     def dmul(self, a: Fraction, b: Fraction) -> Fraction:
         """a * b: MBASIC's DMULT (64 bits of the product kept, rounded on bit 7)."""
-        if not a or not b:
-            return D_ZERO
-        na, ea, ma = _ddec(a)
-        nb, eb, mb = _ddec(b)
-        neg = na != nb
-        e = ea + eb - 128
-        if e <= 0:
-            return D_ZERO
-        if e > 255:
-            raise _ovf(neg)
-        x = (ma * mb) >> 48
-        if not x >> 63:
-            x <<= 1
-            e -= 1
-            if not e:
-                return D_ZERO
-        return self._pack(neg, e, x)
+        return dbl.dmul(a, b, self._pack)
 
     def ddiv(self, a: Fraction, b: Fraction) -> Fraction:
         """a / b: the truncated 56-bit quotient, plus one unit when ``ext`` has bit 7.
