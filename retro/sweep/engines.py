@@ -124,10 +124,13 @@ def run_dask(study, names, tasks, on_row, workers: int | None = None,
                                   "distributed.worker.multiprocessing-method": start_method()})
         with config, frozen_heap():
             # no dashboard, and its HTTP server on any free port: on the default 8787,
-            # taken by another cluster, dask would warn
+            # taken by another cluster, dask would warn.  Its logs at CRITICAL only: a
+            # worker's last heartbeat racing the close was logged as a CommClosedError
+            # traceback after a finished sweep (1 run in 5 here); a point's own failure
+            # comes back through its future and is recorded in its row
             cluster = LocalCluster(n_workers=n, threads_per_worker=1, processes=True,
                                    dashboard_address=":0", scheduler_kwargs={"dashboard": False},
-                                   silence_logs=logging.ERROR)
+                                   silence_logs=logging.CRITICAL)
         client = Client(cluster)
         where = f"a LocalCluster of {n} worker process{'es' if n != 1 else ''}"
     start_s = time.monotonic() - t0
