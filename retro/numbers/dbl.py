@@ -70,23 +70,33 @@ def _round_pack(neg: bool, e: int, x: int) -> Fraction:
     return _denc(neg, e, m)
 
 
+def _aligned(a: Fraction, b: Fraction):
+    """Two non-zero operands of an add, lined up as DADD lines them up.
+
+    Returns ``(big, sign, exponent, mantissa, other_sign, sub)``: the operand with the
+    larger exponent (the first, the FAC, on a tie) and its parts, the other's sign, and
+    ``sub``, the other's mantissa with an extension byte below it, shifted right by the
+    exponents' difference; ``sub`` is None when that shifts it all out (the sum is big).
+    """
+    na, ea, ma = _ddec(a)
+    nb, eb, mb = _ddec(b)
+    if ea >= eb:
+        big, nf, ef, mf, nr, er, mr = a, na, ea, ma, nb, eb, mb
+    else:
+        big, nf, ef, mf, nr, er, mr = b, nb, eb, mb, na, ea, ma
+    s = ef - er
+    return big, nf, ef, mf, nr, (None if s >= 57 else (mr << 8) >> s)
+
+
 def dadd(a: Fraction, b: Fraction) -> Fraction:
     """a + b as MBASIC's DADD computes it."""
     if not b:
         return a
     if not a:
         return b
-    na, ea, ma = _ddec(a)
-    nb, eb, mb = _ddec(b)
-    if ea >= eb:                    # the FAC (first operand) keeps ties
-        big, nf, ef, mf, nr, er, mr = a, na, ea, ma, nb, eb, mb
-    else:
-        big, nf, ef, mf, nr, er, mr = b, nb, eb, mb, na, ea, ma
-    s = ef - er
-    if s >= 57:
+    big, nf, e, mf, nr, sub = _aligned(a, b)
+    if sub is None:
         return big
-    sub = (mr << 8) >> s
-    e = ef
     if nf == nr:
         x = (mf << 8) + sub
         if x >> 64:

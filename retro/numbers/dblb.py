@@ -64,17 +64,9 @@ class Doubles:
             return a
         if not a:
             return b
-        na, ea, ma = _ddec(a)
-        nb, eb, mb = _ddec(b)
-        if ea >= eb:                    # the accumulator (first operand) keeps ties
-            big, nf, ef, mf, nr, er, mr = a, na, ea, ma, nb, eb, mb
-        else:
-            big, nf, ef, mf, nr, er, mr = b, nb, eb, mb, na, ea, ma
-        s = ef - er
-        if s >= 57:
+        big, nf, e, mf, nr, sub = dbl._aligned(a, b)    # sub keeps its extension byte
+        if sub is None:
             return big
-        sub = (mr << 8) >> s            # the smaller operand with its extension byte
-        e = ef
         if nf == nr:
             x = (mf << 8) + sub
             if x >> 64:
@@ -86,7 +78,7 @@ class Doubles:
         # seven bytes subtracted; the extension byte is the shifted operand's, as it was
         x = ((mf - (sub >> 8)) << 8) | (sub & 0xFF)
         neg = nf
-        if x < 0:                       # only when s == 0, so the extension is 0
+        if x < 0:                       # only with equal exponents: the extension is 0
             x = -x
             neg = not neg
         if not x:
