@@ -9,11 +9,11 @@ what is here, so this module imports nothing of them.
 from __future__ import annotations
 
 from collections.abc import Iterable
-from dataclasses import dataclass, field
 from importlib import resources
 from pathlib import Path
 
 from .hardware import DEFAULT_CLOCK_HZ
+from .record import Record
 
 ENGINES = ("interp", "real")
 
@@ -31,8 +31,7 @@ class UsageError(SessionError, ValueError):
     """A spec that makes no sense (exit status 2)."""
 
 
-@dataclass
-class RunSpec:
+class RunSpec(Record):
     """What to run, and on what.
 
     Parameters
@@ -89,27 +88,41 @@ class RunSpec:
         ``retro run --line-trace``), as the oracle does for the real program.
     """
 
-    program: str | Path
-    dialect: str = "bascom"
-    bascom_switches: str = ""
-    engine: str = "interp"
-    machine: str = "hle"
-    plant: str = "dino"
-    plant_config: Path | None = None
-    seed: int = 0
-    arm: object = None
-    pose: dict | str | None = None
-    poses: Path | str | list | None = None
-    inputs: Iterable[str] | Path | None = ()
-    echo: bool | None = None
-    source: object = None
-    recorders: list = field(default_factory=list)
-    sample_ms: float | None = None
-    tail_s: float = 0.0
-    stamps: bool = False
-    clock_hz: float | None = None
-    max_virtual_seconds: float = 3600.0
-    line_trace: bool = False
+    _fields = ("program", "dialect", "bascom_switches", "engine", "machine", "plant",
+               "plant_config", "seed", "arm", "pose", "poses", "inputs", "echo", "source",
+               "recorders", "sample_ms", "tail_s", "stamps", "clock_hz",
+               "max_virtual_seconds", "line_trace")
+
+    def __init__(self, program: str | Path, dialect: str = "bascom", bascom_switches: str = "",
+                 engine: str = "interp", machine: str = "hle", plant: str = "dino",
+                 plant_config: Path | None = None, seed: int = 0, arm: object = None,
+                 pose: dict | str | None = None, poses: Path | str | list | None = None,
+                 inputs: Iterable[str] | Path | None = (), echo: bool | None = None,
+                 source: object = None, recorders: list | None = None,
+                 sample_ms: float | None = None, tail_s: float = 0.0, stamps: bool = False,
+                 clock_hz: float | None = None, max_virtual_seconds: float = 3600.0,
+                 line_trace: bool = False):
+        self.program = program
+        self.dialect = dialect
+        self.bascom_switches = bascom_switches
+        self.engine = engine
+        self.machine = machine
+        self.plant = plant
+        self.plant_config = plant_config
+        self.seed = seed
+        self.arm = arm
+        self.pose = pose
+        self.poses = poses
+        self.inputs = inputs
+        self.echo = echo
+        self.source = source
+        self.recorders = [] if recorders is None else recorders
+        self.sample_ms = sample_ms
+        self.tail_s = tail_s
+        self.stamps = stamps
+        self.clock_hz = clock_hz
+        self.max_virtual_seconds = max_virtual_seconds
+        self.line_trace = line_trace
 
     @property
     def hz(self) -> float:
@@ -122,22 +135,30 @@ class RunSpec:
         return "<program>" if isinstance(p, str) and "\n" in p else str(p)
 
 
-@dataclass
-class Result:
+class Result(Record):
     """What a run did."""
-    stdout: str | None              # the console output (None if it went to a stream)
-    outcome: object                 # retro.basic.Outcome (how, line, message, status)
-    tstates: int
-    clock_hz: float
-    samples: list = field(default_factory=list)       # (t, arm.sample(t)) on the grid
-    line_events: list = field(default_factory=list)   # (t, line name, on)
-    events: list = field(default_factory=list)        # bus Events (tstates, kind, port, value)
-    arm: object = None
-    run: object = None              # the retro.basic.Run (its namespace: run.ns)
-    hand: object = None             # retro.machine.byhand.Hand (its moves), with the arm
-    stamps: list = field(default_factory=list)        # (tstates, text): the console's output
-    budget_s: float = 0.0           # the spec's max_virtual_seconds
-    line_starts: list = field(default_factory=list)   # (tstates, line): spec.line_trace
+
+    _fields = ("stdout", "outcome", "tstates", "clock_hz", "samples", "line_events", "events",
+               "arm", "run", "hand", "stamps", "budget_s", "line_starts")
+
+    def __init__(self, stdout: str | None, outcome: object, tstates: int, clock_hz: float,
+                 samples: list | None = None, line_events: list | None = None,
+                 events: list | None = None, arm: object = None, run: object = None,
+                 hand: object = None, stamps: list | None = None, budget_s: float = 0.0,
+                 line_starts: list | None = None):
+        self.stdout = stdout        # the console output (None if it went to a stream)
+        self.outcome = outcome      # retro.basic.Outcome (how, line, message, status)
+        self.tstates = tstates
+        self.clock_hz = clock_hz
+        self.samples = [] if samples is None else samples      # (t, arm.sample(t)) on the grid
+        self.line_events = [] if line_events is None else line_events   # (t, line name, on)
+        self.events = [] if events is None else events   # bus Events (tstates, kind, port, value)
+        self.arm = arm
+        self.run = run              # the retro.basic.Run (its namespace: run.ns)
+        self.hand = hand            # retro.machine.byhand.Hand (its moves), with the arm
+        self.stamps = [] if stamps is None else stamps   # (tstates, text): the console's output
+        self.budget_s = budget_s    # the spec's max_virtual_seconds
+        self.line_starts = [] if line_starts is None else line_starts   # spec.line_trace
 
     @property
     def seconds(self) -> float:

@@ -16,14 +16,15 @@ from pathlib import Path
 from conftest import REPO
 
 # What each part may import (besides itself and the standard library / third parties).
-# leaves that import nothing of retro: cliargs (the options' checks, for every CLI) and
-# linetrace (the line traces' file format)
-LOW = {"retro.hardware", "retro.cliargs", "retro.linetrace"}
+# leaves that import nothing of retro: cliargs (the options' checks, for every CLI),
+# linetrace (the line traces' file format) and record (plain records, no dataclasses)
+LOW = {"retro.hardware", "retro.cliargs", "retro.linetrace", "retro.record"}
 ALLOWED = {
     "retro": set(),
     "retro.hardware": set(),
     "retro.cliargs": set(),
     "retro.linetrace": set(),
+    "retro.record": set(),
     "retro.numbers": LOW,
     "retro.machine": LOW | {"retro.numbers"},
     "retro.basic": LOW | {"retro.numbers", "retro.machine"},

@@ -8,14 +8,13 @@ state and the machine it CALLs into.
 
 from __future__ import annotations
 
-import traceback
-from dataclasses import dataclass
 from fractions import Fraction
 from functools import partial
 
 from ..machine.errors import MachineFault
 from ..numbers import fin, mathb, mathfn, mbf, using
 from ..numbers.errors import DivisionByZero, IllegalFunctionCall, MathError, Overflow
+from ..record import Record
 from . import loopcost, memory, ops, sngcost
 from .arrays import BasicArray
 from .console import Console, UserBreak
@@ -57,22 +56,22 @@ EXIT = {"end": 0, "input": 0, "error": 1, "usage": 2, "budget": 3, "warmboot": 4
         "break": 130, "internal": 70}     # 130: ended by ^C (SIGINT), as shells count it
 
 
-@dataclass
-class ForState:
-    key: str
-    var: str
-    lim: str
-    step: str
-    sgn: str
-    body: int
-    type: str
+class ForState(Record):
+    _fields = ("key", "var", "lim", "step", "sgn", "body", "type")
+
+    def __init__(self, key: str, var: str, lim: str, step: str, sgn: str, body: int,
+                 type: str):
+        self.key, self.var, self.lim, self.step = key, var, lim, step
+        self.sgn, self.body, self.type = sgn, body, type
 
 
-@dataclass
-class Outcome:
-    how: str              # a key of EXIT
-    line: int | None = None
-    message: str = ""
+class Outcome(Record):
+    _fields = ("how", "line", "message")
+
+    def __init__(self, how: str, line: int | None = None, message: str = ""):
+        self.how = how            # a key of EXIT
+        self.line = line
+        self.message = message
 
     @property
     def status(self) -> int:
@@ -256,6 +255,7 @@ class Run:
             return Outcome("end", None, "the output was closed")
         except Exception as exc:              # a fault of ours, not of the program
             self.con.flush()
+            import traceback  # only for a fault of ours: not at start-up
             return Outcome("internal", self._line_of(exc),
                            "internal error: " + "".join(
                                traceback.format_exception_only(type(exc), exc)).strip())

@@ -22,10 +22,9 @@ Names of keyword terminals: the word with ``$`` spelt ``_S`` and ``(`` dropped.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-
 from ..numbers import fin
 from ..numbers.errors import Overflow
+from ..record import Record
 
 # The reserved words, grouped by first letter, in MBASIC 5.21's table order.
 RESERVED = {
@@ -79,12 +78,15 @@ def terminal_name(word: str) -> str:
 KEYWORD_TERMINALS = sorted({terminal_name(w) for ws in RESERVED.values() for w in ws})
 
 
-@dataclass(slots=True)
-class Tok:
-    type: str        # terminal name (keyword, symbol, NAME, NUMBER, LINENUM, STRING, ...)
-    value: object    # text, or (value, kind) for NUMBER, or int for LINENUM
-    col: int         # 0-based column in the statement text, for messages
-    col_end: int = 0  # where a NUMBER's text ends
+class Tok(Record):
+    # type: the terminal's name (keyword, symbol, NAME, NUMBER, LINENUM, STRING, ...)
+    # value: text, or (value, kind) for NUMBER, or int for LINENUM
+    # col: 0-based column in the statement text, for messages
+    # col_end: where a NUMBER's text ends
+    __slots__ = _fields = ("type", "value", "col", "col_end")
+
+    def __init__(self, type: str, value: object, col: int, col_end: int = 0):
+        self.type, self.value, self.col, self.col_end = type, value, col, col_end
 
 
 class TokenizeError(ValueError):

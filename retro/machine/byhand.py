@@ -55,10 +55,10 @@ from __future__ import annotations
 
 import math
 import re
-from dataclasses import dataclass, field
 from pathlib import Path
 
 from ..hardware import byte_to_volts, volts_to_byte
+from ..record import Record
 
 DEFAULT_SPEED = 20.0          # deg/s: an unhurried push (assumed)
 DEFAULT_SETTLE = 2.0          # s: about 2.7 time constants of the horizontal mode
@@ -84,22 +84,28 @@ class PoseError(ValueError):
     """A pose that cannot be parsed or is out of the arm's range."""
 
 
-@dataclass
-class Pose:
-    joints: dict                      # axis number -> degrees
-    speed: float = DEFAULT_SPEED
-    settle: float = DEFAULT_SETTLE
-    label: str = ""
+class Pose(Record):
+    _fields = ("joints", "speed", "settle", "label")
+
+    def __init__(self, joints: dict, speed: float = DEFAULT_SPEED,
+                 settle: float = DEFAULT_SETTLE, label: str = ""):
+        self.joints = joints              # axis number -> degrees
+        self.speed = speed
+        self.settle = settle
+        self.label = label
 
 
-@dataclass
-class Move:
+class Move(Record):
     """What one push did: when, where to, and what the pots read after."""
-    t_start: float
-    t_end: float
-    pose: dict                        # axisN -> degrees reached
-    bytes: dict                       # axis -> the A/D byte of its pot at rest (no noise)
-    label: str = ""
+    _fields = ("t_start", "t_end", "pose", "bytes", "label")
+
+    def __init__(self, t_start: float, t_end: float, pose: dict, bytes: dict,
+                 label: str = ""):
+        self.t_start = t_start
+        self.t_end = t_end
+        self.pose = pose                  # axisN -> degrees reached
+        self.bytes = bytes                # axis -> the A/D byte of its pot at rest (no noise)
+        self.label = label
 
 
 def teach_signed(b: int) -> int:
@@ -197,18 +203,22 @@ def parse_poses(text: str, arm, source: str = "poses") -> tuple[list[Pose], dict
     return poses, names
 
 
-@dataclass
-class Hand:
+class Hand(Record):
     """The harness at INPUT: a person's hand on the simulated arm (see the module doc).
 
     ``Hand(link, poses=..., names=...).attach(run)`` sets ``run.harness``."""
-    link: object                                   # retro.machine.plantlink.PlantLink
-    poses: list = field(default_factory=list)      # Pose, placed at each TRIGGER prompt
-    names: dict = field(default_factory=dict)
-    trigger: str = TRIGGER
-    moves: list = field(default_factory=list)      # Move, one per push
-    _seen: str = ""
-    _next_pose: int = 0
+    _fields = ("link", "poses", "names", "trigger", "moves", "_seen", "_next_pose")
+
+    def __init__(self, link, poses: list | None = None, names: dict | None = None,
+                 trigger: str = TRIGGER, moves: list | None = None, _seen: str = "",
+                 _next_pose: int = 0):
+        self.link = link                  # retro.machine.plantlink.PlantLink
+        self.poses = [] if poses is None else poses   # Pose, placed at each TRIGGER prompt
+        self.names = {} if names is None else names
+        self.trigger = trigger
+        self.moves = [] if moves is None else moves   # Move, one per push
+        self._seen = _seen
+        self._next_pose = _next_pose
 
     @classmethod
     def from_file(cls, link, path: Path | None) -> Hand:

@@ -8,14 +8,20 @@ cannot begin raises ValueError (the Session reports it as a usage error).
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
 from pathlib import Path
 
+from ..record import Record
 
-@dataclass
-class EventsCSV:
+
+class _PathRecorder(Record):
+    _fields = ("path",)
+
+    def __init__(self, path: Path):
+        self.path = path
+
+
+class EventsCSV(_PathRecorder):
     """Every IN and OUT of the run as CSV (``retro/recorders/events.py``)."""
-    path: Path
 
     def start(self, session) -> None:
         from .events import EventRecorder
@@ -25,11 +31,9 @@ class EventsCSV:
         self._rec.write_csv(self.path)
 
 
-@dataclass
-class LineTraceCSV:
+class LineTraceCSV(_PathRecorder):
     """The T-state at which each BASIC line started, as the oracle's ``.lines.csv``
     (``tstates,line``; ``retro/linetrace.py``); needs ``RunSpec(line_trace=True)``."""
-    path: Path
 
     def start(self, session) -> None:
         pass
@@ -39,10 +43,8 @@ class LineTraceCSV:
         write_lines(self.path, result.line_starts)
 
 
-@dataclass
-class VCDFile:
+class VCDFile(_PathRecorder):
     """A Value Change Dump of the 8255's lines (``retro/recorders/vcd.py``)."""
-    path: Path
 
     def start(self, session) -> None:
         from .vcd import VCDRecorder
@@ -52,10 +54,8 @@ class VCDFile:
         self._rec.write(self.path)
 
 
-@dataclass
-class SamplesCSV:
+class SamplesCSV(_PathRecorder):
     """The arm's samples (the spec's ``sample_ms`` grid) as CSV."""
-    path: Path
 
     def start(self, session) -> None:
         pass
@@ -65,13 +65,15 @@ class SamplesCSV:
         write_samples_csv(result.samples, self.path)
 
 
-@dataclass
-class StripChart:
+class StripChart(Record):
     """A strip chart of the arm over the valve lines (``retro/recorders/chart.py``);
     ``figure``, once written, is the matplotlib ``Figure`` (what it plotted)."""
-    path: Path
-    title: str | None = None
-    figure: object = field(default=None, repr=False, compare=False)
+    _fields = ("path", "title")           # figure: neither shown nor compared
+
+    def __init__(self, path: Path, title: str | None = None, figure: object = None):
+        self.path = path
+        self.title = title
+        self.figure = figure
 
     def start(self, session) -> None:
         pass
@@ -82,11 +84,13 @@ class StripChart:
                                   title=self.title)
 
 
-@dataclass
-class HtmlPage:
+class HtmlPage(Record):
     """One offline page of the run (``retro/recorders/html.py``); samples with the arm."""
-    path: Path
-    title: str = ""
+    _fields = ("path", "title")
+
+    def __init__(self, path: Path, title: str = ""):
+        self.path = path
+        self.title = title
 
     def start(self, session) -> None:
         from .html import HtmlRecorder, unwritable
