@@ -9,7 +9,6 @@ what is here, so this module imports nothing of them.
 from __future__ import annotations
 
 from collections.abc import Iterable
-from importlib import resources
 from pathlib import Path
 
 from .hardware import DEFAULT_CLOCK_HZ
@@ -194,6 +193,8 @@ def listing_text(name: str) -> str:
     path = Path(name)
     if path.suffix.upper() == ".BAS" and path.exists():
         return path.read_text(encoding="latin-1")
+    from importlib import resources  # (zipfile, tempfile ...): only for a listing by name
+
     return resources.files("retro").joinpath("listings", f"{name.upper()}.BAS").read_text(
         encoding="latin-1")
 

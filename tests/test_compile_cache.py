@@ -43,7 +43,7 @@ def test_a_changed_program_or_dialect_is_compiled_afresh(tmp_path, monkeypatch):
     assert cache.load(text + "20 END\n", "bascom") is None
     assert cache.load(text, "bascom", "/E") is None
     for p in tmp_path.iterdir():
-        p.write_bytes(b"not a pickle")          # a corrupt entry is only a miss
+        p.write_bytes(b"not a marshal blob")          # a corrupt entry is only a miss
     assert cache.load(text, "bascom") is None
     monkeypatch.setenv("RETRO_CACHE_DIR", "off")
     cache.store(text, "bascom", "", compiled)
@@ -63,7 +63,7 @@ def test_a_checksum_collision_is_only_a_miss(tmp_path, monkeypatch):
     from retro.basic import cache, compile_program, parse_program
 
     monkeypatch.setenv("RETRO_CACHE_DIR", str(tmp_path))
-    monkeypatch.setattr(cache, "_path", lambda key: tmp_path / "same.pickle")
+    monkeypatch.setattr(cache, "_path", lambda key: tmp_path / "same.marshal")
     a, b = "10 PRINT 1\n", "10 PRINT 2\n"
     cache.store(a, "bascom", "", compile_program(parse_program(a), "bascom"))
     assert cache.load(a, "bascom") is not None

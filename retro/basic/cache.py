@@ -9,7 +9,9 @@ The key is the source text, the dialect, the switches and a fingerprint of the c
 that compiles and runs it (size and mtime of every file of retro/basic, retro/numbers
 and retro/data), so an edited retro never reads a stale entry.  The file is named by a
 64-bit checksum of the key (zlib's, cheap to import) and holds the key itself, which a
-load compares in full: a checksum collision is only a miss.  The
+load compares in full: a checksum collision is only a miss.  An entry is one
+``marshal`` blob of plain values (importing ``pickle`` alone cost 8.5 M instructions of
+the start-up; a program whose fields marshal cannot hold is simply not kept).  The
 entries live in the user's cache directory, never inside the package:
 ``$RETRO_CACHE_DIR``, else ``$XDG_CACHE_HOME/retro``, else ``~/.cache/retro``;
 ``RETRO_CACHE_DIR=off`` turns the cache off.  A missing, unwritable or corrupt cache
@@ -20,12 +22,11 @@ from __future__ import annotations
 
 import marshal
 import os
-import pickle
 import zlib
 from functools import cache
 from pathlib import Path
 
-FORMAT = b"retro-compiled-1"
+FORMAT = b"retro-compiled-2"
 _ROOT = Path(__file__).resolve().parents[1]          # the retro package
 
 
@@ -57,7 +58,33 @@ def _path(key: tuple) -> Path | None:
     if d is None:
         return None
     raw = "\0".join(key).encode("utf-8", "surrogatepass")
-    return d / f"{zlib.crc32(raw):08x}{zlib.adler32(raw):08x}.pickle"
+    return d / f"{zlib.crc32(raw):08x}{zlib.adler32(raw):08x}.marshal"
+
+
+def _state(compiled) -> dict:
+    """``compiled``'s fields as values marshal holds (its code aside)."""
+    from fractions import Fraction
+
+    state = {f: getattr(compiled, f) for f in compiled._fields if f != "code"}
+    state["functions"] = {k: tuple(getattr(fn, f) for f in fn._fields)
+                          for k, fn in compiled.functions.items()}
+    state["constants"] = {k: ("F", v.numerator, v.denominator) if isinstance(v, Fraction)
+                          else ("v", v) for k, v in compiled.constants.items()}
+    return state
+
+
+def _compiled(state: dict):
+    from .program import CompiledProgram, UserFunction
+
+    state["functions"] = {k: UserFunction(*v) for k, v in state["functions"].items()}
+    consts = state["constants"]
+    if any(v[0] == "F" for v in consts.values()):
+        from fractions import Fraction
+        state["constants"] = {k: Fraction(v[1], v[2]) if v[0] == "F" else v[1]
+                              for k, v in consts.items()}
+    else:
+        state["constants"] = {k: v[1] for k, v in consts.items()}
+    return CompiledProgram(**state)
 
 
 def load(text: str, dialect: str, switches: str = ""):
@@ -68,9 +95,10 @@ def load(text: str, dialect: str, switches: str = ""):
         if path is None:
             return None
         with open(path, "rb") as f:
-            stored, compiled, code = pickle.load(f)
+            stored, state, code = marshal.loads(f.read())
         if stored != key:
             return None
+        compiled = _compiled(state)
         compiled.code = marshal.loads(code)
         return compiled
     except Exception:          # noqa: BLE001 -- any unreadable entry is only a miss
@@ -86,8 +114,7 @@ def store(text: str, dialect: str, switches: str, compiled) -> None:
             return
         if compiled.code is None:
             compiled.code = compile(compiled.source, "<basic>", "exec")
-        blob = pickle.dumps((key, compiled, marshal.dumps(compiled.code)),   # the code aside
-                            protocol=pickle.HIGHEST_PROTOCOL)
+        blob = marshal.dumps((key, _state(compiled), marshal.dumps(compiled.code)))
         path.parent.mkdir(parents=True, exist_ok=True)
         tmp = path.with_suffix(f".{os.getpid()}.tmp")
         tmp.write_bytes(blob)
