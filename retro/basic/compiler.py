@@ -86,6 +86,8 @@ class ProgramCompiler:
         self.static_bytes = 0               # BASCOM: the bytes its arrays take
         self.load_messages: list[str] = []  # MBASIC: printed as the program is loaded
         self.cina_line: list = [None, set()]  # BASCOM: a line's indexes converted (exprcost)
+        self.site_trees: dict = {}          # BASCOM: a by-value cost term's tree (exprcost)
+        self.site_sources: list[str] = []   # BASCOM: one-evaluation functions (exprsite)
 
     # ---------------------------------------------------------------- names and types
     def resolve(self, name: str) -> tuple[str, str]:
@@ -199,6 +201,7 @@ class ProgramCompiler:
         globals_ += sorted(f.pyname for f in self.functions.values())
         source, where = self.em.source(globals_)
         source += statements.function_source(self)
+        source += "".join(self.site_sources)
         compiled = CompiledProgram(source, where, self.scalars, self.arrays, self.constants,
                                    self.for_loops, self.data, self.calls, start,
                                    self.line_labels, self.functions, program.line_numbers(),

@@ -22,6 +22,7 @@ class Emitter:
         self.basic_line = 0
         self.owner: int | None = None       # the statement being compiled (error trapping)
         self.owners: dict[int, int | None] = {}   # label -> the statement that placed it
+        self.site = None            # the last by-value cost term emitted (exprsite.one_pass)
 
     # -- labels and blocks
     def new_label(self) -> int:
@@ -45,6 +46,12 @@ class Emitter:
         pad = "    " * self.indent
         for part in code.split("\n"):
             self.current.append((pad + part, self.basic_line))
+
+    def mark_site(self, term: str) -> None:
+        """The line just emitted is ``T += term``, a by-value cost exprsite may merge
+        into the value's evaluation."""
+        if self.current is not None:
+            self.site = (self.current, len(self.current) - 1, self.indent, term)
 
     def cost(self, tstates: int) -> None:
         self.pending += tstates

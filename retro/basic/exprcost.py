@@ -13,6 +13,8 @@ user functions, RND) keeps the profile's static cost.
 
 from __future__ import annotations
 
+import math
+
 from ..numbers import errors, mbf
 from . import sngcost
 from .console import ZONE
@@ -129,6 +131,40 @@ _MEMO_MAX = 1 << 16
 SC = Costs()
 
 
+# ---------------------------------------------------- one evaluation (exprsite.py)
+class Fallback(errors.MathError):
+    """A costed expression's one evaluation cannot stand for the two: redo it as two."""
+
+
+_fn_value_cost = sngcost.fn_value_cost
+_copysign = math.copysign
+
+
+def fn_both(name: str, raw, x: float) -> tuple[float, int]:
+    """(the value, T-states) of the single function ``name`` of ``x``: the costed run's
+    (sngcost.fn_value_cost), which must be the value code's ``raw(x)``."""
+    v, t = _fn_value_cost(name, x)
+    w = raw(x)
+    if w != v or (not w and _copysign(1.0, w) != _copysign(1.0, v)):
+        raise Fallback
+    return v, t
+
+
+def fn_both2(name: str, raw, x: float, y: float) -> tuple[float, int]:
+    """fn_both for ``x ^ y``."""
+    v, t = _fn_value_cost(name, x, y)
+    w = raw(x, y)
+    if w != v or (not w and _copysign(1.0, w) != _copysign(1.0, v)):
+        raise Fallback
+    return v, t
+
+
+def one_pass_names() -> dict:
+    """The names exprsite's functions use in the compiled code's namespace."""
+    return {"FB_": Fallback, "FNB_": fn_both, "FNB2_": fn_both2, "ADDC_": _add,
+            "MULC_": _mul, "DIVC_": _div, "L2_": _LINE2}
+
+
 _RANK = {"int": 0, "sng": 1, "dbl": 2}
 
 
@@ -186,20 +222,22 @@ def _power_of_two(e):
 
 
 def _pair(c, e, leaves: list):
-    """(static T-states replaced, Python text of the (value, T) pair) for a modelled
-    single expression, else None.  The variables' Python texts go into ``leaves``; the
-    pair's text names them ``_0``, ``_1``, ..."""
+    """(static T-states replaced, the (value, T) pair's tree) for a modelled single
+    expression, else None.  The variables' Python texts go into ``leaves``; the tree
+    (``src`` gives its Python text) names them by their index there.  Nodes:
+    ``("k", value)``, ``("x", i)``, ``("neg"|"abs", a)``, ``("fn", name, a)``,
+    ``("add"|"sub"|"mul"|"div"|"pow", a, b)``, the operands in the order charged."""
     p = c.profile
     if isinstance(e, m.Num):
-        return (0, f"({float(e.value)!r}, 0)") if _sng(c, e) else None
+        return (0, ("k", float(e.value))) if _sng(c, e) else None
     if isinstance(e, m.Var):
         if c.resolve(e.name)[1] != "sng":
             return None
         leaves.append(c.exprs.compile(e).code)
-        return 0, f"(_{len(leaves) - 1}, 0)"
+        return 0, ("x", len(leaves) - 1)
     if isinstance(e, m.Unary) and e.op == "-":
         got = _pair(c, e.operand, leaves)
-        return None if got is None else (got[0], f"SC_.neg({got[1]})")
+        return None if got is None else (got[0], ("neg", got[1]))
     if isinstance(e, m.Binary) and (e.op in _OPS or e.op == "^"):
         if not _sng(c, e):
             return None
@@ -208,7 +246,7 @@ def _pair(c, e, leaves: list):
             return None
         removed = left[0] + right[0]
         if e.op == "^":
-            return removed + p["fn.POW"], f"SC_.pow({left[1]}, {right[1]})"
+            return removed + p["fn.POW"], ("pow", left[1], right[1])
         removed += p[_OPKEY[e.op]]
         if e.op in ("+", "-"):
             # a constant added is loaded from memory as a variable is (TEACH's IT =
@@ -219,18 +257,30 @@ def _pair(c, e, leaves: list):
         if k is not None:
             # a divide by a constant power of two is a multiply by its inverse (the
             # measured B = A+(B-A)/2 costs a multiply, not a divide)
-            return removed, f"SC_.mul({left[1]}, ({2.0 ** -k!r}, 0))"
+            return removed, ("mul", left[1], ("k", 2.0 ** -k))
         if e.op in ("+", "*") and _fac_right(e):
             left, right = right, left
-        return removed, f"SC_.{_OPS[e.op]}({left[1]}, {right[1]})"
+        return removed, (_OPS[e.op], left[1], right[1])
     if isinstance(e, m.Func) and len(e.args) == 1 and (e.name in _FNS or e.name == "ABS"):
         arg = _pair(c, e.args[0], leaves)
         if arg is None:
             return None
         if e.name == "ABS":
-            return arg[0], f"SC_.abs({arg[1]})"
-        return arg[0] + p[f"fn.{e.name}"], f"SC_.fn({e.name!r}, {arg[1]})"
+            return arg[0], ("abs", arg[1])
+        return arg[0] + p[f"fn.{e.name}"], ("fn", e.name, arg[1])
     return None
+
+
+def src(tree) -> str:
+    """The Python text of a (value, T) pair's tree, over ``SC_`` and ``_0``, ``_1``..."""
+    kind = tree[0]
+    if kind == "k":
+        return f"({tree[1]!r}, 0)"
+    if kind == "x":
+        return f"(_{tree[1]}, 0)"
+    if kind == "fn":
+        return f"SC_.fn({tree[1]!r}, {src(tree[2])})"
+    return f"SC_.{kind}({', '.join(src(t) for t in tree[1:])})"
 
 
 def _dynamic(e) -> bool:
@@ -308,7 +358,9 @@ def terms(c, e) -> tuple[int, list[str]]:
         leaves: list = []
         got = _pair(c, e, leaves)
         if got is not None:
-            return got[0], [_site(f"SC_.t({got[1]})", leaves)]
+            term = _site(f"SC_.t({src(got[1])})", leaves)
+            c.site_trees[term] = (got[1], leaves)     # for exprsite (one evaluation)
+            return got[0], [term]
     removed, out = 0, []
     children = (e.left, e.right) if isinstance(e, m.Binary) else \
         (e.operand,) if isinstance(e, m.Unary) else \
@@ -335,7 +387,7 @@ def charge_print_item(c, item, static: int) -> bool:
     if got is None:
         return False
     c.em.cost(p["PRINT.num"] + static - got[0])
-    c.em.emit(f"{CLOCK} += {_site(f'SC_.printed({got[1]})', leaves)}")
+    c.em.emit(f"{CLOCK} += {_site(f'SC_.printed({src(got[1])})', leaves)}")
     return True
 
 

@@ -142,7 +142,8 @@ class Run:
         ns["WN"] = ops.write_number
         if dialect == "bascom":          # value-dependent IF costs (bascomcost.py)
             from . import bascomcost
-            from .exprcost import SC
+            from .exprcost import SC, one_pass_names
+            ns.update(one_pass_names())
             ns.update(CINA_=bascomcost.cina, SCJ_=bascomcost.sng_compare_jump, SC_=SC,
                       CSNG_=sngcost.csng, CINT_=sngcost.cint,
                       STRCMP_=sngcost.string_compare)

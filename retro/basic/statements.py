@@ -12,7 +12,7 @@ from __future__ import annotations
 
 import re
 
-from . import bascomcost, exprcost
+from . import bascomcost, exprcost, exprsite
 from . import model as m
 from .exprs import RANK, CompileFault
 from .names import CLOCK, END, STACK
@@ -139,6 +139,8 @@ def charge(c, key: str, *exprs) -> None:
         total -= removed
         if terms:
             c.em.emit(f"{CLOCK} += " + " + ".join(terms))
+            if len(terms) == 1 and terms[0] in c.site_trees:
+                c.em.mark_site(terms[0])
     c.em.cost(total)
 
 
@@ -158,7 +160,8 @@ def guarded(c, code: str, temp: str = "_v") -> str:
             or "F_INP(" in code or "FN_" in code):
         return code
     raw = _SOFT_OPS.sub(r"R\1(", code)
-    c.em.emit(f"try:\n    {temp} = {raw}\nexcept MathError:\n    {temp} = {code}")
+    if not exprsite.one_pass(c, raw, code, temp):
+        c.em.emit(f"try:\n    {temp} = {raw}\nexcept MathError:\n    {temp} = {code}")
     return temp
 
 
