@@ -43,10 +43,13 @@ through the room of ``i8080_room`` (one decorated factory per instruction
 form carrying text, length and T-states).
 """
 
-from . import i8080_ops_alu, i8080_ops_ctl, i8080_ops_data  # noqa: F401  (fill ROOM)
-from .i8080_room import FLAG_KEEP, FLAG_ONE, OPERAND_WORDS, ROOM
+from . import i8080_blocks
+from .i8080_room import OPERAND_WORDS, ROOM
+from .i8080_template import FLAG_KEEP, FLAG_ONE
 
 DISPATCH, CYCLES, CYCLES_TAKEN, ENTRIES = ROOM.build()
+_MISS, _COLD, _UNTIL_STOP = i8080_blocks.miss, i8080_blocks.cold, i8080_blocks.until_stop
+_NO_CODE = bytearray(0x10000)   # the code map of a CPU with no blocks yet: read, never written
 
 # run() stop reasons
 MAX_CYCLES = "max_cycles"
@@ -58,16 +61,16 @@ _NEVER = 1 << 62
 # What run()'s fast table returns for an instruction that reads cpu.cycles
 # (IN and OUT stamp the bus with it, EI records it) or may stop the run (the
 # bus of IN/OUT, HLT): above any limit, so the inner loop ends and run()
-# executes the real handler with cpu.cycles set and rereads the limit.
-_STAMPED = 1 << 64
+# executes the real handler with cpu.cycles set and rereads the limit.  A
+# block or the cold loop adds the same to ask the block loop to stop.
+_STAMPED = i8080_blocks.STOPPED
 
 
 def _needs_stamp(cpu):
     return _STAMPED            # cpu.pc stays past the opcode for the real handler
 
 
-FAST_DISPATCH = tuple(_needs_stamp if e.text.split()[0] in ("IN", "OUT", "EI", "HLT")
-                      else e.handler for e in ENTRIES)
+FAST_DISPATCH = tuple(_needs_stamp if e.stamped else e.handler for e in ENTRIES)
 
 
 class NullBus:
@@ -110,7 +113,8 @@ def _flag_property(bit, doc):
 
 class I8080:
     __slots__ = ("r", "f", "pc", "sp", "mem", "bus", "cycles", "instructions",
-                 "inte", "halted", "_stop_reason", "_limit", "ei_at")
+                 "inte", "halted", "_stop_reason", "_limit", "ei_at", "code", "_bk",
+                 "_until", "translate")
 
     def __init__(self, memory=None, bus=None):
         self.mem = bytearray(65536) if memory is None else memory
@@ -126,6 +130,10 @@ class I8080:
         self._stop_reason = None
         self._limit = _NEVER
         self.ei_at = -1
+        self.code = _NO_CODE       # i8080_blocks.Blocks.code once blocks are made
+        self._bk = None            # the translated blocks of self.mem
+        self._until = -1
+        self.translate = True      # run hot code as translated blocks (see run())
 
     # ---- registers --------------------------------------------------------
     a = _byte_property(7, "accumulator")
@@ -198,6 +206,14 @@ class I8080:
         self.instructions += 1
         return n
 
+    def code_written(self, *addresses):
+        """Memory at ``addresses`` was written from outside the core during a run
+        (a device of IN/OUT): drop the translated blocks made from those bytes.
+        (The core's own stores do this themselves; writes between runs are found
+        by the next run.)"""
+        if self._bk is not None:
+            self._bk.written([a & 0xFFFF for a in addresses])
+
     def run(self, max_cycles=None, max_instructions=None, until_pc=None):
         """Run until a limit is met; return why it stopped.  (Long, and kept whole: the
         core's hot loop, its locals bound once; a call per instruction costs measured time.)
@@ -208,6 +224,10 @@ class I8080:
         reaches this address after at least one instruction.  Returns
         MAX_CYCLES, MAX_INSTRUCTIONS, UNTIL_PC, HALT (a HLT executed, or the
         CPU was already halted) or the reason given to ``stop()``.
+
+        Without ``max_instructions``, on a bytearray memory and with
+        ``translate`` set, hot code runs as translated blocks (``i8080_blocks``):
+        the same T-states, stops and bus stamps, fewer Python calls.
         """
         if self.halted:
             return HALT
@@ -221,6 +241,14 @@ class I8080:
         table = DISPATCH
         cyc = self.cycles
         cyc_end = _NEVER if max_cycles is None else cyc + max_cycles
+        until = -1 if until_pc is None else until_pc
+        if max_instructions is None and self.translate and type(mem) is bytearray:
+            bk = self._bk
+            if bk is None or bk.mem is not mem:
+                bk = self._bk = i8080_blocks.Blocks(mem)
+                self.code = bk.code
+            if until < 0 or until not in bk.interior:
+                return self._run_blocks(bk, cyc, cyc_end, until)
         count = 0
         try:
             if max_instructions is None:
@@ -230,7 +258,6 @@ class I8080:
                 # _STAMPED, which ends the inner loop, and then run with their
                 # stamp set, so only there can a stop() come
                 fast = FAST_DISPATCH
-                until = -1 if until_pc is None else until_pc
                 while True:
                     if until < 0:
                         while True:
@@ -259,7 +286,6 @@ class I8080:
                         break
             else:
                 count_end = max_instructions
-                until = -1 if until_pc is None else until_pc
                 while True:
                     self.cycles = cyc
                     pc = self.pc
@@ -273,6 +299,40 @@ class I8080:
             self.cycles = cyc
             self.instructions += count
             self._limit = _NEVER
+        return self._why(cyc, cyc_end, until_pc)
+
+    def _run_blocks(self, bk, cyc, cyc_end, until):
+        """run() by translated blocks: each returns the count at its exit (plus
+        _STAMPED when the run must stop) and counts its own instructions."""
+        bk.sync()
+        blocks = bk.blocks
+        get = blocks.get
+        miss = _MISS
+        self._until = bk.until = until
+        try:
+            if until >= 0:
+                if self.pc == until:            # at least one instruction
+                    cyc = _COLD(self, cyc, cyc_end)
+                blocks[until] = _UNTIL_STOP
+            while cyc < cyc_end:
+                cyc = get(self.pc, miss)(self, cyc, cyc_end)
+        finally:
+            if cyc >= _STAMPED:
+                cyc -= _STAMPED
+            self.cycles = cyc
+            self._limit = _NEVER
+            self._until = bk.until = -1
+            if until >= 0:
+                held = bk.meta.get(until)
+                if held is None:
+                    blocks.pop(until, None)
+                else:
+                    blocks[until] = held[3]
+            if bk.meta:
+                bk.snap = bytes(self.mem)
+        return self._why(cyc, cyc_end, None if until < 0 else until)
+
+    def _why(self, cyc, cyc_end, until_pc):
         if self._stop_reason:
             return self._stop_reason
         if until_pc is not None and self.pc == until_pc:

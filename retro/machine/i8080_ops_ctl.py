@@ -1,21 +1,23 @@
 """8080 branch, I/O and machine-control instructions, and the undocumented
 opcodes as the 8080 executes them (08/10/18/20/28/30/38 NOP, CB JMP, D9 RET,
-DD/ED/FD CALL).
+DD/ED/FD CALL).  Each factory returns its instruction's template (see
+``i8080_room``).
 
 I/O stamping: IN/OUT call the bus with ``cpu.cycles + n``, the T-state count
-at the END of the instruction (``cpu.cycles`` holds the
-count at its start while a handler runs).
+at the END of the instruction (``cpu.cycles`` holds the count at its start
+while a handler runs); they, EI and HLT are declared ``stamped``, so they
+never enter a translated block and always run with ``cpu.cycles`` set.
 """
 
-from .i8080_room import CONDITIONS, ROOM, compiled
+from .i8080_room import CONDITIONS, ROOM
 
 _CC = [(c, dict(cc=c)) for c in range(8)]
 
 
 def _holds(cc):
-    """The Python test of condition ``cc`` on the flag byte ``cpu.f``."""
+    """The Python test of condition ``cc`` on the flag byte."""
     _, mask, want = CONDITIONS[cc]
-    return ("cpu.f & %d" if want else "not cpu.f & %d") % mask
+    return ("F & %d" if want else "not F & %d") % mask
 
 
 # ---- jumps ------------------------------------------------------------------
@@ -23,173 +25,99 @@ def _holds(cc):
 @ROOM.op(0xC3, "JMP a16", 10)
 @ROOM.op(0xCB, "JMP a16", 10, undocumented=True)
 def jmp(n):
-    def run(cpu):
-        pc = cpu.pc
-        m = cpu.mem
-        cpu.pc = m[pc] | m[(pc + 1) & 0xFFFF] << 8
-        return n
-    return run
+    return "PC = IMM16"
 
 
 @ROOM.family("J{cc} a16", 10, [(0xC2 | c << 3, p) for c, p in _CC])
 def jcc(n, cc):
-    return compiled("""def run(cpu):
-    pc = cpu.pc
-    if %s:
-        m = cpu.mem
-        cpu.pc = m[pc] | m[(pc + 1) & 0xFFFF] << 8
-    else:
-        cpu.pc = (pc + 2) & 0xFFFF
-    return %d
-""" % (_holds(cc), n), "jump")
+    return """if %s:
+    PC = IMM16""" % _holds(cc)
 
 
 @ROOM.op(0xE9, "PCHL", 5)
 def pchl(n):
-    def run(cpu):
-        r = cpu.r
-        cpu.pc = r[4] << 8 | r[5]
-        return n
-    return run
+    return "PC = H << 8 | L"
 
 
 # ---- calls and returns ------------------------------------------------------
+
+_PUSH_BACK = """back = NEXT
+sp = (SP - 2) & 0xFFFF
+SP = sp
+MEM[(sp + 1) & 0xFFFF] = back >> 8
+MEM[sp] = back & 0xFF
+"""
+_CALL = _PUSH_BACK + "PC = IMM16"
+
 
 @ROOM.op(0xCD, "CALL a16", 17)
 @ROOM.op(0xDD, "CALL a16", 17, undocumented=True)
 @ROOM.op(0xED, "CALL a16", 17, undocumented=True)
 @ROOM.op(0xFD, "CALL a16", 17, undocumented=True)
 def call(n):
-    def run(cpu):
-        pc = cpu.pc
-        m = cpu.mem
-        back = (pc + 2) & 0xFFFF
-        sp = (cpu.sp - 1) & 0xFFFF
-        m[sp] = back >> 8
-        sp = (sp - 1) & 0xFFFF
-        m[sp] = back & 0xFF
-        cpu.sp = sp
-        cpu.pc = m[pc] | m[(pc + 1) & 0xFFFF] << 8
-        return n
-    return run
+    return _CALL
 
 
 @ROOM.family("C{cc} a16", 11, [(0xC4 | c << 3, p) for c, p in _CC], taken=17)
 def ccc(n, t, cc):
-    return compiled("""def run(cpu):
-    pc = cpu.pc
-    if not (%s):
-        cpu.pc = (pc + 2) & 0xFFFF
-        return %d
-    m = cpu.mem
-    back = (pc + 2) & 0xFFFF
-    sp = (cpu.sp - 1) & 0xFFFF
-    m[sp] = back >> 8
-    sp = (sp - 1) & 0xFFFF
-    m[sp] = back & 0xFF
-    cpu.sp = sp
-    cpu.pc = m[pc] | m[(pc + 1) & 0xFFFF] << 8
-    return %d
-""" % (_holds(cc), n, t), "call")
+    return "if %s:\n%s" % (_holds(cc), "\n".join("    " + ln for ln in _CALL.split("\n")))
+
+
+_RET = """sp = SP
+SP = (sp + 2) & 0xFFFF
+PC = MEM[sp] | MEM[(sp + 1) & 0xFFFF] << 8"""
 
 
 @ROOM.op(0xC9, "RET", 10)
 @ROOM.op(0xD9, "RET", 10, undocumented=True)
 def ret(n):
-    def run(cpu):
-        m = cpu.mem
-        sp = cpu.sp
-        cpu.pc = m[sp] | m[(sp + 1) & 0xFFFF] << 8
-        cpu.sp = (sp + 2) & 0xFFFF
-        return n
-    return run
+    return _RET
 
 
 @ROOM.family("R{cc}", 5, [(0xC0 | c << 3, p) for c, p in _CC], taken=11)
 def rcc(n, t, cc):
-    return compiled("""def run(cpu):
-    if not (%s):
-        return %d
-    m = cpu.mem
-    sp = cpu.sp
-    cpu.pc = m[sp] | m[(sp + 1) & 0xFFFF] << 8
-    cpu.sp = (sp + 2) & 0xFFFF
-    return %d
-""" % (_holds(cc), n, t), "return")
+    return "if %s:\n%s" % (_holds(cc), "\n".join("    " + ln for ln in _RET.split("\n")))
 
 
 @ROOM.family("RST {k}", 11, [(0xC7 | k << 3, dict(k=k)) for k in range(8)])
 def rst(n, k):
-    target = k << 3
-
-    def run(cpu):
-        m = cpu.mem
-        pc = cpu.pc
-        sp = (cpu.sp - 1) & 0xFFFF
-        m[sp] = pc >> 8
-        sp = (sp - 1) & 0xFFFF
-        m[sp] = pc & 0xFF
-        cpu.sp = sp
-        cpu.pc = target
-        return n
-    return run
+    return _PUSH_BACK + "PC = %d" % (k << 3)
 
 
 # ---- input / output -----------------------------------------------------------
 
-@ROOM.op(0xDB, "IN p8", 10)
+@ROOM.op(0xDB, "IN p8", 10, stamped=True)
 def in_(n):
-    def run(cpu):
-        pc = cpu.pc
-        cpu.pc = (pc + 1) & 0xFFFF
-        cpu.r[7] = cpu.bus.io_in(cpu.mem[pc], cpu.cycles + n) & 0xFF
-        return n
-    return run
+    return "A = cpu.bus.io_in(IMM8, cpu.cycles + %d) & 0xFF" % n
 
 
-@ROOM.op(0xD3, "OUT p8", 10)
+@ROOM.op(0xD3, "OUT p8", 10, stamped=True)
 def out(n):
-    def run(cpu):
-        pc = cpu.pc
-        cpu.pc = (pc + 1) & 0xFFFF
-        cpu.bus.io_out(cpu.mem[pc], cpu.r[7], cpu.cycles + n)
-        return n
-    return run
+    return "cpu.bus.io_out(IMM8, A, cpu.cycles + %d)" % n
 
 
 # ---- machine control ------------------------------------------------------------
 
-@ROOM.op(0xFB, "EI", 4)
+@ROOM.op(0xFB, "EI", 4, stamped=True)
 def ei(n):
-    def run(cpu):
-        cpu.inte = True
-        # an interrupt is accepted only after the instruction following EI
-        cpu.ei_at = cpu.cycles + n
-        return n
-    return run
+    # an interrupt is accepted only after the instruction following EI
+    return """cpu.inte = True
+cpu.ei_at = cpu.cycles + %d""" % n
 
 
 @ROOM.op(0xF3, "DI", 4)
 def di(n):
-    def run(cpu):
-        cpu.inte = False
-        return n
-    return run
+    return "cpu.inte = False"
 
 
-@ROOM.op(0x76, "HLT", 7)
+@ROOM.op(0x76, "HLT", 7, stamped=True)
 def hlt(n):
-    def run(cpu):
-        cpu.halted = True
-        cpu.stop_reason = "halt"
-        return n
-    return run
+    return """cpu.halted = True
+cpu.stop_reason = "halt\""""
 
 
 @ROOM.op(0x00, "NOP", 4)
 @ROOM.family("NOP", 4, [(op, {}) for op in (0x08, 0x10, 0x18, 0x20, 0x28, 0x30, 0x38)],
              undocumented=True)
 def nop(n):
-    def run(cpu):
-        return n
-    return run
+    return "pass"

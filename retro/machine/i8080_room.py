@@ -5,10 +5,31 @@ assembler text, its T-states (and the taken-branch T-states for conditional
 CALL/RET) and the opcode(s) it occupies.  The decorated function is a
 *factory*: called once per opcode with the declared T-states ``n`` (and
 ``t`` for the taken count) plus the variant parameters (register numbers,
-condition codes...), it returns the handler ``run(cpu) -> T-states``.
-Behaviour, name and timing therefore live side by side, and the same
-declaration fills the dispatch table, the cycle tables and the disassembly
-table (see ``ROOM.build()``).
+condition codes...), it returns the instruction's behaviour as a *template*:
+a few lines of Python over the machine's state.  The same template makes the
+opcode's handler ``run(cpu) -> T-states`` (``handler_source``) and its part
+of a translated block of instructions (``i8080_blocks``), so behaviour, name
+and timing live side by side and nowhere else; the declarations also fill
+the cycle tables and the disassembly table (see ``ROOM.build()``).
+
+The template language:
+
+* ``A B C D E H L`` the registers, ``F`` the flag byte, ``SP`` the stack
+  pointer: read and assigned as names (a handler maps them to ``cpu.r[i]``,
+  ``cpu.f``, ``cpu.sp``; a block keeps them in locals).
+* ``MEM[x]`` reads memory; a line ``MEM[x] = y`` is a store (a handler and a
+  block check it against the translated code; stores are the last lines of
+  their path, before a ``PC =`` line if any).
+* ``IMM8``, ``IMM16``: the operand byte / word (``IMMLO``, ``IMMHI``: the
+  word's two bytes); ``NEXT``: the address of the
+  next instruction (a block has them as constants).
+* ``PC = x``: the instruction transfers control to ``x`` and takes the taken
+  T-states ``t`` (``n`` without ``taken``); it is the last line of its
+  branch.  A template whose last unindented line is ``PC = ...`` always
+  transfers (JMP, CALL, RET, RST, PCHL) and ends a block.
+* Lowercase names are temporaries; ``cpu`` is the CPU itself (for the few
+  instructions declared ``stamped``: IN, OUT, EI, HLT, which read
+  ``cpu.cycles`` or may stop the run and so never enter a block).
 
 Operand placeholders in the text are literal words: ``d8`` (immediate
 byte), ``p8`` (port byte), ``d16`` (immediate word), ``a16`` (address).
@@ -21,6 +42,8 @@ Register numbers are the 8080's own encoding, which is also the index into
 import re
 from typing import NamedTuple
 
+from .i8080_template import SCOPE, Template, handler_source
+
 REG_NAMES = ("B", "C", "D", "E", "H", "L", "M", "A")
 REGS = (0, 1, 2, 3, 4, 5, 7)            # real registers; 6 (M) is memory
 PAIR_NAMES = ("B", "D", "H", "SP")        # LXI/DAD/INX/DCX operand names
@@ -29,35 +52,6 @@ STACK_PAIR_NAMES = ("B", "D", "H", "PSW")  # PUSH/POP operand names
 CONDITIONS = (("NZ", 0x40, 0x00), ("Z", 0x40, 0x40), ("NC", 0x01, 0x00),
               ("C", 0x01, 0x01), ("PO", 0x04, 0x00), ("PE", 0x04, 0x04),
               ("P", 0x80, 0x00), ("M", 0x80, 0x80))
-
-# PSW flag bits: S Z 0 AC 0 P 1 CY
-FLAG_S, FLAG_Z, FLAG_AC, FLAG_P, FLAG_CY = 0x80, 0x40, 0x10, 0x04, 0x01
-FLAG_ONE = 0x02           # bit 1 always reads 1 on the 8080
-FLAG_KEEP = 0xD5          # bits that are real flags (5 and 3 always read 0)
-
-
-def _szp(v):
-    parity_even = bin(v).count("1") % 2 == 0
-    return (v & 0x80) | (0x40 if v == 0 else 0) | (0x04 if parity_even else 0) | FLAG_ONE
-
-
-# S, Z, P (and the constant 1 of bit 1) of every byte result.
-SZP = tuple(_szp(v) for v in range(256))
-# INR/DCR flags of a result (CY is kept by the caller).  The 8080 computes
-# INR as r+1 and DCR as r+0FFH, so AC is the carry out of bit 3 of that sum.
-INR_F = tuple(SZP[v] | (FLAG_AC if v & 0x0F == 0x00 else 0) for v in range(256))
-DCR_F = tuple(SZP[v] | (FLAG_AC if v & 0x0F != 0x0F else 0) for v in range(256))
-
-def compiled(source, label, **scope):
-    """Compile ``source`` (``def run(cpu): ...``) and return ``run``.
-
-    For the hottest handlers: their variant numbers are written into the
-    source as constants, which CPython reads faster than a closure's cells
-    (measured on CPUTEST: 3% fewer machine instructions per T-state).
-    """
-    exec(compile(source, "<i8080 %s>" % label, "exec"), scope)  # noqa: S102
-    return scope["run"]
-
 
 OPERAND_WORDS = re.compile(r"\b(d8|p8|d16|a16)\b")
 
@@ -68,8 +62,10 @@ class Entry(NamedTuple):
     length: int
     cycles: int          # T-states (not-taken count for conditional CALL/RET)
     taken: int           # T-states when a conditional CALL/RET is taken
-    handler: object      # run(cpu) -> T-states
+    handler: object      # run(cpu) -> T-states, made from the template
     undocumented: bool
+    template: object     # i8080_template.Template: the behaviour
+    stamped: bool        # reads cpu.cycles or may stop a run: IN OUT EI HLT
 
 
 class Room:
@@ -77,29 +73,32 @@ class Room:
 
     def __init__(self):
         self.entries = [None] * 256
+        self.built = None
 
-    def op(self, opcode, text, cycles, taken=None, undocumented=False, **params):
+    def op(self, opcode, text, cycles, taken=None, undocumented=False, stamped=False,
+           **params):
         """Declare one opcode; the factory gets ``n`` (and ``t``) + params."""
-        return self.family(text, cycles, [(opcode, params)], taken, undocumented)
+        return self.family(text, cycles, [(opcode, params)], taken, undocumented, stamped)
 
-    def family(self, text, cycles, variants, taken=None, undocumented=False):
+    def family(self, text, cycles, variants, taken=None, undocumented=False, stamped=False):
         """Declare a family: ``variants`` is [(opcode, params), ...].
 
         ``text`` may name params in braces; register numbers are shown by
         name: {r} {d} {s} -> B..A, {rp} -> B/D/H/SP, {pp} -> B/D/H/PSW,
-        {cc} -> NZ..M, {k} -> the number itself.
+        {cc} -> NZ..M, {k} -> the number itself.  The factory returns the
+        template (see the module's docstring).
         """
         def decorate(factory):
             for opcode, params in variants:
                 names = _display(params)
                 shown = text.format(**names)
                 if taken is None:
-                    handler = factory(n=cycles, **params)
+                    source = factory(n=cycles, **params)
                 else:
-                    handler = factory(n=cycles, t=taken, **params)
+                    source = factory(n=cycles, t=taken, **params)
                 self._add(Entry(opcode, shown, _length(shown), cycles,
-                                cycles if taken is None else taken, handler,
-                                undocumented))
+                                cycles if taken is None else taken, None,
+                                undocumented, Template(source), stamped))
             return factory
         return decorate
 
@@ -109,14 +108,22 @@ class Room:
         self.entries[entry.opcode] = entry
 
     def build(self):
-        """Return (dispatch, cycles, taken, entries) as 256-long tuples."""
+        """Return (dispatch, cycles, taken, entries) as 256-long tuples (made once)."""
+        if self.built is not None:
+            return self.built
         missing = [i for i, e in enumerate(self.entries) if e is None]
         if missing:
             raise ValueError("opcodes not declared: %s" %
                              " ".join("%02X" % i for i in missing))
-        es = tuple(self.entries)
-        return (tuple(e.handler for e in es), tuple(e.cycles for e in es),
-                tuple(e.taken for e in es), es)
+        # one compile for the 256 handlers, not 256
+        source = "".join(handler_source("op_%02X" % e.opcode, e.template, e.length,
+                                        e.cycles, e.taken) for e in self.entries)
+        scope = dict(SCOPE)
+        exec(compile(source, "<i8080 handlers>", "exec"), scope)  # noqa: S102
+        es = tuple(e._replace(handler=scope["op_%02X" % e.opcode]) for e in self.entries)
+        self.built = (tuple(e.handler for e in es), tuple(e.cycles for e in es),
+                      tuple(e.taken for e in es), es)
+        return self.built
 
 
 def _display(params):
