@@ -33,12 +33,6 @@ KNOWN = {
                                   "mantissa bytes (LOG(1#)); not modelled",
     ("mem_gosub_mbasic_plain", "bascom"): "the real stack ran into the program's data "
                                           "(19400 levels, then 'Overflow at line 12505')",
-    ("fre_variable_sizes", "mbasic"): "FRE counts the variables met so far in the text, "
-                                      "not those the run made (a GOSUB to a later line), "
-                                      "and keeps no garbage strings",
-    ("fre_string_garbage", "mbasic"): "MBASIC's garbage strings (freed only by FRE(\"\") "
-                                      "or a collection) are not modelled",
-    ("string_space_out", "mbasic"): "Out of string space is not modelled",
     ("string_space_out", "bascom"): "Out of String Space is not modelled",
     ("fre_variable_sizes", "bascom"): "BASCOM's string space (FRE(\"\")) is not modelled",
     ("fre_string_garbage", "bascom"): "BASCOM's string space (FRE(\"\")) is not modelled",

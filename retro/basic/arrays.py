@@ -50,7 +50,8 @@ class BasicArray:
             nbytes = memory.array_bytes(self.name, self.type, bounds)
             if size * ELEMENT_BYTES[self.type] > 0xFFFF:
                 raise BasicError("BS")
-            if MEMORY["used"] + nbytes > MEMORY["free"]:
+            room = MEMORY.get("room")      # MBASIC's run: string space counts too
+            if not (room(nbytes) if room else MEMORY["used"] + nbytes <= MEMORY["free"]):
                 raise BasicError("OM")
             MEMORY["used"] += nbytes
             self.nbytes = nbytes

@@ -72,6 +72,10 @@ class ProgramCompiler:
         self.current_line = 0
         self.traps = _uses(program, m.OnError)
         self.uses_tron = _uses(program, m.Trace)
+        # MBASIC makes a variable when the run first stores into it; a program that
+        # asks FRE keeps count of which it has made (MADE_)
+        self.track_made = dialect == "mbasic" and any(
+            "FRE" in ln.text.upper() for ln in program.lines)
         self.stmt_entries: list[tuple[int, int]] = []
         self.option_base = 0
         self.handlers = HANDLERS                   # model class -> handler (handlers.py)
@@ -102,6 +106,11 @@ class ProgramCompiler:
         py = "v" + key
         self.scalars[py] = {"i": "int", "s": "sng", "d": "dbl", "t": "str"}[key[0]]
         return py
+
+    def made(self, py: str) -> None:
+        """The run makes the variable ``py`` here, if it has not yet (FRE counts it)."""
+        if self.track_made:
+            self.em.emit(f"MADE_[{py!r}] = 1")
 
     def array(self, key: str, ndims: int | None = None) -> str:
         if key in self.bad_dims:

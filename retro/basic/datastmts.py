@@ -140,8 +140,10 @@ def _def_fn(c, s: m.DefFn):
     conv = {"int": "TO_I", "sng": "TO_S", "dbl": "TO_D", "str": ""}
     head = "".join(f"    {p} = {conv[t]}({p})\n" for p, t in zip(params.values(), param_types)
                    if conv[t])
-    sources.append(f"def {fn.impl}({', '.join(params.values())}):\n{head}    return {body}\n")
-    c.em.emit(f"{fn.pyname} = {fn.impl}")
+    # each DEF its own body: a second DEF FNA replaces the first only when it runs
+    impl = f"{fn.impl}_{len(sources)}"
+    sources.append(f"def {impl}({', '.join(params.values())}):\n{head}    return {body}\n")
+    c.em.emit(f"{fn.pyname} = {impl}")
 
 
 # ---------------------------------------------------------------- the machine

@@ -38,12 +38,14 @@ def higher(a: str, b: str) -> str:
 class Compiled:
     """Python text of an expression, its type, and its value if it is a constant."""
 
-    __slots__ = ("code", "type", "const", "lin")
+    __slots__ = ("code", "type", "const", "lin", "temp")
 
-    def __init__(self, code: str, type_: str, const=NOCONST, lin=None):
+    def __init__(self, code: str, type_: str, const=NOCONST, lin=None, temp=False):
         self.code = code
         self.type = type_
         self.const = const
+        # MBASIC: a string just made in string space (strspace.py), not yet let go
+        self.temp = temp
         # BASCOM single: (term's code, k, c) when the value is term*k + c with k and c
         # constants the compiler made (None: no multiply / no add)
         self.lin = lin
@@ -168,6 +170,8 @@ class ExprCompiler:
                                    "int")
         if a.type == "str" or b.type == "str":
             if op == "+" and a.type == b.type == "str":
+                if self.prog.dialect == "mbasic":
+                    return self._made("CONCAT", [a, b])
                 return self._call_fold("CONCAT", ops.concat, [a, b], "str")
             raise CompileFault("TM")
         if op == "^":
@@ -265,6 +269,11 @@ class ExprCompiler:
     def _relation(self, op: str, a: Compiled, b: Compiled) -> Compiled:
         if (a.type == "str") != (b.type == "str"):
             raise CompileFault("TM")
+        if a.temp or b.temp:
+            # MBASIC's string compare lets go of both operands (the second first)
+            mask = a.temp | b.temp << 1
+            return Compiled(f"(-1 if SSU(SSOP[{op!r}], {mask}, {a.code}, {b.code}) else 0)",
+                            "int")
         if a.type != "str":
             t = higher(a.type, b.type)
             if t != "int":
@@ -328,14 +337,49 @@ class ExprCompiler:
             raise CompileFault("TM")
         if name == "FRE" and self.prog.dialect == "mbasic":
             # the variables met so far in the text, as those the run has made by now
-            made = sum(memory.scalar_bytes(py[1:], t) for py, t in self.prog.scalars.items())
-            return Compiled(f"F_FRE({compiled[0].code}, {made})", "sng")
+            made = "None" if self.prog.track_made else sum(
+                memory.scalar_bytes(py[1:], t) for py, t in self.prog.scalars.items())
+            return Compiled(f"F_FRE({self.consumed(compiled[0])}, {made})", "sng")
+        if self.prog.dialect == "mbasic" and (result == "str" or any(
+                x.temp for x in compiled)):
+            return self._made(name, compiled, result)
         fold = ops.FUNCTIONS.get(name) if name != "VAL" else None   # VAL: DYNAMIC
         if self.prog.dialect == "bascom":
             fold = {"INSTR": ops.f_instr_bascom, "MID$": ops.f_mid_bascom,
                     "HEX$": lambda x: ops.f_hex(x, True),
                     "OCT$": lambda x: ops.f_oct(x, True)}.get(name, fold)
         return self._call_fold(name, fold, compiled, result)
+
+    def _made(self, name: str, args: list[Compiled], result: str = "str") -> Compiled:
+        """MBASIC: a string function's call with its string space (strspace.py): a
+        string result takes its bytes; the temporaries among the operands are let go,
+        after the result is made (``+``, LEFT$ ...) or before (STRING$, and functions
+        whose result is a number)."""
+        fn = self.prog.builtin(name)
+        mask = sum(1 << i for i, x in enumerate(args) if x.temp)
+        codes = "".join(", " + x.code for x in args)
+        if result != "str":
+            return Compiled(f"SSU({fn}, {mask}{codes})", result)
+        if not mask:
+            return Compiled(f"SSN({fn}({codes[2:]}))", "str", temp=True)
+        how = "SSP" if name == "STRING$" else "SSC"
+        return Compiled(f"{how}({fn}, {mask}{codes})", "str", temp=True)
+
+    def consumed(self, x: Compiled) -> str:
+        """The code of a value a statement uses up (PRINT, WRITE, LSET ...)."""
+        return f"SSF({x.code})" if x.temp else x.code
+
+    def let_value(self, e: m.Expr, want: str) -> str:
+        """The code of the value LET stores: MBASIC keeps a temporary string where it
+        is, copies another variable's, and leaves a literal in the program text."""
+        x = self.convert(self.compile(e), want)
+        if want != "str" or self.prog.dialect != "mbasic":
+            return x.code
+        if x.temp or isinstance(e, m.FnCall):
+            return f"SSK({x.code})"
+        if isinstance(e, (m.Var, m.Index)):
+            return f"SSY({x.code})"
+        return x.code
 
     def _FnCall(self, e: m.FnCall) -> Compiled:
         fn = self.prog.user_function(e.name)

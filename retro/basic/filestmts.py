@@ -13,7 +13,7 @@ def _str(c, e) -> str:
     x = c.exprs.compile(e)
     if x.type != "str":
         raise CompileFault("TM")
-    return x.code
+    return c.exprs.consumed(x)
 
 
 def _int(c, e) -> str:

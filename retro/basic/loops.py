@@ -104,6 +104,7 @@ def _for(c, s: m.For):
     lim = c.exprs.compile(s.end).const
     names["const_lim"] = lim if type(lim) is int else None
     em = c.em
+    c.made(var)
     em.emit(f"{var} = {c.exprs.as_type(s.start, type_)}")
     em.emit(f"{names['lim']} = {c.exprs.as_type(s.end, type_)}")
     one = "1" if type_ == "int" else "1.0"

@@ -18,8 +18,11 @@ def _mid_assign(c, s: m.MidAssign):
         raise CompileFault("TM")
     start = c.exprs.as_type(s.start, "int")
     length = c.exprs.as_type(s.length, "int") if s.length is not None else "None"
-    assign(c, s.target, lambda _t: f"MIDSET({target.code}, {start}, {length}, {value.code})",
-           c.current_line)
+    if c.dialect == "mbasic":
+        # MBASIC copies a literal it is to change into string space first
+        target.code = f"SSO({target.code})"
+    assign(c, s.target, lambda _t: f"MIDSET({target.code}, {start}, {length}, "
+           f"{c.exprs.consumed(value)})", c.current_line)
 
 
 def _option_base(c, s: m.OptionBase):
@@ -64,7 +67,7 @@ def _write(c, s: m.Write):
     for e in s.items:
         charge(c, "PRINT.item", e)
         x = c.exprs.compile(e)
-        parts.append(f"WQ({x.code})" if x.type == "str" else f"WN({x.code})")
+        parts.append(f"WQ({c.exprs.consumed(x)})" if x.type == "str" else f"WN({x.code})")
     dest = "CON" if s.file is None else f"FOUT_({c.exprs.as_type(s.file, 'int')})"
     joined = ' + "," + '.join(parts) if parts else "''"
     c.em.emit(f"{dest}.write_line({joined})")

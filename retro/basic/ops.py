@@ -315,14 +315,15 @@ def f_oct(x, wrap: bool = False) -> str:
 
 
 def f_instr_bascom(a, b, c=None):
-    """BASCOM's INSTR: an empty string is found at the start position, always; a
-    start of 0 is taken as 1."""
+    """BASCOM's INSTR: an empty string is found at the start position, up to one past
+    the end (measured: INSTR(23,A$,"") is 23 and INSTR(30,A$,"") 0 for a 22-character
+    A$); a start of 0 is taken as 1."""
     if c is None:
         start, s, t = 1, a, b
     else:
         start, s, t = max(_byte(a), 1), b, c
     if not t:
-        return start
+        return start if start <= len(s) + 1 else 0
     if start > len(s):
         return 0
     return s.find(t, start - 1) + 1

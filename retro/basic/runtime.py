@@ -140,6 +140,11 @@ class Run:
             NC1I=partial(loopcost.next_cost_int_step1, dialect),
         )
         ns["WN"] = ops.write_number
+        self.strings = None
+        from . import arrays
+        arrays.MEMORY.pop("room", None)
+        if dialect == "mbasic":
+            self._string_space(compiled)
         if dialect == "bascom":          # value-dependent IF costs (bascomcost.py)
             from . import bascomcost
             from .exprcost import SC, one_pass_names
@@ -430,7 +435,13 @@ class Run:
                 v.bounds = None
                 v.data = []
                 v.stray = {}
+                v.nbytes = 0
+        from . import arrays
+        arrays.MEMORY["used"] = 0             # the arrays' bytes are free again
         self.files.close_all()
+        if self.strings is not None:
+            self.strings.clear()
+            self.ns["MADE_"].clear()
 
     def _nulls(self, n: int) -> int:
         if not 0 <= n <= 255:
@@ -497,25 +508,67 @@ class Run:
 
     def _fre(self, x=0, made: int = 0) -> float:
         """FRE.  MBASIC: its free bytes as memory.py counts them, ``made`` the bytes of
-        the variables made so far (the compiler's count); string space holds only the
-        live strings (no garbage is kept).  BASCOM: FRE of a number is 0
-        (tests/corpus/fre_values); of a string, the figure BASCOM printed as "Bytes
-        Free" (its string space is not modelled)."""
+        the variables made so far (the compiler's count), less string space with its
+        garbage (strspace.py); FRE of a string collects the garbage first.  BASCOM: FRE
+        of a number is 0 (tests/corpus/fre_values); of a string, the figure BASCOM
+        printed as "Bytes Free" (its string space is not modelled)."""
         if self.dialect == "bascom":
             return 21788.0 if isinstance(x, str) else 0.0
         from . import arrays
-        literals = self.compiled.literals
-        strings = 0
-        for py, type_ in self.compiled.scalars.items():
-            if type_ == "str":
-                v = self.ns[py]
-                if v not in literals:
-                    strings += len(v)
-        for v in self.ns.values():
-            if isinstance(v, BasicArray) and v.type == "str":
-                strings += sum(len(e) for e in v.data if e not in literals)
+        if isinstance(x, str):
+            self.strings.collect()
+        if made is None:              # the variables the run has made so far
+            types = self.compiled.scalars
+            made = sum(memory.scalar_bytes(py[1:], types[py]) for py in self.ns["MADE_"])
         return float(memory.EMPTY_FREE - self.compiled.text_bytes - made
-                     - arrays.MEMORY["used"] - strings)
+                     - arrays.MEMORY["used"] - self.strings.used)
+
+    def _string_space(self, compiled) -> None:
+        """MBASIC's string space (strspace.py) and the names the compiled code calls."""
+        from operator import eq, ge, gt, le, lt, ne
+
+        from . import arrays
+        from .strspace import StringSpace
+        literals = compiled.literals
+        scalars = [py for py, t in compiled.scalars.items() if t == "str"]
+        # the room as the run sees it: every variable of the program counted as made
+        fixed = memory.EMPTY_FREE - compiled.text_bytes - sum(
+            memory.scalar_bytes(py[1:], t) for py, t in compiled.scalars.items())
+        ns = self.ns
+        ns["MADE_"] = {}
+        fields = self.files.field_keys
+
+        def live() -> int:
+            n = 0
+            for py in scalars:
+                v = ns[py]
+                if v and py not in fields and v not in literals:
+                    n += len(v)
+            for v in ns.values():
+                if isinstance(v, BasicArray) and v.type == "str":
+                    n += sum(len(e) for e in v.data if e and e not in literals)
+            return n
+
+        def room() -> int:
+            return fixed - arrays.MEMORY["used"] - strings.used
+
+        def array_room(nbytes: int) -> bool:
+            """Is there room for an array of ``nbytes`` (REASON: collect, then look again)?"""
+            if nbytes > room():
+                strings.collect()
+            return nbytes <= room()
+
+        def own(s: str) -> str:
+            if s and s in literals:
+                strings.typed(s)
+            return s
+
+        strings = self.strings = StringSpace(room, live, literals)
+        arrays.MEMORY["room"] = array_room
+        ns.update(SSN=strings.new, SSF=strings.free, SSK=strings.keep, SSY=strings.copy,
+                  SST=strings.typed, SSC=strings.call, SSP=strings.call_first,
+                  SSU=strings.use, SSO=own,
+                  SSOP={"=": eq, "<>": ne, "<": lt, ">": gt, "<=": le, ">=": ge})
 
     def _stack_full(self, line=None, more: int | None = None):
         """Is there room on the stack for another GOSUB (or ``more`` bytes)?  STACK_BYTES."""
@@ -619,9 +672,11 @@ class Run:
             except ValueError:
                 pass
             except Overflow as exc:
-                if exc.value is not None:          # a float out of range: soft
+                if self.dialect == "bascom":
+                    pass        # measured: 1E40 for a single is only ?Redo from Start
+                elif exc.value is not None:        # a float out of range: soft
                     self._print_soft(exc)
-                elif self.dialect == "mbasic":     # an integer out of range: fatal
+                else:                              # an integer out of range: fatal
                     raise BasicError("OV", line)
             con.write("?Redo from start" if self.dialect == "mbasic" else "?Redo from Start")
             con.newline()

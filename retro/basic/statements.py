@@ -169,7 +169,9 @@ def assign(c, target, value_code_of, line: int) -> None:
     """Emit target = value; ``value_code_of(type)`` gives the value's Python text."""
     key, type_ = c.resolve(target.name)
     if isinstance(target, m.Var):
-        c.em.emit(f"{c.scalar(key)} = {value_code_of(type_)}")
+        py = c.scalar(key)
+        c.made(py)
+        c.em.emit(f"{py} = {value_code_of(type_)}")
         return
     arr = c.array(key, len(target.subscripts))
     subs = [c.exprs.as_type(s, "int") for s in target.subscripts]
@@ -198,7 +200,7 @@ def _let(c, s: m.Let):
     if not bascomcost.charge_let(c, s, type_):
         charge(c, f"LET.{type_}", s.expr, *(getattr(s.target, "subscripts", None) or []))
         bascomcost.charge_conversion(c, s, type_)
-    value = guarded(c, c.exprs.as_type(s.expr, type_))
+    value = guarded(c, c.exprs.let_value(s.expr, type_))
     assign(c, s.target, lambda t: value, c.current_line)
 
 
@@ -230,7 +232,7 @@ def _print(c, s: m.Print):
             charge(c, "PRINT.item", item)
         x = c.exprs.compile(item)
         if x.type == "str":
-            c.em.emit(f"{dest}.item({x.code})")
+            c.em.emit(f"{dest}.item({c.exprs.consumed(x)})")
         else:
             c.em.emit(f"{dest}.number(FMT({guarded(c, x.code)}))")
     if not (isinstance(last, tuple) and last[0] in ("comma", "semi")):
@@ -257,14 +259,14 @@ def _print_using(c, s: m.Print, dest: str = "CON"):
             raise CompileFault("SN")
         charge(c, "PRINT.item", item)
         x = c.exprs.compile(item)
-        values.append(x.code if x.type == "str"
+        values.append(c.exprs.consumed(x) if x.type == "str"
                       else guarded(c, x.code, f"_u{len(values)}"))
         want_value = False
     if not values and c.dialect == "bascom":
         raise CompileFault("SN")          # BASCOM wants a value after PRINT USING f;
     newline = not (s.items and isinstance(s.items[-1], tuple))
     tup = "".join(v + ", " for v in values)
-    c.em.emit(f"USING({fmt.code}, ({tup}), {newline}, {dest})")
+    c.em.emit(f"USING({c.exprs.consumed(fmt)}, ({tup}), {newline}, {dest})")
 
 
 def _input(c, s: m.Input):
@@ -281,8 +283,11 @@ def _input(c, s: m.Input):
     else:
         c.em.emit(f"_in = INPUT({s.prompt!r}, {s.question!r}, {tuple(types)!r}, "
                   f"{c.current_line}, {s.line_input!r}, {s.keep_line!r})")
+    # MBASIC copies a string typed (or read from a file's buffer) into string space
+    copy = "SST" if c.dialect == "mbasic" else ""
     for i, t in enumerate(s.targets):
-        assign(c, t, lambda _t, i=i: f"_in[{i}]", c.current_line)
+        assign(c, t, lambda _t, i=i: f"{copy}(_in[{i}])" if _t == "str" and copy
+               else f"_in[{i}]", c.current_line)
 
 
 # ---------------------------------------------------------------- control
