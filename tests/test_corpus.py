@@ -40,11 +40,6 @@ KNOWN = {
     ("string_space_fill", "bascom"): "BASCOM's string space (FRE(\"\")) is not modelled",
     ("bascom_fold_more", "mbasic"): "MKS$ of a zero quotient keeps the FAC's leftover "
                                     "mantissa bytes (0,0,32,0); not modelled",
-    ("val_str_edge", "bascom"): "BASCOM's VAL of a 21-digit string ends one unit lower "
-                                "in the 16th digit than MBASIC's; not followed yet",
-    ("val_long_digits", "bascom"): "BASCOM's VAL of a long digit string is not MBASIC's "
-                                   "(3.14159265358979 exact where MBASIC ends in ...791); "
-                                   "its double arithmetic is not followed yet",
     ("tiny_quotients", "mbasic"): "results near 2^-128: MKS$ of a zero keeps the FAC's "
                                   "leftover bytes, a product of exponent byte 1; not "
                                   "modelled",

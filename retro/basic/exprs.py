@@ -188,6 +188,10 @@ class ExprCompiler:
         t = higher(a.type, b.type)
         if op == "/" and t == "int":
             t = "sng"
+        if op == "*" and t == "sng" and self.prog.dialect == "bascom":
+            quotient = self._times_reciprocal(e, a, b)
+            if quotient is not None:
+                return quotient
         if (t == "sng" and self.prog.dialect == "bascom" and a.type == "sng"
                 and b.const is not NOCONST and a.const is NOCONST
                 and not a.code.startswith(DYNAMIC)):
@@ -208,6 +212,24 @@ class ExprCompiler:
         name = prefix + {"+": "ADD", "-": "SUB", "*": "MUL", "/": "DIV"}[op]
         return self._arith(name, self.prog.ns_fn(name), [self.convert(a, t),
                                                           self.convert(b, t)], t)
+
+    def _times_reciprocal(self, e: m.Binary, a: Compiled, b: Compiled):
+        """BASCOM compiles the single ``X*(k/Y)`` (and ``(k/Y)*X``), k a constant, as
+        ``(X*k)/Y``, and ``X*(1/Y)`` as ``X/Y``: one division, not a multiply by the
+        quotient (measured through MKS$ on 8 pairs: 1.7*(1/2.9) is 1.7/2.9, one unit
+        above 1.7*Q with Q=1/2.9; 1E-38*(1/2) is 0, as the division's result with
+        exponent byte 1 is, where the multiply keeps it; 1E-38*(2/2) is 1E-38, where
+        (1E-38/2)*2 would be 0: tests/corpus/bascom_times_reciprocal)."""
+        for x, r, rc in ((a, e.right, b), (b, e.left, a)):
+            if (isinstance(r, m.Binary) and r.op == "/" and isinstance(r.left, m.Num)
+                    and x.type == "sng" and rc.const is NOCONST
+                    and self.compile(r.left).type != "dbl"
+                    and self.compile(r.right).type == "sng"):
+                top = e.left if x is a else e.right
+                if r.left.value != 1:
+                    top = m.Binary("*", top, r.left)
+                return self._Binary(m.Binary("/", top, r.right))
+        return None
 
     @staticmethod
     def _reciprocal_d(k):

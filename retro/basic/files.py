@@ -211,6 +211,18 @@ class Files:
         # an open file is not looked for (measured, both: OPEN then KILL is no error)
         path.unlink()
 
+    def chain(self, name: str) -> None:
+        """CHAIN: MBASIC loads NAME (.BAS when no type is given), the BASCOM runtime
+        NAME.COM.  A missing file is File not found (measured, both dialects);
+        running another program from a program is not something retro does."""
+        up = name.strip()
+        if "." not in up:
+            up += ".COM" if self.dialect == "bascom" else ".BAS"
+        if not self.path(up).exists():
+            raise BasicError("FF")
+        raise NotImplementedError(f"CHAIN to {up}: retro runs one program; chaining to "
+                                  "another is not modelled")
+
     def rename(self, old: str, new: str) -> None:
         # both runtimes open the old name, then the new one, before BDOS function 23
         # (traced under DRI's BDOS): File not found, then File already exists

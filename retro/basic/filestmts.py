@@ -37,6 +37,15 @@ def _kill(c, s: m.Kill):
     c.em.emit(f"FILES.kill({_str(c, s.name)})")
 
 
+def _chain(c, s: m.Chain):
+    charge(c, "FILE.open", s.name)
+    c.em.emit(f"FILES.chain({_str(c, s.name)})")
+
+
+def _common(c, s: m.Common):
+    """COMMON names what a CHAIN passes on; by itself it does nothing."""
+
+
 def _rename(c, s: m.Rename):
     charge(c, "FILE.open", s.old, s.new)
     c.em.emit(f"FILES.rename({_str(c, s.old)}, {_str(c, s.new)})")
@@ -87,6 +96,8 @@ HANDLERS = {
     m.Open: _open,
     m.Close: _close,
     m.Kill: _kill,
+    m.Chain: _chain,
+    m.Common: _common,
     m.Rename: _rename,
     m.Field: _field,
     m.GetPut: _get_put,

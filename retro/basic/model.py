@@ -322,6 +322,16 @@ class Kill(Stmt):
 
 
 @dataclass(slots=True)
+class Chain(Stmt):
+    name: Expr
+
+
+@dataclass(slots=True)
+class Common(Stmt):
+    pass
+
+
+@dataclass(slots=True)
 class Rename(Stmt):
     old: Expr
     new: Expr

@@ -350,6 +350,17 @@ def f_val(s: str):
     return float(v) if kind == "int" else v
 
 
+def f_val_bascom(s: str):
+    """BASCOM's VAL: always the double, all digits kept and scaled by 0.1 (fin._fin's
+    ``tenth``), unless a ``%``/``!`` suffix or &H/&O says otherwise.  Measured with MKD$
+    and MKS$ on 210 strings: ``B#=VAL(S$)`` is that double (also for 7 digits), and
+    ``A=VAL(S$)`` that double rounded to a single."""
+    v, kind, _end, over = fin._fin(s, 0, True, True)
+    if over:
+        raise Overflow(v)
+    return float(v) if kind == "int" else v
+
+
 def _whole(x) -> int:
     """x rounded to a whole number as CINT rounds, without its range check."""
     if type(x) is int:

@@ -245,6 +245,12 @@ class _ToModel(Transformer):
     def kill_stmt(self, _k, name):
         return m.Kill(name)
 
+    def chain_stmt(self, _c, _merge, name, *_rest):
+        return m.Chain(name)
+
+    def common_stmt(self, _c, *_items):
+        return m.Common()
+
     def name_stmt(self, _n, old, word, new):
         if word.value != "AS":
             raise ValueError("NAME without AS")

@@ -112,6 +112,8 @@ class Run:
             # VAL of a number too big: MBASIC says Overflow and goes on with the largest
             # double (measured); BASCOM stops there
             ns[builtin("VAL")] = self._val_soft
+        else:
+            ns[builtin("VAL")] = ops.f_val_bascom
         ns[CLOCK] = 0
         ns[BUDGET] = max_tstates if max_tstates is not None else float("inf")
         ns[STACK] = []
@@ -668,7 +670,7 @@ class Run:
             if self.dialect == "bascom":     # the runtime reads the line by its text
                 self.ns[CLOCK] += sngcost.input_line(text, types)
             try:
-                return parse_input(text, types)
+                return parse_input(text, types, self.dialect == "bascom")
             except ValueError:
                 pass
             except Overflow as exc:
@@ -695,7 +697,8 @@ class Run:
         if quoted:
             raise BasicError("SN", line)
         try:
-            return fin.input_value(text, type_) if text.strip() else ZERO[type_]
+            return (fin.input_value(text, type_, self.dialect == "bascom") if text.strip()
+                    else ZERO[type_])
         except (ValueError, Overflow):
             raise BasicError("SN", line)
 
@@ -802,8 +805,9 @@ def _as_basic_error(exc: BaseException, line: int | None) -> BasicError:
     return BasicError(_FATAL.get(type(exc), "FC"), line)
 
 
-def parse_input(text: str, types: tuple) -> tuple:
-    """The typed items for INPUT's variables; ValueError means ?Redo."""
+def parse_input(text: str, types: tuple, tenth: bool = False) -> tuple:
+    """The typed items for INPUT's variables; ValueError means ?Redo.  ``tenth``:
+    BASCOM's reading of a double (fin.input_value)."""
     values = []
     i, n = 0, len(text)
     for k, type_ in enumerate(types):
@@ -826,7 +830,7 @@ def parse_input(text: str, types: tuple) -> tuple:
         if type_ == "str":
             values.append(item)
         else:
-            values.append(fin.input_value(item, type_) if item else ZERO[type_])
+            values.append(fin.input_value(item, type_, tenth) if item else ZERO[type_])
         if k + 1 < len(types):
             if i >= n or text[i] != ",":
                 raise ValueError("too few items")

@@ -23,7 +23,7 @@ attribute is the full ``(value, kind, endpos)`` of ``parse_constant``.
 
 from fractions import Fraction
 
-from .dbl import MAX_D, d2s, dadd, ddiv10, dmul10, s2d
+from .dbl import MAX_D, TENTH, d2s, dadd, ddiv10, dmul, dmul10, s2d
 from .errors import Overflow
 from .fout import div10, mul10
 from .mbf import cint_d, cint_s
@@ -82,8 +82,14 @@ def _octcns(text: str, i: int):
     return v, end
 
 
-def _fin(text: str, pos: int, double: bool):
-    """The FIN state machine.  Returns (value, kind, endpos, overflowed)."""
+def _fin(text: str, pos: int, double: bool, tenth: bool = False):
+    """The FIN state machine.  Returns (value, kind, endpos, overflowed).
+
+    ``tenth``: the BASCOM runtime's FIN, which scales a double down by multiplying it
+    by the double 0.1 (DMULT by 0CCCC...CDH, rounded up) once per place instead of
+    MBASIC's DDIV10: all 150 VALs of random digit strings of 1 to 22 digits, with and
+    without E, measured byte for byte (MKD$) on the real BRUN 5.30, agree so; MBASIC's
+    DDIV10 gives 51 of them.  (The digits are taken in as MBASIC takes them.)"""
     i = _skip(text, pos)
     c = _char(text, i)
     if c == "&":
@@ -138,7 +144,7 @@ def _fin(text: str, pos: int, double: bool):
         break
     count = ((exp - after + 128) & 0xFF) - 128
     if count:
-        v, over = _scale(v, kind, count)
+        v, over = _scale(v, kind, count, tenth)
         overflow = overflow or over
     v, kind = _signed(v, kind, neg, force_int)
     return v, kind, end, overflow
@@ -205,12 +211,16 @@ def _exponent(text: str, i: int):
     return (-exp if sign == "-" else exp), end
 
 
-def _scale(v, kind, count):
+def _tenth(v):
+    return dmul(v, TENTH)
+
+
+def _scale(v, kind, count, tenth=False):
     over = False
     if kind == "sng":
         top, up, down = MAX_S, mul10, div10
     else:
-        top, up, down = MAX_D, dmul10, ddiv10
+        top, up, down = MAX_D, dmul10, _tenth if tenth else ddiv10
     while count > 0:
         try:
             v = up(v)
@@ -253,15 +263,17 @@ def val(text: str):
     return v
 
 
-def input_value(text: str, kind: str):
+def input_value(text: str, kind: str, tenth: bool = False):
     """One typed INPUT (or DATA) item converted to ``kind`` ('int', 'sng', 'dbl').
+    ``tenth``: BASCOM's scaling of a double (``_fin``; measured for INPUT and READ
+    into a double on 90 items: a single's item is read as MBASIC reads it).
 
     Raises ValueError when the item is not a number followed only by blanks (the
     runtime prints ?Redo from start), Overflow(max) when FIN overflowed (MBASIC
     prints Overflow, then ?Redo from start), Overflow(None) for an integer
     variable out of range (MBASIC stops with Overflow).
     """
-    v, got, end, over = _fin(text, 0, kind == "dbl")
+    v, got, end, over = _fin(text, 0, kind == "dbl", tenth)
     if _skip(text, end) != len(text):
         raise ValueError("?Redo from start")
     if over:

@@ -1,0 +1,3 @@
+10 COMMON A
+20 A=7
+30 PRINT "A=";A
