@@ -216,13 +216,10 @@ def _shape_lines(tmp):
     return [(int(r["source"]), int(r["tstates"]), got[101 + 10 * k]) for k, r in enumerate(rows)]
 
 
-OFF_SHAPES = {118: "D/(2*W): -1.3 to +0.9 %", 150: "P = 3.14159265# - ATN(Y/S): -3.3 % "
-              "(a double subtract, one measured sample)", 180: "+1.4 to +1.8 %",
-              190: "+2.0 to +2.2 %", 320: "(3.14159265# - ATN(ABS(F/G)))/Y: -2 to -4 % "
-              "(a double divide, one measured sample)", 330: "-0.2 to -1.04 %",
-              340: "IF ABS(M-1) < .001: -8 to -12 % (the compare not by path)",
-              350: "IF M < 1: -13 to -25 % (the compare not by path)",
-              360: "B = A+(B-A)/2: +0.2 %, two samples +2.7 and +5.2 %"}
+OFF_SHAPES = {118: "D/(2*W): -1.3 to +0.9 %", 180: "+1.3 to +1.7 %",
+              190: "+1.8 to +2.1 %", 320: "(3.14159265# - ATN(ABS(F/G)))/Y: -0.05 to -2.1 % "
+              "(the double divide's value dependence, 76,427-81,401 T over 20 measured "
+              "values, not modelled)", 330: "-0.4 to -1.2 %"}
 
 
 @pytest.fixture(scope="module")
@@ -230,7 +227,7 @@ def shape_lines(tmp_path_factory):
     return _shape_lines(tmp_path_factory.mktemp("shapes"))
 
 
-@pytest.mark.parametrize("source", [117, 130, 140, 155, 390])
+@pytest.mark.parametrize("source", [117, 130, 140, 150, 155, 340, 350, 360, 390])
 def test_trident2_shapes_within_one_percent(shape_lines, source):
     for s, measured, ours in shape_lines:
         if s == source:
@@ -292,3 +289,24 @@ def test_the_routines_int_and_path_as_the_feature_forms():
         run.na, run.ns, run.nm, run.nd = na, ns, nm, nd
         assert run.path() == "".join(f"{k}{v}" for k, v in
                                      (("a", na), ("s", ns), ("m", nm), ("d", nd)) if v)
+
+
+TRIDENT2_INPUTS = REPO / "tests" / "data" / "trident2_inputs.bascom.csv"
+
+
+def test_trident2_on_twenty_inputs_within_two_percent(tmp_path):
+    """TRIDENT2 typed 20 different converging lines in one run (the real program's
+    spans measured with the oracle: tools/trident2_inputs_oracle.py, stored in
+    tests/data/trident2_inputs.bascom.csv): for each, the lines run from one INPUT to
+    the next are as many as the real program's, and the T-states within 2 %."""
+    with open(TRIDENT2_INPUTS, newline="") as f:
+        rows = list(csv.DictReader(x for x in f if not x.startswith("#")))
+    assert len(rows) == 20
+    trace = _trident2(tmp_path, "\n".join(r["typed"] for r in rows))
+    at = [k for k, (_, n) in enumerate(trace) if n == 116]
+    spans = [(trace[b][0] - trace[a][0], b - a) for a, b in zip(at, at[1:])]
+    assert len(spans) == len(rows)
+    for r, (t, count) in zip(rows, spans):
+        real = int(r["tstates"])
+        assert count == int(r["lines"]), r["typed"]
+        assert abs(t - real) <= 0.02 * real, (r["typed"], t, real, t / real)

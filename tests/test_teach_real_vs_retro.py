@@ -12,6 +12,8 @@ from functools import cache
 import pytest
 from conftest import REPO
 
+from retro.linetrace import read_lines
+
 BINARIES = os.environ.get("RETRO_BINARIES")
 pytestmark = pytest.mark.skipif(
     not BINARIES or not os.path.isdir(BINARIES),
@@ -24,13 +26,20 @@ def _run(tmp, engine: str):
     answers.write_text("YES\nNO\n1\n")
     events = tmp / f"{engine}.csv"
     out = tmp / f"{engine}.out"
+    lines = tmp / f"{engine}.lines.csv"
     import contextlib
     with open(out, "w") as f, contextlib.redirect_stdout(f):
         main(["run", "--engine", engine, str(REPO / "basic_src" / "TEACH.BAS"), "--input",
-              str(answers), "--seed", "0", "--events", str(events)])
-    outs = [(int(r["tstates"]), r["port"], r["value"]) for r in csv.DictReader(open(events))
-            if r["kind"] == "OUT"]
+              str(answers), "--seed", "0", "--events", str(events), "--line-trace", str(lines)])
+    rows = list(csv.DictReader(open(events)))
+    outs = [(int(r["tstates"]), r["port"], r["value"]) for r in rows if r["kind"] == "OUT"]
+    _LINES[engine] = read_lines(lines)
+    _INS[engine] = [r["value"] for r in rows if r["kind"] == "IN"]
     return re.findall(r"POSITION\s+(\d+)", out.read_text()), outs
+
+
+_LINES: dict = {}
+_INS: dict = {}
 
 
 @cache
@@ -60,9 +69,20 @@ def test_the_same_positions_and_valve_outs_and_end(runs):
     assert all(abs(a - b) <= 0.02 * b for a, b in pairs)
 
 
-@pytest.mark.xfail(strict=True, reason="2 of 11,898 gaps are 0.8-1.5 % off: two around "
-                   "subroutines 7000/8000 (-0.8 %, +1.5 %)")
 def test_every_gap_between_valve_outs_within_half_a_percent(runs):
     (_, ours), (_, real) = runs
     for k, (a, b) in enumerate(zip(_gaps(ours), _gaps(real))):
         assert abs(a - b) <= 0.005 * b, (k, a, b)
+
+
+@pytest.mark.parametrize("line", [2510, 2070, 3100])
+def test_motion_loop_passes_on_the_moving_arm(runs, line):
+    """The motion loop on the simulated arm (the pots move: the A/D bytes take well over
+    a hundred values), pass by pass: from each start of ``line`` to the next, retro's
+    T-states within 0.5 % of the real program's."""
+    assert len(set(_INS["real"])) > 100 and len(_INS["real"]) == len(_INS["interp"])
+    ours = [t for t, n in _LINES["interp"] if n == line]
+    real = [t for t, n in _LINES["real"] if n == line]
+    assert len(ours) == len(real) > 1000
+    for k, (a0, a1, b0, b1) in enumerate(zip(ours, ours[1:], real, real[1:])):
+        assert abs((a1 - a0) - (b1 - b0)) <= 0.005 * (b1 - b0), (k, a1 - a0, b1 - b0)

@@ -13,7 +13,9 @@ constants live in ``retro/data/timing.csv`` (rows ``rt.*``):
 * ``$ABI``, ABS of an integer: ``rt.ABI`` for a value >= 0, ``rt.ABI.neg`` below;
 * ``$EQJA`` / ``$NEJA``, ``IF X = c THEN line`` / ``IF X <> c THEN line`` with a single
   ``X``: the whole line, by where the compare decides (zero, sign, exponent, the
-  mantissa, or all four bytes equal).
+  mantissa, or all four bytes equal);
+* ``IF X < c GOTO line`` (TRIDENT2's 340 and 350): the same by path, X a single variable
+  or a single expression (its cost as exprcost charges it, then the compare).
 
 The shapes modelled are those of the four listings' IF lines; :func:`charge_if` says
 False for any other, and the profile's per-construct costs are used.
@@ -33,6 +35,7 @@ ABI_POS, ABI_NEG = _P["rt.ABI"], _P["rt.ABI.neg"]
 EQJ = {k: _P[f"rt.EQJA.{k}"] for k in ("eq0", "eq", "x0", "c0", "c0neg", "sign", "explt",
                                         "expgt", "mant")}
 NEJ_TAKEN, NEJ_NOT = _P["rt.NEJA.ne"], _P["rt.NEJA.eq"]
+LTJ = {k[len("rt.LTJA."):]: v for k, v in _P.costs.items() if k.startswith("rt.LTJA.")}
 
 # 8080 datasheet T-states of the instructions BASCOM compiles
 LHLD, SHLD, LXI, MOV, MOVM, INX, DAD, RAL, XRA, SUB, JMP, XCHG = (16, 16, 10, 5, 7, 5, 10,
@@ -74,6 +77,46 @@ def sng_compare_jump(x: float, c: float, ne: bool) -> int:
     return k
 
 
+def _byte_decided(x: float, c: float) -> int:
+    """The mantissa byte (1 high, 2 middle, 3 low) in which x and c first differ, for
+    like signs and exponents; 0 when they are equal."""
+    mx, mc = (int(abs(math.frexp(v)[0]) * 16777216.0) for v in (x, c))
+    for k, shift in ((1, 16), (2, 8), (3, 0)):
+        if (mx >> shift) & 0xFF != (mc >> shift) & 0xFF:
+            return k
+    return 0
+
+
+def sng_less_jump(x: float, c: float) -> int:
+    """The whole line ``IF X < c GOTO n`` (the runtime's compare and jump) for a single
+    X = x: by where the compare decides (rt.LTJA.*, measured in
+    retro/data/measured/bascom_compare_lines.csv): X zero, the signs, the exponents
+    (X below or above c), the mantissa byte that first differs (and which way), or
+    equality.  A path not measured takes the measured one of the same kind."""
+    if x == c:
+        return LTJ["eq.neg"] if x < 0 else LTJ["eq"]
+    if x == 0:
+        return LTJ["x0"] if c > 0 else LTJ.get("x0.neg", LTJ["x0"])
+    if c == 0 or (x < 0) != (c < 0):
+        return LTJ["sign"] if x < 0 else LTJ.get("sign.pos", LTJ["sign"])
+    ex, ec = math.frexp(abs(x))[1], math.frexp(abs(c))[1]
+    less = x < c
+    if ex != ec:
+        key = "explt" if less else "expgt"
+    else:
+        key = ("ho", "mo", "lo")[_byte_decided(x, c) - 1] + (".lt" if less else ".gt")
+    if x < 0:
+        key += ".neg"
+    got = LTJ.get(key)
+    if got is None:
+        got = LTJ.get(key.removesuffix(".neg"))
+    if got is None:                 # a lower byte: the byte above it plus a byte's step
+        base = key.split(".")[0]
+        up = {"lo": "mo", "mo": "ho"}.get(base)
+        got = LTJ.get(f"{up}.{'lt' if less else 'gt'}", LTJ["ho.gt"]) + LTJ["byte"]
+    return got
+
+
 def _const(e):
     """The value of a numeric literal (BASCOM folds a unary minus), else None."""
     if isinstance(e, m.Num) and not e.overflow and isinstance(e.value, (int, float)):
@@ -81,6 +124,14 @@ def _const(e):
     if isinstance(e, m.Unary) and e.op == "-" and _const(e.operand) is not None:
         return -_const(e.operand)
     return None
+
+
+def _sng_side(c, e) -> bool:
+    """A single variable, or a single expression exprcost charges by value."""
+    if isinstance(e, m.Var):
+        return c.resolve(e.name)[1] == "sng"
+    from .exprcost import _type
+    return isinstance(e, (m.Binary, m.Func, m.Unary)) and _type(c, e) == "sng"
 
 
 def _int_var(c, e) -> bool:
@@ -115,16 +166,64 @@ def _in_hl(c, e):
     return None
 
 
-def _modelled(c, s: m.If):
+# IF B%(I) < 0 AND C%(I) > 0 THEN n (TEACH's 2059), the code BASCOM compiles after
+# LXI H,I! / CALL $CINA: DAD H / PUSH H / LXI D,B% / DAD D / MOV E,M / INX H / MOV D,M /
+# PUSH D / POP H / DAD H / SBB A / MOV H,A / MOV L,A / SHLD T / POP H / LXI D,C% / DAD D /
+# MOV E,M / INX H / MOV D,M / XCHG / MOV A,H / ADD A / JC / CMC / SBB A / MOV H,A /
+# MOV L,A / PUSH H / LHLD T / XCHG / POP H / MOV A,H / ANA D / MOV H,A / MOV A,L / ANA E /
+# MOV L,A / MOV A,H / ORA L / JNZ; ORA L / SUI 1 before the CMC when C%(I) >= 0
+AND_SIGNS = (LXI + DAD + 11 + LXI + DAD + MOVM + INX + MOVM + 11 + 10 + DAD + 4 + 2 * MOV
+             + SHLD + 10 + LXI + DAD + MOVM + INX + MOVM + XCHG + MOV + 4 + JMP + 4 + 4
+             + 2 * MOV + 11 + LHLD + XCHG + 10 + MOV + 4 + 2 * MOV + 4 + 2 * MOV + 4 + JMP)
+AND_SIGNS_NC = 4 + 7
+
+
+def _and_signs(c, cond):
+    """``X%(I) < 0 AND Y%(I) > 0`` with one single subscript I: the subscript's text and
+    Y%(I)'s, else None."""
+    lt, gt = cond.left, cond.right
+    if not (isinstance(lt, m.Binary) and isinstance(gt, m.Binary) and lt.op == "<"
+            and gt.op == ">" and type(_const(lt.right)) is int and _const(lt.right) == 0
+            and type(_const(gt.right)) is int and _const(gt.right) == 0):
+        return None
+    a, b = _element(c, lt.left), _element(c, gt.left)
+    if a is None or b is None or a[1] != b[1]:
+        return None
+    return a[1], c.exprs.as_type(gt.left, "int")
+
+
+def _modelled(c, s: m.If, expr_cost=None):
     cond = s.cond
     if not isinstance(cond, m.Binary):
         return None
+    if cond.op == "AND" and isinstance(s.then, int) and s.orelse is None:
+        got = _and_signs(c, cond)
+        if got is None:
+            return None
+        sub, second = got
+        return AND_SIGNS, [f"CINA_({sub})", f"({AND_SIGNS_NC} if {second} >= 0 else 0)"]
     k = _const(cond.right)
     if (cond.op in ("=", "<>") and isinstance(cond.left, m.Var) and k is not None
             and c.resolve(cond.left.name)[1] == "sng" and isinstance(s.then, int)
             and s.orelse is None):
         x = c.exprs.compile(cond.left).code
         return 0, [f"SCJ_({x}, {float(k)!r}, {cond.op == '<>'})"]
+    if (cond.op == "<" and k is not None and isinstance(s.then, int) and s.orelse is None
+            and _sng_side(c, cond.left)):
+        if isinstance(cond.left, m.Var):
+            x = c.exprs.compile(cond.left).code
+            return 0, [f"SCL_({x}, {float(k)!r})"]
+        # IF ABS(M-1) < .001: the expression as a line computes it, then the compare on
+        # the value in the FAC (no load; rt.LTJA.fac less than a variable's line)
+        from .exprcost import terms
+        if expr_cost is None:
+            return None
+        removed, dyn = terms(c, cond.left)
+        if not dyn:
+            return None
+        x = c.exprs.compile(cond.left).code
+        return (expr_cost(c, cond.left)[0] - removed + LTJ["fac"],
+                dyn + [f"SCL_({x}, {float(k)!r})"])
     if cond.op not in ("<", ">"):
         return None
     if type(k) is int:
@@ -177,11 +276,51 @@ def charge_let(c, s: m.Let, type_: str) -> bool:
     return True
 
 
+DBL_FROM_SNG, DBL_TO_SNG = _P["rt.DBL.fromsng"], _P["rt.DBL.tosng"]
+
+
+def _double_parts(c, e) -> tuple[int, int]:
+    """(single operands of double operations, double constants) in ``e``."""
+    from .exprcost import _type
+    if isinstance(e, m.Num):
+        return 0, int(e.kind == "dbl")
+    if isinstance(e, m.Unary):
+        return _double_parts(c, e.operand)
+    if isinstance(e, m.Func):
+        got = [_double_parts(c, a) for a in e.args]
+        return sum(x for x, _ in got), sum(y for _, y in got)
+    if not isinstance(e, m.Binary):
+        return 0, 0
+    a, b = _double_parts(c, e.left), _double_parts(c, e.right)
+    conv = 0
+    if e.op in ("+", "-", "*", "/") and _type(c, e) == "dbl":
+        conv = sum(_type(c, x) == "sng" for x in (e.left, e.right))
+    return a[0] + b[0] + conv, a[1] + b[1]
+
+
+def _charge_doubles(c, s: m.Let, type_: str) -> None:
+    """A LET with a double expression (TRIDENT2's 150 and 320): each single operand of a
+    double operation converted, a double constant loaded as a double variable is, and a
+    single target's rounding of the double (rt.DBL.*, bascom_expr_lines.csv)."""
+    from .exprcost import _type
+    if _type(c, s.expr) != "dbl" and type_ != "dbl":
+        return
+    conv, consts = _double_parts(c, s.expr)
+    t = conv * DBL_FROM_SNG + consts * (_P["load.dbl"] - _P["load.const"])
+    if type_ == "sng" and _type(c, s.expr) == "dbl":
+        t += DBL_TO_SNG
+    if t:
+        c.em.cost(t)
+
+
 def charge_conversion(c, s: m.Let, type_: str) -> None:
     """``Z% = A`` with a single ``A``: $CINT by A's value (sngcost.cint); ``A = Z%``:
     $CSNG by Z%'s (sngcost.csng); the profile charged the load and the store (the
     static loads differ from the measured lines' by what csng/cint take off)."""
-    if c.dialect != "bascom" or not isinstance(s.expr, m.Var):
+    if c.dialect != "bascom":
+        return
+    _charge_doubles(c, s, type_)
+    if not isinstance(s.expr, m.Var):
         return
     source = c.resolve(s.expr.name)[1]
     if type_ == "int" and source == "sng":
@@ -192,11 +331,13 @@ def charge_conversion(c, s: m.Let, type_: str) -> None:
         c.em.emit(f"{CLOCK} += CSNG_({c.exprs.compile(s.expr).code})")
 
 
-def charge_if(c, s: m.If) -> bool:
-    """Charge a modelled BASCOM IF line's condition (True), or do nothing (False)."""
+def charge_if(c, s: m.If, expr_cost=None) -> bool:
+    """Charge a modelled BASCOM IF line's condition (True), or do nothing (False).
+    ``expr_cost``: statements.expr_cost (the profile's cost of an expression), for a
+    compare whose left side is an expression."""
     if c.dialect != "bascom":
         return False
-    got = _modelled(c, s)
+    got = _modelled(c, s, expr_cost)
     if got is None:
         return False
     static, dyn = got
@@ -206,12 +347,29 @@ def charge_if(c, s: m.If) -> bool:
     return True
 
 
+FOR_EXIT, FOR_ZERO, FOR_SIGN = _P["rt.FOR.exit"], _P["rt.FOR.zero"], _P["rt.FOR.sign"]
+
+
+def for_entry(start: float, limit: float) -> int:
+    """``FOR J = start TO limit`` (STEP 1) beyond what loopcost charges: when the loop
+    is not entered, the jump past NEXT, and the compare deciding on a zero limit or on
+    the signs (loopcost charges it as the exponents differing)."""
+    if limit >= start:
+        return 0
+    return FOR_EXIT + (FOR_ZERO if limit == 0 else FOR_SIGN if (limit < 0) != (start < 0)
+                       else 0)
+
+
 def charge_for(c, s: m.For, type_: str) -> None:
     """BASCOM's FOR beyond loopcost's (measured with a single variable limit): a
     constant limit is not moved (``FOR.constlimit``); an integer limit of a single
     index is converted ($CSNG by its value, sngcost.csng)."""
     if c.dialect != "bascom" or type_ != "sng":
         return
+    if s.step is None and isinstance(s.start, m.Num) and isinstance(s.end, (m.Var, m.Index)):
+        # a FOR that does not enter: its compare decides on a zero or the sign
+        c.em.emit(f"{CLOCK} += FORX_({float(s.start.value)!r}, "
+                  f"{c.exprs.as_type(s.end, 'sng')})")
     if isinstance(s.end, m.Num):
         c.em.cost(_P["FOR.constlimit"])
     elif isinstance(s.end, m.Var) and c.resolve(s.end.name)[1] == "int":
@@ -220,5 +378,6 @@ def charge_for(c, s: m.For, type_: str) -> None:
         # FOR J = 1 TO F%(I): the element's code and $CINA by I (its static cost, as
         # expr_cost charged it, taken back), then $CSNG by the element's value
         static, sub = _element(c, s.end)
-        c.em.cost(static - (_P["load.int"] + _P["index.int"] + _P["load.sng"] + _P["op.conv"]))
+        c.em.cost(static - (_P["load.int"] + _P["index.int"] + _P["load.sng"] + _P["op.conv"])
+                  + _P["rt.FOR.element"])
         c.em.emit(f"{CLOCK} += CINA_({sub}) + CSNG_({c.exprs.as_type(s.end, 'int')})")

@@ -89,7 +89,7 @@ class Costs:
 
     @staticmethod
     def abs(p):
-        return abs(p[0]), p[1]
+        return abs(p[0]), p[1] + sngcost.abs_cost(p[0])
 
     @staticmethod
     def t(p) -> int:
@@ -162,7 +162,7 @@ def fn_both2(name: str, raw, x: float, y: float) -> tuple[float, int]:
 def one_pass_names() -> dict:
     """The names exprsite's functions use in the compiled code's namespace."""
     return {"FB_": Fallback, "FNB_": fn_both, "FNB2_": fn_both2, "ADDC_": _add,
-            "MULC_": _mul, "DIVC_": _div, "L2_": _LINE2}
+            "MULC_": _mul, "DIVC_": _div, "ABSC_": sngcost.abs_cost, "L2_": _LINE2}
 
 
 _RANK = {"int": 0, "sng": 1, "dbl": 2}
@@ -212,6 +212,11 @@ def _fac_right(e: m.Binary) -> bool:
     return isinstance(e.left, m.Num) and not isinstance(e.right, m.Num)
 
 
+def _computed(e) -> bool:
+    """Is ``e`` computed (not a variable or a constant the runtime reads from memory)?"""
+    return not isinstance(e, (m.Var, m.Num))
+
+
 def _power_of_two(e):
     """k when ``e`` is the constant 2**k (k >= 1), else None."""
     if isinstance(e, m.Num) and e.kind in ("int", "sng") and not e.overflow:
@@ -251,14 +256,25 @@ def _pair(c, e, leaves: list):
         if e.op in ("+", "-"):
             # a constant added is loaded from memory as a variable is (TEACH's IT =
             # IT + 1 costs the line C=A+B: 146 T over an LXI's load.const)
-            removed -= sum(p["load.sng"] - p["load.const"] for x in (e.left, e.right)
-                           if isinstance(x, m.Num))
+            consts = sum(isinstance(x, m.Num) for x in (e.left, e.right))
+            removed -= consts * (p["load.sng"] - p["load.const"])
+            if e.op == "-":
+                removed -= consts * p["rt.EXPR.const.sub"]
         k = _power_of_two(e.right) if e.op == "/" else None
         if k is not None:
             # a divide by a constant power of two is a multiply by its inverse (the
             # measured B = A+(B-A)/2 costs a multiply, not a divide)
             return removed, ("mul", left[1], ("k", 2.0 ** -k))
-        if e.op in ("+", "*") and _fac_right(e):
+        if e.op in ("+", "-"):
+            # a leaf and a computed operand: the computed one is in the FAC (A+(B-A)/2
+            # costs what (B-A)/2+A does); A-X keeps A in the FAC and moves X
+            # (rt.EXPR.*, bascom_expr_lines.csv)
+            lc, rc = _computed(e.left), _computed(e.right)
+            if lc != rc:
+                if e.op == "+" and rc:
+                    left, right = right, left
+                removed -= p["rt.EXPR.leaf.first" if e.op == "-" and rc else "rt.EXPR.fac.first"]
+        elif e.op == "*" and _fac_right(e):
             left, right = right, left
         return removed, (_OPS[e.op], left[1], right[1])
     if isinstance(e, m.Func) and len(e.args) == 1 and (e.name in _FNS or e.name == "ABS"):
@@ -266,7 +282,7 @@ def _pair(c, e, leaves: list):
         if arg is None:
             return None
         if e.name == "ABS":
-            return arg[0], ("abs", arg[1])
+            return arg[0] + p["fn.ABS"], ("abs", arg[1])
         return arg[0] + p[f"fn.{e.name}"], ("fn", e.name, arg[1])
     return None
 

@@ -95,7 +95,8 @@ class _Gen:
             v = self.new()
             self.lines.append(f"if not {a}: raise FB_")
             self.lines.append(f"{v} = F_ABS({a})")
-            out = (v, costs, n)
+            self.lines.append(f"c{v} = ABSC_({a})")
+            out = (v, costs + [f"c{v}"], n)
         elif kind == "fn":
             a, costs, n = self.walk(tree[2])
             v = self.new()

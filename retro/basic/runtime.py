@@ -152,6 +152,7 @@ class Run:
             from .exprcost import SC, one_pass_names
             ns.update(one_pass_names())
             ns.update(CINA_=bascomcost.cina, SCJ_=bascomcost.sng_compare_jump, SC_=SC,
+                      SCL_=bascomcost.sng_less_jump, FORX_=bascomcost.for_entry,
                       CSNG_=sngcost.csng, CINT_=sngcost.cint,
                       STRCMP_=sngcost.string_compare)
         self.line_starts: list[tuple[int, int]] = []    # (T-state, line): --line-trace

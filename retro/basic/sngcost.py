@@ -85,7 +85,25 @@ def add_features(reg: float, fac: float, sub: bool = False) -> dict[str, int]:
     path = ("unlike" if unlike else "like") + (".swap" if fb[3] < rb[3] else "") + \
         (".neg" if r < 0 else "")
     return {path: 1, "sub": int(sub), "norm": max(shift, 0),
-            "shifted": int(shift > 0)}
+            "shifted": int(shift > 0), "zbyte": int(unlike and _one_zero_byte(reg, fac))}
+
+
+def _one_zero_byte(reg: float, fac: float) -> bool:
+    """Does FADD's NORMAL on unlike signs skip exactly one whole zero byte and finish
+    bit by bit (not the byte-wise finish)?  As :func:`_add_fast` walks it."""
+    fr, re_ = _frexp(reg)
+    ff, fe = _frexp(fac)
+    if fe < re_:
+        fr, re_, ff, fe = ff, fe, fr, re_
+    n = fe - re_
+    if n >= 25:
+        return False
+    w = abs((int(abs(ff) * 16777216.0) << 8) - ((int(abs(fr) * 16777216.0) << 8) >> n))
+    if not w or w >> 24 or w >> 16 == 0:
+        return False
+    w = (w << 8) & 0xFFFFFFFF
+    k = 32 - w.bit_length()
+    return not (k and not w & ((1 << (25 - k)) - 1))
 
 
 def div_features(a: float, b: float) -> dict[str, int]:
@@ -447,13 +465,13 @@ def _refresh() -> None:
     global _M_ZERO_LEFT, _M_ZERO_RIGHT, _M_BASE, _M_BYTE, _M_BIT, _M_NORM, _M_ROUND
     global _M_NEG, _M_LEFTNEG, _A_ZERO_LEFT, _A_ZERO_RIGHT, _A_CANCEL, _A_SUB, _A_NORM
     global _A_SHIFTED, _A_PATH, _D_ZERO, _D_BASE, _D_BIT, _D_BELOW, _D_NEG
-    global _M_BYTE2, _M_BYTE3
+    global _M_BYTE2, _M_BYTE3, _A_ZBYTE
     m, a, d = (lambda k: _MUL.get(k, 0)), (lambda k: _ADD.get(k, 0)), (lambda k: _DIV.get(k, 0))
     _M_ZERO_LEFT, _M_ZERO_RIGHT, _M_BASE, _M_BYTE, _M_BIT = (
         m("zero.left"), m("zero.right"), m("base"), m("byte"), m("bit"))
     _M_NORM, _M_ROUND, _M_NEG, _M_LEFTNEG = m("norm"), m("round"), m("neg"), m("leftneg")
     _A_ZERO_LEFT, _A_ZERO_RIGHT, _A_CANCEL = a("zero.left"), a("zero.right"), a("cancel")
-    _A_SUB, _A_NORM, _A_SHIFTED = a("sub"), a("norm"), a("shifted")
+    _A_SUB, _A_NORM, _A_SHIFTED, _A_ZBYTE = a("sub"), a("norm"), a("shifted"), a("zbyte")
     _A_PATH = {(u, w, n): a(("unlike" if u else "like") + (".swap" if w else "") +
                             (".neg" if n else ""))
                for u in (False, True) for w in (False, True) for n in (False, True)}
@@ -539,7 +557,7 @@ def _add_fast(reg: float, fac: float, sub: bool, r: float) -> int:
                 if not small:
                     t += 10
             else:
-                t += 76 * k + 10
+                t += 76 * k + 10 + _A_ZBYTE * (sh == -8)
                 sh -= k
                 w = (w << k) & 0xFFFFFFFF
             t += 29 + (44 if sh else 0) + 135
@@ -601,6 +619,16 @@ def _div_fast(a: float, b: float, q: float) -> int:
 
 
 _refresh()
+
+
+# --------------------------------------------------------------------------- ABS
+_ABS = _coef("rt.ABS.")
+
+
+def abs_cost(x: float) -> int:
+    """ABS of a single (``$ABS`` on the FAC): a sign test, and the negation below zero
+    (measured: bascom_expr_lines.csv, ``C = ABS(M-1)`` against ``C = M-1``)."""
+    return _ABS["pos"] if x >= 0 else _ABS["neg"]
 
 
 # --------------------------------------------------------------------------- CSNG

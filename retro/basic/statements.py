@@ -317,7 +317,7 @@ def _needs_labels(c, stmts) -> bool:
 
 
 def _if(c, s: m.If):
-    if not bascomcost.charge_if(c, s):      # BASCOM's shapes to the T-state
+    if not bascomcost.charge_if(c, s, expr_cost):   # BASCOM's shapes to the T-state
         charge(c, "IF", s.cond)
     cond = guarded(c, _truth(c, s.cond), "_c")
     line = c.line_obj

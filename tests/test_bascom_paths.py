@@ -1,0 +1,76 @@
+"""BASCOM lines measured by value with the oracle (retro/data/measured/
+bascom_compare_lines.csv and bascom_expr_lines.csv, tools/bascom_line_probe.py) against
+retro run --line-trace of the same generated programs: compares by where they decide,
+TEACH's FOR to an element limit and its AND of two sign tests, which operand of an add
+is in the FAC, ABS and M-1."""
+
+import csv
+from functools import cache
+
+import pytest
+from conftest import REPO
+
+from retro.linetrace import read_lines
+
+MEASURED = REPO / "retro" / "data" / "measured"
+PRELUDE = {"issue19_compares": "DIM B%(20),C%(20),F%(20)", "issue19_exprs": ""}
+# groups whose every sample retro charges within 1 % (the rest, README: the doubles, the
+# terms of 180/190/330, 2*W alone, ABS and negation of a variable, A-B with A=3, B=3.5)
+WITHIN = {"lt1", "ltc", "if340", "lt15", "ltm1", "forel", "forsng", "ifand", "swap", "half",
+          "addorder", "suborder", "msub1", "absm1", "ddivw"}
+
+
+def _rows(name):
+    with open(MEASURED / name, newline="") as f:
+        return list(csv.DictReader(x for x in f if not x.startswith("#")))
+
+
+def _program(rows, prelude):
+    lines, n = ([f"10 {prelude}"] if prelude else []), 100
+    for r in rows:
+        nxt = f"{n + 10}"
+        parts = r["statement"].replace("GOTO n", "GOTO " + nxt).replace("THEN n", "THEN " + nxt)
+        parts = parts.split("|")
+        lines += [f"{n} {r['setup']}"] + [f"{n + 1 + j} {x}" for j, x in enumerate(parts)]
+        n += 10
+    return "\n".join(lines + [f"{n} END"]) + "\n"
+
+
+@cache
+def _ours(tmp, name, spec):
+    from retro.cli import main
+    rows = [r for r in _rows(name) if r["spec"] == spec]
+    prog = tmp / f"{name}.{spec}.bas"
+    prog.write_text(_program(rows, PRELUDE[spec]))
+    out = tmp / f"{name}.{spec}.csv"
+    main(["run", str(prog), "--plant", "none", "--line-trace", str(out)])
+    trace = read_lines(out)
+    after = {}
+    for (t, n), (t2, _) in zip(trace, trace[1:]):
+        after.setdefault(n, t2 - t)
+    return [(r, after[101 + 10 * k]) for k, r in enumerate(rows)]
+
+
+@pytest.fixture(scope="module")
+def tmp(tmp_path_factory):
+    return tmp_path_factory.mktemp("paths")
+
+
+@pytest.mark.parametrize("name", ["bascom_compare_lines.csv", "bascom_expr_lines.csv"])
+def test_measured_lines_within_one_percent(tmp, name):
+    got = _ours(tmp, name, "issue19_compares") + _ours(tmp, name, "issue19_exprs")
+    checked = [(r, t) for r, t in got if r["group"] in WITHIN]
+    assert len(checked) >= 80
+    for r, t in checked:
+        m = int(r["tstates"])
+        assert abs(t - m) <= 0.01 * m, (r["group"], r["statement"], r["setup"], t, m)
+
+
+def test_the_compares_and_teachs_shapes_to_the_t_state(tmp):
+    """IF X < c by its path, TEACH's 2059 and 8000 shapes: every sample exact."""
+    got = _ours(tmp, "bascom_compare_lines.csv", "issue19_compares") + \
+        _ours(tmp, "bascom_compare_lines.csv", "issue19_exprs")
+    exact = [(r, t) for r, t in got if r["group"] != "if340"]
+    assert len(exact) >= 90
+    assert all(t == int(r["tstates"]) for r, t in exact), \
+        [(r["statement"], r["setup"], t, r["tstates"]) for r, t in exact if t != int(r["tstates"])]
