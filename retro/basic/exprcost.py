@@ -54,6 +54,11 @@ class Costs:
         return r, p[1] + q[1] + _add(-b if b else 0.0, a, True, r) - _LINE2
 
     @staticmethod
+    def radd(p, q):
+        """p + q with q in the FAC (a leaf added to a computed value)."""
+        return Costs.add(q, p)
+
+    @staticmethod
     def mul(p, q):
         a, b = p[0], q[0]
         try:
@@ -231,7 +236,8 @@ def _pair(c, e, leaves: list):
     expression, else None.  The variables' Python texts go into ``leaves``; the tree
     (``src`` gives its Python text) names them by their index there.  Nodes:
     ``("k", value)``, ``("x", i)``, ``("neg"|"abs", a)``, ``("fn", name, a)``,
-    ``("add"|"sub"|"mul"|"div"|"pow", a, b)``, the operands in the order charged."""
+    ``("add"|"sub"|"mul"|"div"|"pow", a, b)``, the operands in the order charged, and
+    ``("radd", a, b)``: a + b as written, charged with b in the FAC."""
     p = c.profile
     if isinstance(e, m.Num):
         return (0, ("k", float(e.value))) if _sng(c, e) else None
@@ -271,9 +277,9 @@ def _pair(c, e, leaves: list):
             # (rt.EXPR.*, bascom_expr_lines.csv)
             lc, rc = _computed(e.left), _computed(e.right)
             if lc != rc:
-                if e.op == "+" and rc:
-                    left, right = right, left
                 removed -= p["rt.EXPR.leaf.first" if e.op == "-" and rc else "rt.EXPR.fac.first"]
+                if e.op == "+" and rc:      # the value as written, the right one in the FAC
+                    return removed, ("radd", left[1], right[1])
         elif e.op == "*" and _fac_right(e):
             left, right = right, left
         return removed, (_OPS[e.op], left[1], right[1])

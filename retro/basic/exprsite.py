@@ -25,7 +25,8 @@ import re
 from .names import CLOCK
 
 # the raw names the value code uses (statements.guarded), by the cost tree's operation
-_RAW = {"add": "RSADD", "sub": "RSSUB", "mul": "RSMUL", "div": "RSDIV", "pow": "RPOW"}
+_RAW = {"add": "RSADD", "sub": "RSSUB", "mul": "RSMUL", "div": "RSDIV", "pow": "RPOW",
+        "radd": "RSADD"}
 _IDENT = re.compile(r"[A-Za-z0-9_]")
 _FLUSH = re.compile(rf"^\s*{CLOCK} \+= \d+$")
 
@@ -111,6 +112,9 @@ class _Gen:
             elif kind == "add":
                 self.lines.append(f"{v} = RSADD({a}, {b})")
                 self.lines.append(f"c{v} = ADDC_({b}, {a}, False, {v})")
+            elif kind == "radd":                # b in the FAC (exprcost._pair)
+                self.lines.append(f"{v} = RSADD({a}, {b})")
+                self.lines.append(f"c{v} = ADDC_({a}, {b}, False, {v})")
             elif kind == "sub":
                 self.lines.append(f"{v} = RSSUB({a}, {b})")
                 neg = repr(-float(b) if float(b) else 0.0) if tree[2][0] == "k" else \
