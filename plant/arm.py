@@ -27,6 +27,7 @@ from .sensors import LSB, Accelerometer, G, Integrators, Pot, reach, region_of_v
 FE, CC = "fully extended", "close-coupled"
 QUEUE_LIMIT = 20000
 SAMPLE_BATCH = 4096             # samples computed together by plant/recorder.py
+NOISE_BATCH = 1024              # pot noise draws made together (Arm.voltage)
 
 
 class Arm:
@@ -40,6 +41,9 @@ class Arm:
         self.tone_rng = np.random.default_rng(tones)      # the pump hum's phases
         self.acc_rng = np.random.default_rng(acc)         # the accelerometer's white noise
         self.pot_rngs = {a: np.random.default_rng(s) for a, s in zip((1, 2, 3), pots)}
+        # the pots' draws, NOISE_BATCH at a time: numpy gives n draws at once exactly as n
+        # draws one by one, and one scalar draw cost as much as the rest of a pot read
+        self._pot_draws: dict[int, list[float]] = {1: [], 2: [], 3: []}
         self.loop_seconds = cfg["timing.loop_seconds"]
         self.h = cfg["engine.geometry_substep_s"]
         self.axes: dict[int, Axis] = {}
@@ -117,7 +121,10 @@ class Arm:
         ax = self.axes[channel]
         v = self.pots[channel].volts(ax.theta(ax.x))
         if self.pot_noise:
-            v += self.pot_noise * self.pot_rngs[channel].standard_normal()
+            draws = self._pot_draws[channel]
+            if not draws:                  # the next batch, popped from the end in order
+                draws += self.pot_rngs[channel].standard_normal(NOISE_BATCH).tolist()[::-1]
+            v += self.pot_noise * draws.pop()
         return v
 
     def region(self, t: float) -> str:

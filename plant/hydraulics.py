@@ -138,6 +138,35 @@ class Axis:
         """Apply the targets ``cmds`` = [(t, g), ...] in time order, then move on to
         ``t_end``.  One tight loop (the hot path of the plant): every flow change and
         stroke end on the way is an exact event, recorded in ``knots``."""
+        if not cmds:
+            # A pot read: no new target, and most often no event before t_end.  Then the
+            # loop below only moves on to t_end; this is that step, with the same
+            # expressions (so the same floats), without building the loop's list.
+            v = self.v
+            if v > 0.0:
+                ts = self.ta + (self.x_max - self.xa) / v
+            elif v < 0.0:
+                ts = self.ta + (self.x_min - self.xa) / v
+            else:
+                ts = INF
+            if ts > t_end and self.t_flow > t_end:
+                t0 = self.t
+                if t_end > t0:
+                    dt = t_end - t0
+                    self.x = self.xa + v * (t_end - self.ta)
+                    if not self.ideal:
+                        c, g, ro, rc, rr = self.c, self.g, self.r_open, self.r_close, self.r_rev
+                        if g == 0:
+                            c = (c - rc * dt if c - rc * dt > 0.0 else 0.0) if c > 0.0 else \
+                                (c + rc * dt if c + rc * dt < 0.0 else 0.0)
+                        elif c * g < 0.0:
+                            tz = -c * g / rr
+                            c = c + g * rr * dt if dt <= tz else g * min(1.0, ro * (dt - tz))
+                        else:
+                            c = g * min(1.0, c * g + ro * dt)
+                        self.c = c
+                    self.t = t_end
+                return
         t0, c, g, flow, x, v = self.t, self.c, self.g, self.flow, self.x, self.v
         ta, xa = self.ta, self.xa      # x from the anchor, never summed: splits change nothing
         t_flow, fn, cn = self.t_flow, self.flow_next, self.c_next

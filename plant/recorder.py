@@ -25,6 +25,7 @@ from .hydraulics import Axis
 from .sensors import ADC_FULL_SCALE, ADC_STEPS, G
 
 CC, FE = "close-coupled", "fully extended"
+_MISSING = object()
 
 
 class Row(Mapping):
@@ -38,6 +39,15 @@ class Row(Mapping):
 
     def __getitem__(self, key):
         col = self._cols[key]
+        if type(col) is not list:
+            col = self._cols[key] = col.tolist()
+        return col[self._i]
+
+    def get(self, key, default=None):
+        """As ``Mapping.get``, in one call (a chart reads every sample of a channel)."""
+        col = self._cols.get(key, _MISSING)
+        if col is _MISSING:
+            return default
         if type(col) is not list:
             col = self._cols[key] = col.tolist()
         return col[self._i]

@@ -512,7 +512,26 @@ def bascom_double_effects(doubles) -> dict:
     def half_add(x):
         doubles.dadd(x, half)
 
+    cint_s = mbf.cint_s
+
+    def to_i_bascom(x):
+        # every subscript A%(I) comes here: a whole single in range is its own CINT
+        # (mbf.cint_s's first test, written out), without two more calls
+        t = type(x)
+        if t is float:
+            if -32768.0 <= x < 32768.0:
+                n = int(x)
+                if n == x:
+                    return n
+            return cint_s(x)
+        if t is int:
+            return x
+        if t is Fraction:
+            half_add(x)
+        return to_i(x)
+    to_i_bascom.__name__ = "to_i"
+
     out = {builtin(name): wrap(FUNCTIONS[name], clear) for name in ("INT", "FIX", "STR$")}
     out["FMT"] = wrap(fmt, clear)
-    out["TO_I"] = wrap(to_i, half_add)
+    out["TO_I"] = to_i_bascom
     return out

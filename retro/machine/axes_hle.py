@@ -289,9 +289,14 @@ class AxesHLE:
 class Adc08HLE:
     """asm_src/ADC08.MAC (our reconstruction): read one A/D channel into a byte."""
 
+    _costs = None      # (T-states to the end of the IN, after it): the path, summed once
+
     def ADC08(self, p: Path, mem, hl, de, bc) -> None:
+        costs = self._costs
+        if costs is None:
+            costs = Adc08HLE._costs = (_total(("MOV A,M", "ADI 18H", "STA INOP", "IN 0")),
+                                       _total(("STAX D", "RET")))
         channel = mem[hl]
-        p("MOV A,M", "ADI 18H", "STA INOP")
-        value = p.inp((channel + ADC_BASE) & 0xFF)
-        mem[de] = value                         # only the low byte: STAX D
-        p("STAX D", "RET")
+        t = p.t + costs[0]                      # MOV A,M / ADI 18H / STA INOP / IN 0
+        mem[de] = p.bus.read((channel + ADC_BASE) & 0xFF, p.t0 + t)   # STAX D: the low byte
+        p.t = t + costs[1]                      # STAX D / RET

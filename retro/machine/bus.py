@@ -21,10 +21,14 @@ class Event(NamedTuple):
     value: int
 
 
+_new = tuple.__new__                  # Event(...) without its Python-level __new__
+
+
 class IOBus:
     def __init__(self):
         self.devices: dict[int, object] = {}
         self.events: list[Event] = []
+        self.out_listeners: list = []  # called as listener(event) after each OUT, first
         self.listeners: list = []     # called as listener(event) after each access
         self.before: list = []        # called as hook(tstates) before each access
 
@@ -37,7 +41,7 @@ class IOBus:
             hook(tstates)
         dev = self.devices.get(port)
         value = dev.read(port, tstates) if dev is not None else 0xFF   # an open bus
-        ev = Event(tstates, "IN", port, value)          # _log, written out: every A/D read
+        ev = _new(Event, (tstates, "IN", port, value))   # every A/D read comes here
         self.events.append(ev)
         for fn in self.listeners:
             fn(ev)
@@ -49,10 +53,10 @@ class IOBus:
         dev = self.devices.get(port)
         if dev is not None:
             dev.write(port, value, tstates)
-        self._log(Event(tstates, "OUT", port, value))
-
-    def _log(self, ev: Event) -> None:
+        ev = _new(Event, (tstates, "OUT", port, value))
         self.events.append(ev)
+        for fn in self.out_listeners:
+            fn(ev)
         for fn in self.listeners:
             fn(ev)
 

@@ -56,7 +56,7 @@ class PlantLink:
         self.line_events: list[tuple[float, str, bool]] = []
         self._next_sample = 0.0
         self._driven = (0, 0, 0)          # what ports A, B, C drove at the last OUT
-        machine.bus.listeners.append(self._after)
+        machine.bus.out_listeners.append(self._after)     # the valves: OUTs only
         if sample_every:
             machine.bus.before.append(self._sample_to)
 
@@ -88,8 +88,6 @@ class PlantLink:
             self._sample_to(tstates)
 
     def _after(self, ev) -> None:
-        if ev.kind != "OUT":
-            return
         pio = self.machine.pio
         now = (pio.driven(PORT_A), pio.driven(PORT_B), pio.driven(PORT_C))
         old = self._driven
