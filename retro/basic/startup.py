@@ -1,13 +1,17 @@
 """BRUN's start-up: the T-states a compiled BASCOM program spends before its first line.
 
 Measured with the oracle (``retro/data/measured/bascom_startup.csv``, how in its
-header): from the CCP's command to the first line's code the real BRUN 5.30a loads
-the program (a BDOS read per 128-byte record) and clears its data area.  A program
-measured there (the four listings, matched by :func:`fingerprint` of their lines)
-starts at its measured T-state.  Any other program starts at the smallest measured
-one (``10 END``) plus 34 T per byte of its variables and DIMmed arrays (the
-clearing, as ``10 DIM A%(1000)`` measures it); its code's records are not counted (the fit's
-6,053 T per record above four needs the code's size, which retro does not know).
+header) on 20 programs of varied code, scalars, arrays, strings and DATA: from the CCP's
+command to the first line's code the real BRUN 5.30a takes
+
+    48,718 + 48 T per byte of code above 366 + 34 T per byte of data above 17
+    + 19 T per 256 of those data bytes
+
+(``10 END`` has 366 bytes of code and 17 of data; the code is L80's program end less
+its start, the data its start less 4000H), every row to the T-state.  retro counts a
+program's data bytes (its scalars and DIMmed arrays) but not the code BASCOM makes of
+it: the four listings (matched by :func:`fingerprint` of their lines) take their code
+and data bytes from their rows; any other program is charged the code of ``10 END``.
 """
 
 from __future__ import annotations
@@ -20,7 +24,19 @@ from ..hardware import DATA
 from . import model as m
 
 SIZES = {"int": 2, "sng": 4, "dbl": 8, "str": 3}   # a scalar's bytes
-CLEAR_PER_BYTE = 34            # bascom_startup.csv: (S2 - S1) / (its 2,002 bytes), 34.1
+# bascom_startup.csv: S1 (`10 END`), and the slopes that give every row exactly
+BASE, BASE_CODE, BASE_DATA = 48_718, 366, 17
+CODE_PER_BYTE = 48             # lines25/100/250, str10/40, data10/40, print60, S3
+CLEAR_PER_BYTE = 34            # dim100, vars20: the data area cleared byte by byte
+CLEAR_PER_PAGE = 19            # dim3000, S2, dimsng500, vars80, TEACH: per 256 bytes
+
+
+def first_line(code_bytes: int, data_bytes: int) -> int:
+    """T-states to the first line for a program of ``code_bytes`` of code and
+    ``data_bytes`` of data area, as L80 lays them out (the runtime's 17 included)."""
+    data = data_bytes - BASE_DATA
+    return (BASE + CODE_PER_BYTE * (code_bytes - BASE_CODE) + CLEAR_PER_BYTE * data
+            + CLEAR_PER_PAGE * (data >> 8))
 
 
 def fingerprint(program: m.Program) -> str:
@@ -30,19 +46,22 @@ def fingerprint(program: m.Program) -> str:
 
 
 @cache
-def _measured() -> tuple[dict[str, int], int]:
+def measured() -> list[dict]:
+    """The rows of bascom_startup.csv."""
     with open(DATA / "measured" / "bascom_startup.csv", newline="") as f:
-        rows = list(csv.DictReader(line for line in f if not line.startswith("#")))
-    by_print = {r["fingerprint"]: int(r["first_line_tstates"]) for r in rows if r["fingerprint"]}
-    floor = min(int(r["first_line_tstates"]) for r in rows)
-    return by_print, floor
+        return list(csv.DictReader(line for line in f if not line.startswith("#")))
+
+
+@cache
+def _sizes() -> dict[str, tuple[int, int]]:
+    return {r["fingerprint"]: (int(r["code_bytes"]), int(r["data_bytes"]))
+            for r in measured() if r["fingerprint"]}
 
 
 def bascom_startup(program: m.Program, data_bytes: int) -> int:
     """T-states from the program's start to its first line; ``data_bytes``: its
     variables' and DIMmed arrays' bytes (the compiler's count)."""
-    by_print, floor = _measured()
-    got = by_print.get(fingerprint(program))
+    got = _sizes().get(fingerprint(program))
     if got is not None:
-        return got
-    return floor + CLEAR_PER_BYTE * data_bytes
+        return first_line(*got)
+    return first_line(BASE_CODE, BASE_DATA + data_bytes)
