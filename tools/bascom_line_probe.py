@@ -5,7 +5,9 @@ the T-states of line n+1 (its first start to the next line start the trace shows
 
     RETRO_BINARIES=/work/bin83 python tools/bascom_line_probe.py SPEC.py OUT.csv
 
-SPEC.py defines ``SAMPLES``, a list of (group, setup, statement).  It needs the real
+SPEC.py defines ``SAMPLES``, a list of (group, setup, statement), and may set
+``PRELUDE`` (a line 10 before the samples) and ``DIALECT`` ("mbasic": the interpreter,
+each line timed from its SHLD CURLIN).  It needs the real
 binaries (the oracle); nothing of them is stored, only the T-states.
 """
 
@@ -18,7 +20,7 @@ import sys
 from retro.oracle import run_real
 
 
-def measure(samples, chunk: int = 120, prelude: str = ""):
+def measure(samples, chunk: int = 120, prelude: str = "", dialect: str = "bascom"):
     """[(group, setup, statement, tstates)] for ``samples``, ``chunk`` samples a program."""
     out = []
     for at in range(0, len(samples), chunk):
@@ -33,7 +35,7 @@ def measure(samples, chunk: int = 120, prelude: str = ""):
         lines.append(f"{n} END")
         if prelude:
             lines.insert(0, f"10 {prelude}")
-        text, kind, tr = run_real("\n".join(lines) + "\n", "bascom", [], trace=True)
+        text, kind, tr = run_real("\n".join(lines) + "\n", dialect, [], trace=True)
         assert kind == "end", (kind, text[-300:])
         after = {}                      # each line's first start, and the next start
         for (t, ln), (t2, _) in zip(tr.lines, tr.lines[1:]):
@@ -46,7 +48,8 @@ def measure(samples, chunk: int = 120, prelude: str = ""):
 
 if __name__ == "__main__":
     spec = runpy.run_path(sys.argv[1])
-    rows = measure(spec["SAMPLES"], prelude=spec.get("PRELUDE", ""))
+    rows = measure(spec["SAMPLES"], prelude=spec.get("PRELUDE", ""),
+                   dialect=spec.get("DIALECT", "bascom"))
     with open(sys.argv[2], "w", newline="") as f:
         w = csv.writer(f)
         w.writerow(["group", "setup", "statement", "tstates"])
