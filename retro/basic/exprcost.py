@@ -59,6 +59,23 @@ class Costs:
         return Costs.add(q, p)
 
     @staticmethod
+    def divk(p, q, r, inv):
+        """p / r, r = 2**k * q as written, charged as BASCOM computes it: p / q, then the
+        quotient times ``inv`` (2**-k)."""
+        a, b = p[0], q[0]
+        if not b or not r[0]:
+            return 0.0, p[1] + q[1]
+        try:
+            v = _sdiv(a, r[0])
+        except errors.MathError as e:
+            v = e.value if e.value is not None else 0.0
+        try:
+            w = _sdiv(a, b)
+        except errors.MathError as e:
+            w = e.value if e.value is not None else 0.0
+        return v, p[1] + q[1] + _div(a, b, w) + _mul(w, inv) - 2 * _LINE2
+
+    @staticmethod
     def mul(p, q):
         a, b = p[0], q[0]
         try:
@@ -222,6 +239,17 @@ def _computed(e) -> bool:
     return not isinstance(e, (m.Var, m.Num))
 
 
+def _scaled_leaf(e):
+    """k for ``2**k * X`` or ``X * 2**k`` (X a variable), else None."""
+    if not (isinstance(e, m.Binary) and e.op == "*"):
+        return None
+    for const, other in ((e.left, e.right), (e.right, e.left)):
+        k = _power_of_two(const)
+        if k is not None and isinstance(other, m.Var):
+            return k
+    return None
+
+
 def _power_of_two(e):
     """k when ``e`` is the constant 2**k (k >= 1), else None."""
     if isinstance(e, m.Num) and e.kind in ("int", "sng") and not e.overflow:
@@ -237,7 +265,8 @@ def _pair(c, e, leaves: list):
     (``src`` gives its Python text) names them by their index there.  Nodes:
     ``("k", value)``, ``("x", i)``, ``("neg"|"abs", a)``, ``("fn", name, a)``,
     ``("add"|"sub"|"mul"|"div"|"pow", a, b)``, the operands in the order charged, and
-    ``("radd", a, b)``: a + b as written, charged with b in the FAC."""
+    ``("radd", a, b)``: a + b as written, charged with b in the FAC, and
+    ``("divk", a, b, r, inv)``: a / r (r = 2**k * b as written) charged as a / b times inv."""
     p = c.profile
     if isinstance(e, m.Num):
         return (0, ("k", float(e.value))) if _sng(c, e) else None
@@ -271,6 +300,12 @@ def _pair(c, e, leaves: list):
             # a divide by a constant power of two is a multiply by its inverse (the
             # measured B = A+(B-A)/2 costs a multiply, not a divide)
             return removed, ("mul", left[1], ("k", 2.0 ** -k))
+        scaled = _scaled_leaf(e.right) if e.op == "/" else None
+        if scaled is not None:
+            # D/(2*W): BASCOM divides by W and multiplies the quotient by .5 (its
+            # listing of TRIDENT2's 118: $DVDA D,W / $FMUC .5); the value as written
+            leaf = next(t for t in right[1][1:] if t[0] == "x")
+            return removed, ("divk", left[1], leaf, right[1], 2.0 ** -scaled)
         if e.op in ("+", "-"):
             # a leaf and a computed operand: the computed one is in the FAC (A+(B-A)/2
             # costs what (B-A)/2+A does); A-X keeps A in the FAC and moves X
@@ -302,6 +337,8 @@ def src(tree) -> str:
         return f"(_{tree[1]}, 0)"
     if kind == "fn":
         return f"SC_.fn({tree[1]!r}, {src(tree[2])})"
+    if kind == "divk":
+        return f"SC_.divk({src(tree[1])}, {src(tree[2])}, {src(tree[3])}, {tree[4]!r})"
     return f"SC_.{kind}({', '.join(src(t) for t in tree[1:])})"
 
 

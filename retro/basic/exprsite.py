@@ -47,6 +47,8 @@ def value_text(tree, leaves: list[str]) -> str:
         return f"F_ABS({value_text(tree[1], leaves)})"
     if kind == "fn":
         return f"R{tree[1]}({value_text(tree[2], leaves)})"
+    if kind == "divk":                          # D/(2*W) as written
+        return f"RSDIV({value_text(tree[1], leaves)}, {value_text(tree[3], leaves)})"
     a, b = (value_text(t, leaves) for t in tree[1:])
     if kind == "sub" and tree[2][0] == "k" and tree[2][1] and tree[1][0] != "k":
         # BASCOM folds x - k into x + (-k) (exprs._linear); FSUB is FADD of -k
@@ -98,6 +100,17 @@ class _Gen:
             self.lines.append(f"{v} = F_ABS({a})")
             self.lines.append(f"c{v} = ABSC_({a})")
             out = (v, costs + [f"c{v}"], n)
+        elif kind == "divk":
+            # a / (2**k * b) as written; charged as a / b, then the quotient times 2**-k
+            (a, ca, na), (b, cb, nb) = self.walk(tree[1]), self.walk(tree[2])
+            r, cr, nr = self.walk(tree[3])      # its value only: its cost is not BASCOM's
+            v = self.new()
+            self.lines.append(f"{v} = RSDIV({a}, {r})")
+            self.lines.append(f"if not {v} and {a}: raise FB_")
+            self.lines.append(f"{v}q = RSDIV({a}, {b})")
+            self.lines.append(f"if not {v}q and {a}: raise FB_")
+            self.lines.append(f"c{v} = DIVC_({a}, {b}, {v}q) + MULC_({v}q, {tree[4]!r})")
+            out = (v, ca + cb + [f"c{v}"], na + nb + 2)
         elif kind == "fn":
             a, costs, n = self.walk(tree[2])
             v = self.new()
