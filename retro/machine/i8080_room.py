@@ -42,7 +42,7 @@ Register numbers are the 8080's own encoding, which is also the index into
 import re
 from typing import NamedTuple
 
-from .i8080_template import SCOPE, Template, handler_source
+from .i8080_template import SCOPE, Template, handlers_code
 
 REG_NAMES = ("B", "C", "D", "E", "H", "L", "M", "A")
 REGS = (0, 1, 2, 3, 4, 5, 7)            # real registers; 6 (M) is memory
@@ -115,11 +115,8 @@ class Room:
         if missing:
             raise ValueError("opcodes not declared: %s" %
                              " ".join("%02X" % i for i in missing))
-        # one compile for the 256 handlers, not 256
-        source = "".join(handler_source("op_%02X" % e.opcode, e.template, e.length,
-                                        e.cycles, e.taken) for e in self.entries)
         scope = dict(SCOPE)
-        exec(compile(source, "<i8080 handlers>", "exec"), scope)  # noqa: S102
+        exec(handlers_code(self.entries), scope)  # noqa: S102
         es = tuple(e._replace(handler=scope["op_%02X" % e.opcode]) for e in self.entries)
         self.built = (tuple(e.handler for e in es), tuple(e.cycles for e in es),
                       tuple(e.taken for e in es), es)

@@ -9,8 +9,12 @@ Every store is checked against ``cpu.code``, the map of the bytes that
 translated blocks were made from (``i8080_blocks``): a hit drops those blocks.
 """
 
+import marshal
+import os
 import re
+import sys
 import textwrap
+import zlib
 
 # PSW flag bits: S Z 0 AC 0 P 1 CY
 FLAG_S, FLAG_Z, FLAG_AC, FLAG_P, FLAG_CY = 0x80, 0x40, 0x10, 0x04, 0x01
@@ -107,3 +111,33 @@ def handler_source(name, template, length, n, t):
     if not template.jumps:
         body.append("return %d" % n)
     return "def %s(cpu):\n%s\n" % (name, "\n".join("    " + ln for ln in head + body))
+
+
+def handlers_code(entries):
+    """The code object defining every opcode's handler (``op_XX``), compiled once per
+    version of the templates and this generator and kept beside the package's bytecode
+    (as Python keeps a module's: not when ``sys.dont_write_bytecode``); compiling the
+    256 handlers is most of the core's import time."""
+    text = open(__file__, "rb").read() + repr([
+        (e.opcode, e.template.lines, e.length, e.cycles, e.taken) for e in entries]).encode()
+    key = "%08x%08x" % (zlib.crc32(text), zlib.adler32(text))
+    path = os.path.join(os.path.dirname(__file__), "__pycache__", "i8080_handlers.%s.%s.marshal"
+                        % (sys.implementation.cache_tag, key))
+    try:
+        with open(path, "rb") as f:
+            return marshal.load(f)
+    except (OSError, EOFError, ValueError, TypeError):
+        pass
+    source = "".join(handler_source("op_%02X" % e.opcode, e.template, e.length,
+                                    e.cycles, e.taken) for e in entries)
+    code = compile(source, "<i8080 handlers>", "exec")
+    if not sys.dont_write_bytecode:
+        try:
+            os.makedirs(os.path.dirname(path), exist_ok=True)
+            part = "%s.%d" % (path, os.getpid())
+            with open(part, "wb") as f:
+                marshal.dump(code, f)
+            os.replace(part, path)
+        except OSError:
+            pass
+    return code
