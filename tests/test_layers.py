@@ -17,14 +17,16 @@ from conftest import REPO
 
 # What each part may import (besides itself and the standard library / third parties).
 # leaves that import nothing of retro: cliargs (the options' checks, for every CLI),
-# linetrace (the line traces' file format) and record (plain records, no dataclasses)
-LOW = {"retro.hardware", "retro.cliargs", "retro.linetrace", "retro.record"}
+# linetrace (the line traces' file format), record (plain records, no dataclasses) and
+# usercache (where derived things are kept between runs)
+LOW = {"retro.hardware", "retro.cliargs", "retro.linetrace", "retro.record", "retro.usercache"}
 ALLOWED = {
     "retro": set(),
     "retro.hardware": set(),
     "retro.cliargs": set(),
     "retro.linetrace": set(),
     "retro.record": set(),
+    "retro.usercache": set(),
     "retro.numbers": LOW,
     "retro.machine": LOW | {"retro.numbers"},
     "retro.basic": LOW | {"retro.numbers", "retro.machine"},

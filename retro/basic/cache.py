@@ -26,26 +26,16 @@ import zlib
 from functools import cache
 from pathlib import Path
 
+from ..usercache import directory, stamp
+
 FORMAT = b"retro-compiled-2"
-_ROOT = Path(__file__).resolve().parents[1]          # the retro package
-
-
-def directory() -> Path | None:
-    env = os.environ.get("RETRO_CACHE_DIR")
-    if env:
-        return None if env.lower() in ("off", "0", "none") else Path(env)
-    base = os.environ.get("XDG_CACHE_HOME") or os.path.join(os.path.expanduser("~"), ".cache")
-    return Path(base) / "retro"
 
 
 @cache
 def _fingerprint() -> str:
     parts = [FORMAT.decode()]
     for sub in ("basic", "numbers", "data"):
-        for p in sorted((_ROOT / sub).iterdir()):
-            if p.suffix in (".py", ".lark", ".csv"):
-                st = p.stat()
-                parts.append(f"{sub}/{p.name}:{st.st_size}:{st.st_mtime_ns}")
+        parts += stamp(sub, lambda p: p.suffix in (".py", ".lark", ".csv"))
     return ";".join(parts)
 
 

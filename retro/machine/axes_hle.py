@@ -27,9 +27,67 @@ MESS3 = b" DRIVING IN BOTH DIRECTIONS" + bytes((CR, LF, LF))
 MESS4 = bytes((CR, LF, LF)) + b"ERROR!!!  AXIS #"
 
 
+_KNOWN: dict | None = None       # (instruction, taken) -> T-states, as kept between runs
+
+
+def _known_path():
+    """The file of the table, named by what it comes from: the core and the assembler."""
+    import zlib
+
+    from ..usercache import directory, stamp
+
+    d = directory()
+    if d is None:
+        return None, None
+    key = ";".join(["hle-cycles-1"] + stamp("machine", lambda p: p.suffix == ".py" and (
+        p.name.startswith("i8080") or p.name.startswith("asm80"))))
+    return d / f"hle-cycles-{zlib.crc32(key.encode()):08x}.marshal", key
+
+
+def _known() -> dict:
+    global _KNOWN
+    if _KNOWN is None:
+        import marshal
+        _KNOWN = {}
+        try:
+            path, key = _known_path()
+            if path is not None:
+                stored, table = marshal.loads(path.read_bytes())
+                if stored == key:
+                    _KNOWN = table
+        except Exception:      # noqa: BLE001 -- a missing or corrupt table is only a miss
+            pass
+    return _KNOWN
+
+
 @cache
 def cycles(instruction: str, taken: bool = True) -> int:
-    """T-states of one instruction, from the core's table (labels become 0000H)."""
+    """T-states of one instruction, from the core's table (labels become 0000H).
+
+    Importing the core and the assembler to look one up cost 125 M instructions at a
+    program's first CALL (TEACH's whole run is 3.7 G), so what they said is kept in
+    the user's cache (``retro/usercache.py``) under a key of their files' sizes and
+    times, and read back on later runs."""
+    known = _known()
+    n = known.get((instruction, taken))
+    if n is None:
+        n = known[instruction, taken] = _assembled(instruction, taken)
+        try:
+            import marshal
+            import os
+            path, key = _known_path()
+            if path is not None:
+                path.parent.mkdir(parents=True, exist_ok=True)
+                tmp = path.with_suffix(f".{os.getpid()}.tmp")
+                tmp.write_bytes(marshal.dumps((key, known)))
+                os.replace(tmp, path)          # atomic: a concurrent reader sees all or none
+        except Exception:      # noqa: BLE001 -- a cache that cannot be written is no cache
+            pass
+    return n
+
+
+def _assembled(instruction: str, taken: bool) -> int:
+    """T-states of one instruction: assembled, its opcode looked up in the core's table."""
     from .asm80 import assemble  # at the first CALL, not at start-up
     from .i8080 import CYCLES, CYCLES_TAKEN
     op, _, operands = instruction.partition(" ")
