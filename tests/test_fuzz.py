@@ -35,8 +35,35 @@ CORPUS = [p.read_text(encoding="latin-1")
           for p in sorted((REPO / "tests" / "corpus").glob("*.bas"))]
 # the disk files a mutated program opens, kills and renames live here
 DRIVE = Path(tempfile.mkdtemp(prefix="retro-fuzz-"))
-WORDS = [w for ws in RESERVED.values() for w in ws] + list("+-*/^\\=<>(),;:#\"'?") + [
+# every statement, function and operator of the BASIC-80 5.21 reference manual, as a
+# user writes them (test_words_cover_the_manual checks the list)
+MANUAL = """AUTO CLEAR CONT DELETE EDIT FILES LIST LLIST LOAD MERGE NEW NULL RENUM RESET RUN
+SAVE SYSTEM TRON TROFF WIDTH KILL NAME CALL CHAIN COMMON CLOSE DATA DEF DEFINT DEFSNG
+DEFDBL DEFSTR DIM END ERASE ERROR FIELD FOR NEXT TO STEP GET GOSUB RETURN GOTO IF THEN
+ELSE INPUT LET LINE LPRINT USING LSET RSET MID$ ON OPEN OPTION BASE OUT POKE PRINT PUT
+RANDOMIZE READ REM RESTORE RESUME STOP SWAP WAIT WHILE WEND WRITE ABS ASC ATN CDBL CHR$
+CINT COS CSNG CVI CVS CVD EOF ERL ERR EXP FIX FRE HEX$ INKEY$ INP INPUT$ INSTR INT
+LEFT$ LEN LOC LOF LOG LPOS MKI$ MKS$ MKD$ OCT$ PEEK POS RIGHT$ RND SGN SIN SPACE$ SPC(
+SQR STR$ STRING$ TAB( TAN USR VAL VARPTR AND OR NOT XOR EQV IMP MOD""".split()
+# the statements of more than one word, with their usual operands
+PHRASES = ["DEF FN", "DEF FNA(X)=", "DEF USR", "DEF USR0=", "LINE INPUT", "LINE INPUT #1,",
+           "ON ERROR GOTO", "ON ERROR GOTO 0", "RESUME NEXT", "RESUME 0", "ERROR 5",
+           "OPTION BASE 1", "PRINT USING", "PRINT #1,", "PRINT #1, USING", "INPUT #1,",
+           "WRITE #1,", "LPRINT USING", "OPEN \"O\",1,\"F\"", "OPEN \"R\",#1,\"F\",32",
+           "FIELD #1,10 AS", "GET #1,", "PUT #1,", "CLOSE #1", "MID$(A$,2)=", "INPUT$(1)",
+           "ON I GOTO", "ON I GOSUB", "FOR I=1 TO", "NEXT I", "WHILE", "WEND", "CLEAR ,,",
+           "WIDTH 20", "WAIT 1,2", "OUT 1,2", "POKE", "CALL X", "SWAP A,B", "ERASE A",
+           "RANDOMIZE 1", "RESTORE 10", "KILL \"F\"", "NAME \"F\" AS \"G\""]
+WORDS = sorted({w for ws in RESERVED.values() for w in ws} | set(MANUAL)) + PHRASES + list(
+    "+-*/^\\=<>(),;:#\"'?") + [
     "A", "B%", "C$", "D#", "I", "10", "1.5", "1E3", "32767", "40000", ".5", "&H1F", " "]
+
+
+def test_words_cover_the_manual():
+    """The generators know every word of the manual, and the words the cruncher knows."""
+    reserved = {w for ws in RESERVED.values() for w in ws}
+    assert set(MANUAL) <= set(WORDS) and reserved <= set(WORDS)
+    assert {p.split()[0].split("(")[0] for p in PHRASES} <= set(WORDS) | {"MID$", "INPUT$"}
 
 
 def _run(text: str, dialect: str) -> None:

@@ -168,7 +168,7 @@ class ProgramCompiler:
     # ---------------------------------------------------------------- compile
     def compile(self) -> CompiledProgram:
         program = self.program
-        self.data = datastmts.collect_data(program)
+        self.data = datastmts.collect_data(program, self.dialect)
         targets = statements.line_targets(program)
         for ln in program.lines:
             if ln.number in targets:

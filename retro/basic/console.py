@@ -40,6 +40,7 @@ class Console:
         self.mirror: TextIO | None = None
         self.terminal_echoes_ctrl_c = False
         self._tail = ""              # with a mirror: the output since the last input
+        self.pending = ""            # typed characters INPUT$ has not taken (CR ends a line)
 
     def set_width(self, width: int) -> None:
         """WIDTH n: the line length (255: no wrapping) and so the last print zone."""
@@ -129,10 +130,38 @@ class Console:
         self.out.flush()
 
     # -- input
+    def read_chars(self, n: int) -> str | None:
+        """INPUT$(n): the next ``n`` typed characters, a line's RETURN being a CR; not
+        echoed.  None when the input runs out first."""
+        got = ""
+        while len(got) < n:
+            if not self.pending:
+                echo, self.echo = self.echo, False
+                col = self.col
+                try:
+                    line = self.read_line()
+                finally:
+                    self.echo = echo
+                    self.col = col
+                if line is None:
+                    return None
+                self.pending = line + "\r"
+            take = self.pending[:n - len(got)]
+            self.pending = self.pending[len(take):]
+            got += take
+        return got
+
     def read_line(self, keep_line: bool = False) -> str | None:
         """One typed line without its end, or None when the input has run out.
         ``keep_line`` (INPUT;): the RETURN does not move to a new line."""
         self.flush()
+        if self.pending:                  # what INPUT$ left of a typed line
+            line, self.pending = self.pending.split("\r", 1)[0], ""
+            if self.echo:
+                self.write(line)
+                if not keep_line:
+                    self.newline()
+            return line
         if self.lines is None:
             if self.mirror is not None and self._tail:
                 # the prompt and the lines just before it (the question), where the

@@ -7,13 +7,23 @@ from .exprs import CompileFault, ExprCompiler
 from .statements import assign, charge
 
 
-def collect_data(program: m.Program) -> list[tuple[int, str, bool]]:
-    """Every DATA item in program order: (line, text, was quoted)."""
+def collect_data(program: m.Program, dialect: str = "mbasic") -> list[tuple[int, str, bool]]:
+    """Every DATA item in program order: (line, text, was quoted).  MBASIC's READ finds
+    DATA only where a statement starts; BASCOM's compiler takes it from an IF's
+    branches too (measured: ``IF 1 THEN DATA 5`` is read by BASCOM, not by MBASIC)."""
     items: list[tuple[int, str, bool]] = []
-    for ln in program.lines:
-        for s in ln.statements:
+
+    def walk(number, stmts):
+        for s in stmts:
             if isinstance(s, m.Data):
-                items.extend((ln.number, text, quoted) for text, quoted in split_data(s.text))
+                items.extend((number, text, quoted) for text, quoted in split_data(s.text))
+            elif isinstance(s, m.If) and dialect == "bascom":
+                for b in (s.then, s.orelse):
+                    if isinstance(b, list):
+                        walk(number, b)
+
+    for ln in program.lines:
+        walk(ln.number, ln.statements)
     return items
 
 

@@ -254,6 +254,16 @@ class Files:
                     values.append(fin.input_value("0", type_))
         return tuple(values)
 
+    def chars(self, n, count: int) -> str:
+        """INPUT$(count, #n): the file's next characters, line ends and all."""
+        f = self.get(n, "I")
+        if f.pos + count > len(f.text):
+            f.pos = len(f.text)
+            raise BasicError("EF")
+        text = f.text[f.pos:f.pos + count]
+        f.pos += count
+        return text
+
     def eof(self, n) -> int:
         f = self.get(n, "IOR")
         if f.mode == "I":

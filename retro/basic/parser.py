@@ -111,6 +111,9 @@ class _ToModel(Transformer):
     def call0(self, tok):
         return m.Func(tok.value, [])
 
+    def call_input_s(self, _f, _l, n, _c, _h, f, _r):
+        return m.Func("INPUT$", [n] + ([f] if f is not None else []))
+
     # -- assignment and lvalues
     def scalar(self, tok):
         return m.Var(tok.value)

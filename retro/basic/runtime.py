@@ -136,6 +136,7 @@ class Run:
             F_PEEK=self._peek, F_INP=self._inp, F_POS=lambda _x=0: console.col + 1,
             # FRE: no BASIC heap to measure; the figure BASCOM printed as "Bytes Free"
             F_FRE=self._fre, F_INKEY_S=lambda: "",   # INKEY$: no key is down
+            F_INPUT_S=self._input_chars,
             FORCOST=partial(loopcost.for_setup_cost, dialect),
             NCG=partial(loopcost.next_cost, dialect),
             NC1S=loopcost.sng_step1_counter(dialect),
@@ -248,8 +249,8 @@ class Run:
             return Outcome("break", line, self._break_text(line))
         except InputExhausted as ex:
             self.con.flush()
-            return Outcome("input", ex.line,
-                           f"the input ran out at the INPUT in line {ex.line}")
+            line = ex.line if ex.line is not None else self._line_of(ex)
+            return Outcome("input", line, f"the input ran out at the INPUT in line {line}")
         except BudgetExceeded as ex:
             self.con.flush()
             return Outcome("budget", ex.line, f"Break in {ex.line}")
@@ -342,8 +343,10 @@ class Run:
         self.con.flush()
 
     def _soft_fault(self, exc: MathError) -> None:
-        if (self.trap is not None and not self.in_trap) or self.dialect == "bascom":
-            # trapped; and the BASCOM runtime stops at a floating overflow or /0
+        if self.trap is not None or self.dialect == "bascom":
+            # trapped (in the handler too, where it stops the program: measured, a 1/0
+            # in the handler is "Division by zero in 110"); and the BASCOM runtime
+            # stops at a floating overflow or /0
             raise BasicError("OV" if isinstance(exc, Overflow) else "/0")
         self._print_soft(exc)
 
@@ -380,6 +383,8 @@ class Run:
         self.in_trap = False
         if self.dialect == "mbasic":
             self.err = 0       # measured: after RESUME NEXT, ERR is 0 and ERL stays
+        if where is None:      # RESUME to a line the program does not have
+            raise BasicError("UL")
         if where >= 0:
             return where
         entries = self.compiled.stmt_entries
@@ -572,6 +577,17 @@ class Run:
                   SST=strings.typed, SSC=strings.call, SSP=strings.call_first,
                   SSU=strings.use, SSO=own,
                   SSOP={"=": eq, "<>": ne, "<": lt, ">": gt, "<=": le, ">=": ge})
+
+    def _input_chars(self, count: int, n=None) -> str:
+        """INPUT$(count[, #n]): characters typed (not echoed) or read from a file."""
+        if not 1 <= count <= 255:
+            raise BasicError("FC")
+        if n is not None:
+            return self.files.chars(n, count)
+        text = self.con.read_chars(count)
+        if text is None:
+            raise InputExhausted(None)      # its line: from the traceback
+        return text
 
     def _stack_full(self, line=None, more: int | None = None):
         """Is there room on the stack for another GOSUB (or ``more`` bytes)?  STACK_BYTES."""

@@ -171,6 +171,12 @@ def tokenize(text: str) -> list[Tok]:
                 i = j
                 line_numbers = False
                 continue
+            if word == "INPUT" and text[i + length:i + length + 1] == "$":
+                # INPUT$( is INPUT's token and a "$" (MBASIC's EVAL looks for it)
+                toks.append(Tok("INPUT_S", "INPUT$", i))
+                i += length + 1
+                line_numbers = False
+                continue
             toks.append(Tok(name, word, i))
             i += length
             line_numbers = word in LINE_NUMBER_KEYWORDS

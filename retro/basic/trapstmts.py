@@ -44,7 +44,9 @@ def _resume(c, s: m.Resume):
         if label is None:
             if c.dialect == "bascom":
                 raise CompileFault("UL", str(s.target))
-            c.em.emit("ERR('UL')")
+            # MBASIC leaves the handler first: the Undefined line is trapped again
+            # (measured: the real one loops, ON ERROR GOTO 100 with 100 RESUME 999)
+            c.em.jump("RESUME_(None)")
             return
         c.em.jump(f"RESUME_({label})")
     else:
