@@ -107,10 +107,13 @@ class ProgramCompiler:
         self.scalars[py] = {"i": "int", "s": "sng", "d": "dbl", "t": "str"}[key[0]]
         return py
 
-    def made(self, py: str) -> None:
-        """The run makes the variable ``py`` here, if it has not yet (FRE counts it)."""
+    def made(self, py: str, nbytes: int | None = None) -> None:
+        """The run makes the variable ``py`` here, if it has not yet: FRE counts its
+        bytes (``nbytes``, else a scalar's as memory.py says)."""
         if self.track_made:
-            self.em.emit(f"MADE_[{py!r}] = 1")
+            if nbytes is None:
+                nbytes = memory.scalar_bytes(py[1:], self.scalars[py])
+            self.em.emit(f"MADE_[{py!r}] = {nbytes}")
 
     def array(self, key: str, ndims: int | None = None) -> str:
         if key in self.bad_dims:

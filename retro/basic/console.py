@@ -16,6 +16,8 @@ import sys
 from collections.abc import Callable, Iterator
 from typing import TextIO
 
+from .errors import BasicError
+
 WIDTH = 80          # linln: terminal line length of MBASIC 5.21 for CP/M
 ZONE = 14           # clmwid: comma columns
 LAST_ZONE = (WIDTH // ZONE - 1) * ZONE   # past this column a comma ends the line
@@ -41,6 +43,7 @@ class Console:
         self.terminal_echoes_ctrl_c = False
         self._tail = ""              # with a mirror: the output since the last input
         self.pending = ""            # typed characters INPUT$ has not taken (CR ends a line)
+        self.mbasic = False          # MBASIC's OUTDO (below); else the BASCOM runtime's
 
     def set_width(self, width: int) -> None:
         """WIDTH n: the line length (255: no wrapping) and so the last print zone."""
@@ -49,24 +52,50 @@ class Console:
 
     # -- output
     def write(self, text: str) -> None:
-        """Characters as OUTDO sends them: wrap at the line width."""
+        """Characters as OUTDO sends them: wrap at the line width.
+
+        Both dialects turn a TAB into spaces up to the next multiple of 8 and send a CR
+        as it is (the column back to 0).  MBASIC (from its OUTDO, measured with WIDTH 0,
+        1, 20 and 255): a printable character goes on a new line when the column *is*
+        the width; control characters neither wrap nor count; a backspace at the left
+        margin is not sent; the column stops at 255.  BASCOM: a character wraps when the
+        column has reached the width; without a width (255) the column counts modulo
+        256 (measured: POS(0) is 45 after 300 characters)."""
+        if "\t" in text:
+            text = self._expand_tabs(text)
         buf = self._buf
         start = len(buf)
         col = self.col
         width = self.width
+        mbasic = self.mbasic
         for ch in text:
             if ch == "\n":
                 buf.append("\n")
                 col = 0
             elif ch == "\r":
+                buf.append("\r")
                 col = 0
+            elif mbasic:
+                if ch >= " ":
+                    if col == width:
+                        buf.append("\n")
+                        col = 0
+                    buf.append(ch)
+                    if col < 255:
+                        col += 1
+                elif ch == "\b":
+                    if col:
+                        buf.append(ch)
+                        col -= 1
+                else:
+                    buf.append(ch)
             else:
                 if col >= width:
                     buf.append("\n")
                     col = 0
                 buf.append(ch)
                 if ch >= " ":
-                    col += 1
+                    col = col + 1 if col < 255 else 0
                 elif ch == "\b" and col:
                     col -= 1
         self.col = col
@@ -75,9 +104,28 @@ class Console:
         if len(buf) > 512:
             self.flush()
 
+    def _expand_tabs(self, text: str) -> str:
+        """A TAB (CHR$(9)) as the spaces OUTDO sends for it: to the next multiple of 8."""
+        out = []
+        col = self.col
+        for ch in text:
+            if ch == "\t":
+                n = 8 - col % 8
+                out.append(" " * n)
+                col += n
+            else:
+                out.append(ch)
+                col = 0 if ch in "\r\n" else col + (ch >= " ")
+        return "".join(out)
+
+    def pos(self) -> int:
+        """POS(x): the column, from 1 (MBASIC: a byte, so 0 past column 255)."""
+        return (self.col + 1) & 255 if self.mbasic else self.col + 1
+
     def number(self, text: str) -> None:
-        """A number in PRINT: a new line first if it would not fit; then a space."""
-        if self.col + len(text) + 1 > self.width:    # the number and its blank
+        """A number in PRINT: a new line first if it would not fit; then a space.
+        MBASIC only looks when the cursor is not at the left margin."""
+        if self.col + len(text) + 1 > self.width and (self.col or not self.mbasic):
             self.newline()
         self.write(text + " ")
 
@@ -109,14 +157,19 @@ class Console:
         else:
             self.write(" " * (ZONE - self.col % ZONE))
 
+    def _line_length(self) -> int:
+        if not self.width:
+            raise BasicError("/0")    # MBASIC takes TAB and SPC modulo WIDTH 0
+        return min(self.width, 255)
+
     def tab(self, n: int) -> None:
-        target = (max(n, 1) - 1) % min(self.width, 255)
+        target = (max(n, 1) - 1) % self._line_length()
         if self.col > target:
             self.newline()
         self.write(" " * (target - self.col))
 
     def spc(self, n: int) -> None:
-        self.write(" " * (max(n, 0) % min(self.width, 255)))
+        self.write(" " * (max(n, 0) % self._line_length()))
 
     def flush(self) -> None:
         if self._buf:

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from . import memory
 from . import model as m
 from .exprs import CompileFault, ExprCompiler
 from .statements import assign, charge
@@ -145,6 +146,11 @@ def _def_fn(c, s: m.DefFn):
         raise CompileFault("FD")          # BASCOM: function defined twice
     fn.param_types = param_types
     fn.defined = True
+    # MBASIC's DEF makes the function's entry and its parameters' variables (measured:
+    # DEF FNA(Q)=Q*2 takes 16 bytes of FRE(0))
+    c.made(f"FN{key}", memory.scalar_bytes(key, type_))
+    for pkey, ptype in zip(params, param_types):
+        c.made("v" + pkey, memory.scalar_bytes(pkey, ptype))
     body = ExprCompiler(c, params).as_type(s.expr, type_)
     sources = c.fn_sources
     conv = {"int": "TO_I", "sng": "TO_S", "dbl": "TO_D", "str": ""}

@@ -86,6 +86,7 @@ class Run:
         self.compiled = compiled
         self.dialect = dialect
         self.con = console
+        console.mbasic = dialect == "mbasic"     # MBASIC's OUTDO (console.py)
         self.machine = machine
         self.rnd = mathfn.Rnd()
         self.data_ptr = 0
@@ -133,7 +134,7 @@ class Run:
             F_LPOS=lambda _x=0: 1,
             ONK=self._onk, FORPUSH=self._forpush, NEXTSLOW=self._nextslow, CALL=self._call,
             OUTP=self._out, POKE_=self._poke, RANDOMIZE_=self._randomize, RND=self.rnd.rnd,
-            F_PEEK=self._peek, F_INP=self._inp, F_POS=lambda _x=0: console.col + 1,
+            F_PEEK=self._peek, F_INP=self._inp, F_POS=lambda _x=0: console.pos(),
             # FRE: no BASIC heap to measure; the figure BASCOM printed as "Bytes Free"
             F_FRE=self._fre, F_INKEY_S=lambda: "",   # INKEY$: no key is down
             F_INPUT_S=self._input_chars,
@@ -460,7 +461,8 @@ class Run:
         self.ns["TRON_"] = on
 
     def _width(self, n: int) -> None:
-        if not (15 if self.dialect == "bascom" else 1) <= n <= 255:
+        # MBASIC takes any byte (WIDTH 0 too: measured), the BASCOM runtime 15 up
+        if not (15 if self.dialect == "bascom" else 0) <= n <= 255:
             raise BasicError("FC")
         self.con.set_width(n)
 
@@ -526,8 +528,7 @@ class Run:
         if isinstance(x, str):
             self.strings.collect()
         if made is None:              # the variables the run has made so far
-            types = self.compiled.scalars
-            made = sum(memory.scalar_bytes(py[1:], types[py]) for py in self.ns["MADE_"])
+            made = sum(self.ns["MADE_"].values())
         return float(memory.EMPTY_FREE - self.compiled.text_bytes - made
                      - arrays.MEMORY["used"] - self.strings.used)
 
