@@ -56,6 +56,7 @@ class PlantLink:
         self.line_events: list[tuple[float, str, bool]] = []
         self._next_sample = 0.0
         self._driven = (0, 0, 0)          # what ports A, B, C drove at the last OUT
+        self._changes = -1                # len(pio.changes) then (-1: look at the first)
         machine.bus.out_listeners.append(self._after)     # the valves: OUTs only
         if sample_every:
             machine.bus.before.append(self._sample_to)
@@ -89,6 +90,10 @@ class PlantLink:
 
     def _after(self, ev) -> None:
         pio = self.machine.pio
+        n = len(pio.changes)              # the 8255 notes every change of a driven byte
+        if n == self._changes:            # none since the last OUT: nothing to tell the arm
+            return
+        self._changes = n
         now = (pio.driven(PORT_A), pio.driven(PORT_B), pio.driven(PORT_C))
         old = self._driven
         if now == old:                    # most OUTs rewrite what is already driven
