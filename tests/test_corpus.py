@@ -110,7 +110,8 @@ def test_case(case, dialect, tmp_path, capsys, request):
     if status_file.exists() and status_file.read_text().strip() in ("crashed", "hung"):
         pytest.skip(f"the real compiled program {status_file.read_text().strip()} "
                     "(README: what retro does instead)")
-    expected = (CORPUS / f"{case}.{dialect}.out").read_text(encoding="latin-1")
+    # the bytes as stored: a lone CR the program sent stays a CR
+    expected = (CORPUS / f"{case}.{dialect}.out").read_bytes().decode("latin-1")
     status, out = _run(case, dialect, tmp_path)
     err = capsys.readouterr().err
     if dialect == "bascom" and _refused(case):

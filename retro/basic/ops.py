@@ -409,8 +409,13 @@ def _word(x, wrap: bool) -> int:
         if not -32768 <= v <= 32767:
             raise Overflow(None)
         return v & 0xFFFF
+    # MBASIC's FRQINT: a positive value of 32768 up to 65536 (exponent byte 90H) less
+    # 65536 as a single, then rounded as CINT rounds (measured: HEX$(65535.4) FFFF,
+    # HEX$(65535.6) 0); any other value is rounded with CINT's range check
+    if type(x) is not int and 32768 <= x < 65536:
+        x = mbf.sadd(to_s(x), -65536.0)
     v = _whole(x)
-    if not -32768 <= v <= 65535 and not wrap:
+    if not -32768 <= v <= 32767:
         raise Overflow(None)
     return v & 0xFFFF
 

@@ -1,0 +1,4 @@
+10 N=5: DIM A(N*2),B%(N,N)
+20 A(10)=1: B%(5,5)=2: PRINT A(10);B%(5,5)
+30 DIM C(0): C(0)=3: PRINT C(0)
+40 PRINT C(1)

@@ -1,0 +1,3 @@
+10 OPTION BASE 1
+20 DIM A(5)
+30 A(0)=1

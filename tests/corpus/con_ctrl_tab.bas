@@ -1,0 +1,4 @@
+10 PRINT "A";CHR$(9);"B";CHR$(9);"C"
+20 PRINT "12345678";CHR$(9);"X"
+30 PRINT CHR$(9);POS(0)
+40 A$="X"+CHR$(9)+"Y": PRINT LEN(A$);A$

@@ -1,0 +1,5 @@
+10 INPUT A$
+20 INPUT "";B$
+30 INPUT "NO Q",C$
+40 INPUT "Q";D$
+50 PRINT A$;B$;C$;D$

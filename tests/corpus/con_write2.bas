@@ -1,0 +1,4 @@
+10 WRITE 1,-2,3.5,"A",1E20,.001
+20 WRITE
+30 WRITE "X";"Y"
+40 A$="Q":B=7: WRITE A$,B

@@ -1,0 +1,2 @@
+10 DATA 1,2
+20 READ A,B,C

@@ -1,0 +1,3 @@
+10 PRINT "OK"
+20 PRINT "A" +
+30 PRINT "NO"

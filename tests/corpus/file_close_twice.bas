@@ -1,0 +1,2 @@
+10 OPEN "O",#1,"C.DAT": CLOSE #1: CLOSE #1: PRINT "OK"
+20 PRINT #1,"X"

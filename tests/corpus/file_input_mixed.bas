@@ -1,0 +1,10 @@
+10 OPEN "O",#1,"M.DAT"
+20 PRINT #1,"A B C",12;-3.5
+30 PRINT #1,"""QUOTED"",X"
+40 CLOSE
+50 OPEN "I",#1,"M.DAT"
+60 INPUT #1,A$,B,C
+70 PRINT "[";A$;"]";B;C
+80 INPUT #1,D$,E$
+90 PRINT "[";D$;"][";E$;"]"
+100 CLOSE: KILL "M.DAT"

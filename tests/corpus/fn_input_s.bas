@@ -1,0 +1,5 @@
+10 PRINT "TYPE 3:";
+20 A$=INPUT$(3)
+30 PRINT "[";A$;"]";LEN(A$)
+40 LINE INPUT B$
+50 PRINT "[";B$;"]"

@@ -1,0 +1,4 @@
+10 A$=STRING$(100,"Q")
+20 PRINT FRE(0)
+30 CLEAR
+40 PRINT FRE(0);"[";A$;"]"

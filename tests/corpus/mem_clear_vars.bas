@@ -1,0 +1,5 @@
+10 A=5: B$="HI": DIM C(10)
+20 CLEAR
+30 PRINT A;"[";B$;"]";
+40 DIM C(10): PRINT C(1)
+50 PRINT FRE(0)

@@ -1,0 +1,4 @@
+10 A%=100: B%=7
+20 PRINT A%/B%;A%\B%;A% MOD B%;A%*B%;A%-B%
+30 PRINT A%*400
+40 C%=A%*400

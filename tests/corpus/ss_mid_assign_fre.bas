@@ -1,0 +1,3 @@
+10 A$="ABCDEF": X=FRE(0)
+20 MID$(A$,2,2)="ZZ": PRINT A$;X-FRE(0)
+30 B$=A$: MID$(B$,1,1)="Q": PRINT A$;B$;X-FRE(0)

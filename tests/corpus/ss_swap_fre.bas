@@ -1,0 +1,3 @@
+10 A$=STRING$(10,"A"): B$="LIT": X=FRE(0)
+20 SWAP A$,B$: PRINT A$;B$;X-FRE(0)
+30 A$=B$: PRINT X-FRE(0)

@@ -1,0 +1,4 @@
+10 DIM A(3): A(1)=10: A(2)=20
+20 SWAP A(1),A(2): PRINT A(1);A(2)
+30 X#=1.5: Y#=2.5: SWAP X#,Y#: PRINT X#;Y#
+40 SWAP X#,Y

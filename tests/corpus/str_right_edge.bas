@@ -1,0 +1,4 @@
+10 A$="ABCDE"
+20 PRINT RIGHT$(A$,0);"|";RIGHT$(A$,1);"|";RIGHT$(A$,5);"|";RIGHT$(A$,6);"|";RIGHT$("",3);"|"
+30 PRINT RIGHT$(A$,255)
+40 PRINT RIGHT$(A$,-1)

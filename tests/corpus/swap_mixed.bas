@@ -1,0 +1,3 @@
+10 A=1: B=2: SWAP A,B: PRINT A;B
+20 A$="X": B$="Y": SWAP A$,B$: PRINT A$;B$
+30 SWAP A,B%
