@@ -31,8 +31,9 @@ RUNS = {
 # a string or an integer, IF R$ = "...", FOR's limit (a constant, an integer, an
 # element) and elements indexed by a single, as the real TEACH's trace and the
 # oracle's lines measure them; an integer element with constant subscripts set to a
-# constant (LXI H / SHLD)
-TEACH_EVENTS_SHA256 = "135df3c67e3d711bae66696e55a752f5b47fb7b90c0dd1e028eca13bd3661fe9"
+# constant (LXI H / SHLD); TEACH's IF B%(I) < 0 AND C%(I) > 0 by its 8080 code and a FOR
+# that is not entered (the real TEACH's last two gaps, issue 19)
+TEACH_EVENTS_SHA256 = "af9c679f519a73a5f4f4dd19c38ca4c0319c0f99378c72265254448c6cc94757"
 
 
 @pytest.mark.parametrize("name", sorted(RUNS))
