@@ -60,7 +60,8 @@ def table() -> str:
            "## Statements and functions (every reserved word)", "",
            "| word | cases |", "|---|---|"]
     missing = []
-    for words in RESERVED.values():
+    # INPUT$ is INPUT's token and a "$" (no word of its own in the table)
+    for words in [*RESERVED.values(), ["INPUT$"]]:
         for w in words:
             term = terminal_name(w)
             hits = [n for n in cases if term in toks[n]]
