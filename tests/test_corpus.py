@@ -40,6 +40,10 @@ KNOWN = {
     ("string_space_fill", "bascom"): "BASCOM's string space (FRE(\"\")) is not modelled",
     ("bascom_fold_more", "mbasic"): "MKS$ of a zero quotient keeps the FAC's leftover "
                                     "mantissa bytes (0,0,32,0); not modelled",
+    ("bascom_val_bytes", "mbasic"): "MKD$ of VAL(\"00.0E-20\"), a zero, keeps the FAC's "
+                                    "leftover mantissa bytes; not modelled",
+    ("nu_math_cos_sng_bits", "mbasic"): "MKS$ of TAN(0), a zero, keeps the FAC's leftover "
+                                        "mantissa byte (1,0,0,0); not modelled",
     ("tiny_quotients", "mbasic"): "results near 2^-128: MKS$ of a zero keeps the FAC's "
                                   "leftover bytes, a product of exponent byte 1; not "
                                   "modelled",

@@ -16,9 +16,6 @@ from . import memory, ops
 from . import model as m
 
 RANK = {"int": 0, "sng": 1, "dbl": 2}
-# Functions whose value may be a double though their static type is single (VAL of a
-# long digit string): converted wherever a single is needed, printed as they are.
-DYNAMIC = ("F_VAL(",)
 NOCONST = object()
 
 
@@ -71,8 +68,7 @@ class ExprCompiler:
         have = c.type
         if (have == "str") != (want == "str"):
             raise CompileFault("TM")
-        if have == want and not (want == "int" and self._maybe_float(c)) and not (
-                want == "sng" and c.code.startswith(DYNAMIC)):
+        if have == want and not (want == "int" and self._maybe_float(c)):
             return c
         fn = {"int": ops.to_i, "sng": ops.to_s, "dbl": ops.to_d}[want]
         if c.const is not NOCONST:
@@ -193,8 +189,7 @@ class ExprCompiler:
             if quotient is not None:
                 return quotient
         if (t == "sng" and self.prog.dialect == "bascom" and a.type == "sng"
-                and b.const is not NOCONST and a.const is NOCONST
-                and not a.code.startswith(DYNAMIC)):
+                and b.const is not NOCONST and a.const is NOCONST):
             linear = self._linear(op, a, ops.to_s(b.const))
             if linear is not None:
                 return linear
@@ -205,8 +200,7 @@ class ExprCompiler:
                 return self._arith("DMUL", self.prog.ns_fn("DMUL"),
                                    [self.convert(a, "dbl"), self.const(recip, "dbl")], "dbl")
         if (t == "sng" and self.prog.dialect == "bascom" and b.type == "sng"
-                and op in ("+", "*") and a.const is not NOCONST and b.const is NOCONST
-                and not b.code.startswith(DYNAMIC)):
+                and op in ("+", "*") and a.const is not NOCONST and b.const is NOCONST):
             return self._linear(op, b, ops.to_s(a.const))    # 24+I, 3*I: as I+24, I*3
         prefix = {"int": "I", "sng": "S", "dbl": "D"}[t]
         name = prefix + {"+": "ADD", "-": "SUB", "*": "MUL", "/": "DIV"}[op]
@@ -365,11 +359,13 @@ class ExprCompiler:
         if self.prog.dialect == "mbasic" and (result == "str" or any(
                 x.temp for x in compiled)):
             return self._made(name, compiled, result)
-        fold = ops.FUNCTIONS.get(name) if name != "VAL" else None   # VAL: DYNAMIC
+        # VAL is not folded: VAL("1E39") is the run's Overflow (BASCOM: it stops there)
+        fold = ops.FUNCTIONS.get(name) if name != "VAL" else None
         if self.prog.dialect == "bascom":
             fold = {"INSTR": ops.f_instr_bascom, "MID$": ops.f_mid_bascom,
                     "HEX$": lambda x: ops.f_hex(x, True),
-                    "OCT$": lambda x: ops.f_oct(x, True)}.get(name, fold)
+                    "OCT$": lambda x: ops.f_oct(x, True),
+                    "STR$": ops.fmt_bascom}.get(name, fold)
         return self._call_fold(name, fold, compiled, result)
 
     def _made(self, name: str, args: list[Compiled], result: str = "str") -> Compiled:
@@ -421,7 +417,7 @@ def _tm():
 
 # name -> (argument kinds, result type); 'num' is converted to int, 'any' any number
 _STRING_FUNCS = {
-    "LEN": (("str",), "int"), "ASC": (("str",), "int"), "VAL": (("str",), "sng"),
+    "LEN": (("str",), "int"), "ASC": (("str",), "int"), "VAL": (("str",), "dbl"),
     "CHR$": (("num",), "str"), "SPACE$": (("num",), "str"), "STR$": (("any",), "str"),
     "HEX$": (("any",), "str"), "OCT$": (("any",), "str"),
     "LEFT$": (("str", "num"), "str"), "RIGHT$": (("str", "num"), "str"),

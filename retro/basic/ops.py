@@ -33,6 +33,16 @@ def fmt(x) -> str:
     return fout.str_dbl(x)
 
 
+def fmt_bascom(x) -> str:
+    """fmt as the BASCOM runtime prints: a double scaled down by 0.1 (fout.dbl_digits)."""
+    t = type(x)
+    if t is int:
+        return fout.str_int(x)
+    if t is float:
+        return fout.str_sng(x)
+    return fout.str_dbl(x, True)
+
+
 def str_(x) -> str:
     return fmt(x)
 
@@ -342,23 +352,17 @@ def write_number(x) -> str:
 
 
 def f_val(s: str):
-    """VAL: the number typed as a constant would be (a double past 7 digits); the
-    compiler converts it wherever a single is needed (exprs: DYNAMIC)."""
-    v, kind, _end, over = fin._fin(s, 0, False)
-    if over:
-        raise Overflow(v)
-    return float(v) if kind == "int" else v
+    """VAL: a double in both dialects, every digit kept (FIN entered at FINDBL):
+    measured, ``VAL("1.1")/3`` prints .3666666666666667 in MBASIC and BASCOM, and
+    ``MKD$(VAL(S$))`` is the whole double (tests/corpus/bascom_val_bytes, _read_bytes,
+    val_is_double); a single takes it rounded (``A=VAL(S$)``)."""
+    return to_d(fin.val(s))
 
 
 def f_val_bascom(s: str):
-    """BASCOM's VAL: always the double, all digits kept and scaled by 0.1 (fin._fin's
-    ``tenth``), unless a ``%``/``!`` suffix or &H/&O says otherwise.  Measured with MKD$
-    and MKS$ on 210 strings: ``B#=VAL(S$)`` is that double (also for 7 digits), and
-    ``A=VAL(S$)`` that double rounded to a single."""
-    v, kind, _end, over = fin._fin(s, 0, True, True)
-    if over:
-        raise Overflow(v)
-    return float(v) if kind == "int" else v
+    """BASCOM's VAL: as f_val, the double scaled by 0.1 (fin._fin's ``tenth``);
+    measured with MKD$ and MKS$ on 210 strings."""
+    return to_d(fin.val(s, True))
 
 
 def _whole(x) -> int:
@@ -536,7 +540,9 @@ def bascom_double_effects(doubles) -> dict:
         return to_i(x)
     to_i_bascom.__name__ = "to_i"
 
-    out = {builtin(name): wrap(FUNCTIONS[name], clear) for name in ("INT", "FIX", "STR$")}
-    out["FMT"] = wrap(fmt, clear)
+    out = {builtin(name): wrap(FUNCTIONS[name], clear) for name in ("INT", "FIX")}
+    out[builtin("STR$")] = wrap(fmt_bascom, clear)
+    out["FMT"] = wrap(fmt_bascom, clear)
+    out["WN"] = lambda x: fmt_bascom(x).lstrip(" ")
     out["TO_I"] = to_i_bascom
     return out

@@ -251,11 +251,12 @@ def parse_constant(text: str, pos: int = 0):
     return v, kind, end
 
 
-def val(text: str):
+def val(text: str, tenth: bool = False):
     """VAL(text): leading blanks skipped, stops at the first character that cannot
     continue the number; no number gives 0.  FINDBL: the result is a double unless a
-    ``%``/``!`` suffix or an &H/&O constant says otherwise."""
-    v, kind, end, over = _fin(text, 0, True)
+    ``%``/``!`` suffix or an &H/&O constant says otherwise.  ``tenth``: BASCOM's
+    scaling (``_fin``)."""
+    v, kind, end, over = _fin(text, 0, True, tenth)
     if over:
         err = Overflow(v)
         err.result = (v, kind, end)

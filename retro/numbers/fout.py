@@ -19,7 +19,7 @@ the trailing space itself.
 
 from fractions import Fraction
 
-from .dbl import FOUT_DL, FOUT_DU, TENTEN, dadd, ddiv10, dmul, dmul10
+from .dbl import FOUT_DL, FOUT_DU, TENTEN, TENTH, dadd, ddiv10, dmul, dmul10
 from .errors import Overflow
 from .sng import MAX_S, sadd, sdiv
 
@@ -62,15 +62,20 @@ def sng_digits(x: float):
     return str(int(sadd(x, 0.5))), a
 
 
-def dbl_digits(x: Fraction):
-    """Positive double -> (16-digit string, a) with x ~ digits * 10**a."""
+def dbl_digits(x: Fraction, tenth: bool = False):
+    """Positive double -> (16-digit string, a) with x ~ digits * 10**a.
+
+    ``tenth``: the BASCOM runtime's FOUT, which scales a large double down by
+    multiplying it by the double 0.1 (DMULT) instead of DDIV10, as its FIN does:
+    PRINT of 100 random doubles from 1E-27 to 1E+33 (CVD of their bytes) on the real
+    BRUN 5.30 agree so (tests/corpus/bascom_print_dbl_bytes), 92 with DDIV10."""
     a = 0
     while x < _D_SMALL:
         x = dmul(x, TENTEN)
         a -= 10
     if x >= FOUT_DU:
         while x >= FOUT_DU:
-            x = ddiv10(x)
+            x = dmul(x, TENTH) if tenth else ddiv10(x)
             a += 1
     else:
         while x < FOUT_DL:
@@ -124,7 +129,8 @@ def str_sng(x: float) -> str:
     return sign + _format(digits, a, 7, "E")
 
 
-def str_dbl(d) -> str:
+def str_dbl(d, tenth: bool = False) -> str:
+    """A double's free-format text; ``tenth``: BASCOM's scaling (dbl_digits)."""
     if not d:
         return " 0"
     if not isinstance(d, Fraction):
@@ -133,7 +139,7 @@ def str_dbl(d) -> str:
     if d < 0:
         sign = "-"
         d = -d
-    digits, a = dbl_digits(d)
+    digits, a = dbl_digits(d, tenth)
     return sign + _format(digits, a, 17, "D")
 
 

@@ -1,0 +1,6 @@
+10 A%=20000:B%=20000
+20 C%=A%+B%:PRINT C%
+30 D%=A%*3:PRINT D%
+40 E%=-A%-B%:PRINT E%
+50 F%=A%\-1:PRINT F%
+60 PRINT A%+B%

@@ -1,0 +1,4 @@
+10 FOR I=-5 TO 5
+20 X#=I/3#
+30 PRINT ATN(X#);SQR(ABS(X#))
+40 NEXT

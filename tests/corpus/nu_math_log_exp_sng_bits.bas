@@ -1,0 +1,5 @@
+10 DEF FNH$(X)=HEX$(CVI(LEFT$(MKS$(X),2)))+" "+HEX$(CVI(RIGHT$(MKS$(X),2)))
+20 FOR I=1 TO 25
+30 X=I*.73
+40 PRINT I;FNH$(LOG(X));" ";FNH$(EXP(X/4));" ";FNH$(ATN(X));" ";FNH$(SIN(X))
+50 NEXT

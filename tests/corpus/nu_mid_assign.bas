@@ -1,0 +1,4 @@
+10 A$="ABCDEFG"
+20 MID$(A$,3)="XYZ":PRINT A$
+30 MID$(A$,6,5)="12345":PRINT A$
+40 MID$(A$,1,1)="":PRINT A$

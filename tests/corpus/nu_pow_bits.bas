@@ -1,0 +1,4 @@
+10 DEF FNH$(X)=HEX$(CVI(LEFT$(MKS$(X),2)))+" "+HEX$(CVI(RIGHT$(MKS$(X),2)))
+20 FOR I=-3 TO 6
+30 PRINT I;FNH$(2^I);" ";FNH$(1.5^I);" ";FNH$((-2)^I);" ";FNH$(10^I)
+40 NEXT

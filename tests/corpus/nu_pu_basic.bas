@@ -1,0 +1,6 @@
+10 PRINT USING "###.##";3.14159;-2.5;1000
+20 PRINT USING "+#.###^^^^";12345.6
+30 PRINT USING "**$##,###.##";1234.5
+40 PRINT USING "\  \ !";"HELLO";"WORLD"
+50 PRINT USING "&-&";"A";"B"
+60 PRINT USING "##.##-";-3.2

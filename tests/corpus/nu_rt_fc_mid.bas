@@ -1,0 +1,3 @@
+10 A$="HELLO"
+20 PRINT "X";
+30 PRINT MID$(A$,0,2)
