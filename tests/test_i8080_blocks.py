@@ -173,3 +173,37 @@ def test_until_pc_inside_a_block():
     same_runs(cpus, [10**6] * 3, until=inside)
     assert cpus[1].pc == inside
     same_runs(cpus, [10**6] * 3, until=symbols["SUB"])
+
+
+CALLS = """
+START:  LXI  SP,8000H
+        MVI  C,100
+LOOP:   CALL F1            ; nested calls, a conditional return
+        CALL TRICK         ; its RET goes elsewhere
+        DCR  C
+        JNZ  LOOP
+        HLT
+F1:     INR  B
+        CALL F2
+        INR  D
+        RET
+F2:     INR  E
+        RZ
+        RET
+TRICK:  POP  H
+        LXI  H,SKIP
+        PUSH H
+        RET
+        HLT
+SKIP:   INR  L
+        DCR  C
+        JNZ  LOOP
+        HLT
+"""
+
+
+def test_calls_and_returns():
+    mem, symbols = _program(CALLS)
+    cpus = pair(mem)
+    same_runs(cpus, [100, 10**6])
+    assert cpus[1].halted and cpus[1].l == cpus[0].l and cpus[1]._bk.meta

@@ -33,6 +33,7 @@ DISPATCH, _, _, ENTRIES = ROOM.build()
 
 THRESHOLD = 48          # misses at an address before its block is translated
 MAX_INSTRUCTIONS = 24   # per block
+MAX_BYTES = 3 * MAX_INSTRUCTIONS
 VOLATILE = 4            # stores into a translated byte before it stays cold
 STOPPED = 1 << 64       # added to a returned count: the run must stop (stop(), until_pc)
 _COLD_FOREVER = -(1 << 40)
@@ -42,11 +43,7 @@ _COLD_FOREVER = -(1 << 40)
 KIND = tuple(2 if e.stamped else 1 if any(JUMP.match(ln) for ln in e.template.lines)
              else 0 for e in ENTRIES)
 
-# JMP and CALL (and their undocumented twins): a block goes on at their target
-FOLLOWED = frozenset(e.opcode for e in ENTRIES if e.template.jumps and e.length == 3
-                     and e.template.lines[-1] == "PC = IMM16")
-
-# (start, pieces, bytes, may loop) -> function, shared by every CPU: the same program at the
+# (start, bytes, may loop) -> function, shared by every CPU: the same program at the
 # same address (a test suite's many runs of MBASIC) is translated once per process
 _FUNCS = {}
 
@@ -124,8 +121,7 @@ class Blocks:
         """Make (or find) the block at ``start``, enter it; None if it has none."""
         mem, vol, until = self.mem, self.vol, self.until
         instrs = []
-        ranges = []               # the block's pieces of memory, [lo, hi)
-        lo = a = start
+        a = start
         while len(instrs) < MAX_INSTRUCTIONS:
             e = ENTRIES[mem[a]]
             size = e.length
@@ -134,50 +130,38 @@ class Blocks:
                 break
             instrs.append((a, e, mem[a:a + size]))
             a += size
-            if e.opcode in FOLLOWED:
-                target = mem[a - 2] | mem[a - 1] << 8
-                if target == start or any(i[0] == target for i in instrs):
-                    break
-                ranges.append((lo, a))          # on at the JMP's or CALL's target
-                lo = a = target
-            elif e.template.jumps:
+            if e.template.jumps:
                 break
         if not instrs:
             return None
-        ranges.append((lo, a))
-        if ranges[-1][0] == ranges[-1][1]:      # ended at a followed transfer's target
-            ranges.pop()
-        ranges = tuple(ranges)
-        code = b"".join(mem[x:y] for x, y in ranges)
-        key = (start, ranges, code, start != until)
+        code = bytes(mem[start:a])
+        key = (start, code, start != until)
         fn = _FUNCS.get(key)
         if fn is None:
             fn = _FUNCS[key] = _compile(start, instrs, start != until)
         inner = tuple(i[0] for i in instrs[1:])
-        self.meta[start] = (ranges, code, inner, fn)
+        self.meta[start] = (a, code, inner, fn)
         if start != until:
             self.blocks[start] = fn
-        counts, pages = self.code, self.pages
-        for x, y in ranges:
-            for b in range(x, y):
-                counts[b] += 1
-            for p in range(x >> 8, ((y - 1) >> 8) + 1):
-                pages.setdefault(p, set()).add(start)
+        counts = self.code
+        for b in range(start, a):
+            counts[b] += 1
+        for p in range(start >> 8, ((a - 1) >> 8) + 1):
+            self.pages.setdefault(p, set()).add(start)
         for b in inner:
             self.interior.setdefault(b, set()).add(start)
         return fn
 
     def drop(self, start):
         """Forget the block at ``start``."""
-        ranges, _, inner, fn = self.meta.pop(start)
+        end, _, inner, fn = self.meta.pop(start)
         if self.blocks.get(start) is fn:
             del self.blocks[start]
         counts = self.code
-        for x, y in ranges:
-            for b in range(x, y):
-                counts[b] -= 1
-            for p in range(x >> 8, ((y - 1) >> 8) + 1):
-                self.pages[p].discard(start)
+        for b in range(start, end):
+            counts[b] -= 1
+        for p in range(start >> 8, ((end - 1) >> 8) + 1):
+            self.pages[p].discard(start)
         for b in inner:
             holders = self.interior[b]
             holders.discard(start)
@@ -191,9 +175,9 @@ class Blocks:
                 continue
             if self.vol[w] < 255:
                 self.vol[w] += 1
-            for s in list(self.pages.get(w >> 8, ())):
+            for s in range(max(0, w - MAX_BYTES), w + 1):
                 held = self.meta.get(s)
-                if held is not None and any(x <= w < y for x, y in held[0]):
+                if held is not None and held[0] > w:
                     self.drop(s)
 
     def sync(self):
@@ -206,8 +190,7 @@ class Blocks:
             if starts and mem[lo:lo + 256] != snap[lo:lo + 256]:
                 for s in list(starts):
                     held = self.meta.get(s)
-                    if held is not None and b"".join(
-                            mem[x:y] for x, y in held[0]) != held[1]:
+                    if held is not None and mem[s:held[0]] != held[1]:
                         self.drop(s)
 
 
@@ -274,9 +257,6 @@ def _source(start, instrs, may_loop):
         def sub(text, ops=ops):
             return OPERANDS.sub(lambda m: ops[m.group(1)], text).replace("MEM", "m")
 
-        # a JMP or CALL the block goes on through: its PC line is no exit
-        followed = (e.opcode in FOLLOWED and i + 1 < k
-                    and instrs[i + 1][0] == (b[1] | b[2] << 8))
         lines = e.template.lines
         n_stores = sum(1 for ln in lines if STORE.match(ln))
         s_index = 0
@@ -306,7 +286,7 @@ def _source(start, instrs, may_loop):
                             base + ind + "if cyc + %d < end:" % pre,
                             base + ind + "    continue"]
                     out += leave(base + ind, str(start), 0, 0)
-                elif not followed:
+                else:
                     out += leave(base + ind, sub(target), done + e.taken, i + 1)
             else:
                 out.append(base + sub(line))
