@@ -36,7 +36,7 @@ from __future__ import annotations
 import math
 from functools import lru_cache
 
-from ..numbers import errors, fout, mathb, mathfn, mbf
+from ..numbers import errors, fout, mathb, mathfn, mbf, sng
 from .loopcost import _fadd, _mbf
 from .timing import load
 
@@ -169,6 +169,7 @@ def _safe(op, a, b):
 
 
 _sadd, _ssub, _smul, _sdiv = mbf.sadd, mbf.ssub, mbf.smul, mbf.sdiv
+_LO2, _HI2, _SPLIT, _SPLIT25, _tie = sng._LO2, sng._HI2, sng._SPLIT, sng._SPLIT25, sng._tie
 
 
 # --------------------------------------------------------------------------- functions
@@ -214,7 +215,32 @@ class _Costed:
 
     def mul(self, a, b):
         self.nm += 1
-        self.t += _mul_fast(b, a) - LINE2
+        # _mul_fast(b, a) - LINE2, written out: b the left operand, looped over
+        if not a or not b:
+            self.t += (_M_ZERO_LEFT if not b else _M_ZERO_RIGHT) - LINE2
+        else:
+            ma = int(_frexp(b)[0] * 16777216.0)
+            if ma < 0:
+                ma = -ma
+            p = int(_frexp(a)[0] * 16777216.0) * ma
+            if p < 0:
+                p = -p
+            t = (_M_BYTE3 if ma & 0xFF else _M_BYTE2) + _M_BIT * ma.bit_count() - LINE2
+            if not ma & 0xFF00:
+                t -= _M_BYTE
+            if p < 0x800000000000:
+                t += _M_NORM
+                if (p >> 22) & 1:
+                    t += _M_ROUND
+            elif (p >> 23) & 1:
+                t += _M_ROUND
+            if b < 0:
+                t += _M_LEFTNEG
+                if a > 0:
+                    t += _M_NEG
+            elif a < 0:
+                t += _M_NEG
+            self.t += t
         try:
             return _smul(a, b)
         except errors.MathError as e:
@@ -238,6 +264,65 @@ class _Costed:
     def overflow(self, value):
         self.fault = True
         return value
+
+    def _soft(self, e):
+        if e.fatal:
+            raise e
+        self.fault = True
+        return e.value if e.value is not None else 0.0
+
+    def poly(self, x, coeffs):
+        """POLY (mathfn._poly: ``acc = c + x*acc``) with each multiply and add charged
+        as mul and add charge them, written out: a call less per operation, and the
+        register operand x's part of the multiply's cost taken once."""
+        n = len(coeffs) - 1
+        self.nm += n
+        self.na += n
+        t = self.t - 2 * n * LINE2
+        xm = int(abs(_frexp(x)[0]) * 16777216.0) if x else 0
+        xneg, xpos = x < 0, x > 0
+        acc = coeffs[0]
+        for c in coeffs[1:]:
+            # _mul_fast(acc, x): acc the left operand, looped over
+            if not acc or not x:
+                t += _M_ZERO_LEFT if not acc else _M_ZERO_RIGHT
+            else:
+                ma = int(abs(_frexp(acc)[0]) * 16777216.0)
+                p = ma * xm
+                t += (_M_BYTE3 if ma & 0xFF else _M_BYTE2) + _M_BIT * ma.bit_count()
+                if not ma & 0xFF00:
+                    t -= _M_BYTE
+                if p < 0x800000000000:
+                    t += _M_NORM
+                    if (p >> 22) & 1:
+                        t += _M_ROUND
+                elif (p >> 23) & 1:
+                    t += _M_ROUND
+                if acc < 0:
+                    t += _M_LEFTNEG
+                    if xpos:
+                        t += _M_NEG
+                elif xneg:
+                    t += _M_NEG
+            r = x * acc                 # smul(x, acc): its first path written out
+            if _LO2 <= r * r < _HI2:
+                k = r * _SPLIT
+                hi = k - (k - r)
+                if hi != r:
+                    k = r * _SPLIT25
+                    r = hi if k - (k - r) != r else _tie(r, hi)
+            else:
+                try:
+                    r = _smul(x, acc)
+                except errors.MathError as e:
+                    r = self._soft(e)
+            try:
+                acc = _sadd(c, r)
+            except errors.MathError as e:
+                acc = self._soft(e)
+            t += _add_fast(c, r, False, acc)
+        self.t = t
+        return acc
 
     def path(self) -> str:
         na, ns, nm, nd = self.na, self.ns, self.nm, self.nd
@@ -298,7 +383,14 @@ def fn_value_cost(name: str, *args: float) -> tuple[float, int]:
         if len(VALUES) >= 4096:
             VALUES.clear()
         VALUES[(name, *args)] = value
-    return value, _glue(name, run.path()) + run.t + _int_cost(run.whole)
+    key = (name, run.na, run.ns, run.nm, run.nd)
+    glue = _GLUE_OF.get(key)
+    if glue is None:
+        glue = _GLUE_OF[key] = _glue(name, run.path())
+    return value, glue + run.t + _int_cost(run.whole)
+
+
+_GLUE_OF: dict = {}         # (name, the operations' counts) -> _glue (a few dozen paths)
 
 
 def _int_cost(whole) -> int:
@@ -464,7 +556,7 @@ def _refresh() -> None:
     tool calls this after it changes the dicts)."""
     global _M_ZERO_LEFT, _M_ZERO_RIGHT, _M_BASE, _M_BYTE, _M_BIT, _M_NORM, _M_ROUND
     global _M_NEG, _M_LEFTNEG, _A_ZERO_LEFT, _A_ZERO_RIGHT, _A_CANCEL, _A_SUB, _A_NORM
-    global _A_SHIFTED, _A_PATH, _D_ZERO, _D_BASE, _D_BIT, _D_BELOW, _D_NEG
+    global _A_SHIFTED, _A_PATH, _A_PATH2, _D_ZERO, _D_BASE, _D_BIT, _D_BELOW, _D_NEG
     global _M_BYTE2, _M_BYTE3, _A_ZBYTE
     m, a, d = (lambda k: _MUL.get(k, 0)), (lambda k: _ADD.get(k, 0)), (lambda k: _DIV.get(k, 0))
     _M_ZERO_LEFT, _M_ZERO_RIGHT, _M_BASE, _M_BYTE, _M_BIT = (
@@ -475,6 +567,7 @@ def _refresh() -> None:
     _A_PATH = {(u, w, n): a(("unlike" if u else "like") + (".swap" if w else "") +
                             (".neg" if n else ""))
                for u in (False, True) for w in (False, True) for n in (False, True)}
+    _A_PATH2 = {k: v + (294 if k[1] else 55) for k, v in _A_PATH.items()}   # the swap or not
     _D_ZERO, _D_BASE, _D_BIT, _D_BELOW, _D_NEG = (
         d("zero"), d("base"), d("bit"), d("below"), d("neg"))
     _M_BYTE2, _M_BYTE3 = _M_BASE + 2 * _M_BYTE, _M_BASE + 3 * _M_BYTE
@@ -482,6 +575,7 @@ def _refresh() -> None:
 
 # the alignment before FADD's add (UNPACK, SHIFTR, MOV ORA LXI JP) by the shift n
 _ALIGN = tuple(169 + 56 + 49 * (n >> 3) + 80 * (n & 7) + 29 for n in range(25))
+_ALIGN7 = tuple(7 + x for x in _ALIGN)            # and the 7 before it
 
 
 def _add_fast(reg: float, fac: float, sub: bool, r: float) -> int:
@@ -497,20 +591,26 @@ def _add_fast(reg: float, fac: float, sub: bool, r: float) -> int:
     fr, re_ = _frexp(reg)
     ff, fe = _frexp(fac)
     unlike = (reg < 0) != (fac < 0)
-    swap = fe < re_
-    t = _A_PATH[unlike, swap, r < 0] + (_A_SUB if sub else 0)
-    if swap:
-        t += 294                                  # 14 + 27 + 14, the swap
+    if fe < re_:
+        # the swap: 14 + 27 + 14 (_A_PATH2 holds it)
+        t = _A_PATH2[unlike, True, r < 0]
         fr, re_, ff, fe = ff, fe, fr, re_
     else:
-        t += 55
+        t = _A_PATH2[unlike, False, r < 0]
+    if sub:
+        t += _A_SUB
     n = fe - re_
     if n >= 25:
         t += 18
     else:
-        t += 7 + _ALIGN[n]
-        v = (int(abs(fr) * 16777216.0) << 8) >> n     # c,d,e and the rounding byte b
-        fm = int(abs(ff) * 16777216.0)
+        t += _ALIGN7[n]
+        v = int(fr * 16777216.0)
+        if v < 0:
+            v = -v
+        v = (v << 8) >> n                               # c,d,e and the rounding byte b
+        fm = int(ff * 16777216.0)
+        if fm < 0:
+            fm = -fm
         if not unlike:
             s = fm + (v >> 8)
             if s >> 24:
@@ -523,20 +623,19 @@ def _add_fast(reg: float, fac: float, sub: bool, r: float) -> int:
                 m = s
         else:
             w = (fm << 8) - v
+            # and NORMAL's 24: whole zero bytes first (w is not zero: the result is not)
             if w < 0:
-                t += 71 + 115 + 14
+                t += 71 + 115 + 14 + 24
                 w = -w
             else:
-                t += 71 + 11 + 14
-            # NORMAL: whole zero bytes first (w is not zero: the result is not)
-            t += 24
+                t += 71 + 11 + 14 + 24
             sh = 0
             while not w >> 24:
                 t += 73
                 w = (w << 8) & 0xFFFFFFFF
                 sh -= 8
                 if sh == -32:                   # (only for operands not singles)
-                    shift = max(re_, fe) - _frexp(r)[1]
+                    shift = fe - _frexp(r)[1]
                     return t + 3 + (_A_NORM * shift + _A_SHIFTED if shift > 0 else 0)
             k = 32 - w.bit_length()                     # bits to shift
             if k and not w & ((1 << (25 - k)) - 1):
@@ -560,10 +659,10 @@ def _add_fast(reg: float, fac: float, sub: bool, r: float) -> int:
                 t += 76 * k + 10 + _A_ZBYTE * (sh == -8)
                 sh -= k
                 w = (w << k) & 0xFFFFFFFF
-            t += 29 + (44 if sh else 0) + 135
+            t += 29 + 44 + 135 if sh else 29 + 135
             b = w & 0xFF
             m = w >> 8
-            shift = max(re_, fe) - _frexp(r)[1]
+            shift = fe - _frexp(r)[1]
             if shift > 0:
                 t += _A_NORM * shift + _A_SHIFTED
         if b & 0x80:
@@ -577,7 +676,7 @@ def _add_fast(reg: float, fac: float, sub: bool, r: float) -> int:
                 t += 64
         return t
     if unlike:
-        shift = max(re_, fe) - _frexp(r)[1]
+        shift = fe - _frexp(r)[1]
         if shift > 0:
             t += _A_NORM * shift + _A_SHIFTED
     return t

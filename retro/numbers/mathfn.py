@@ -197,6 +197,9 @@ def _poly(run: _Run, x: float, coeffs: tuple[float, ...]) -> float:
     # POLY: Horner, acc = x*acc (x in the registers), then acc = c + acc
     if run is _FAST:
         return _poly_fast(x, coeffs)
+    own = getattr(run, "poly", None)          # a run that does POLY itself (costed)
+    if own is not None:
+        return own(x, coeffs)
     add, mul = run.add, run.mul
     acc = coeffs[0]
     for c in coeffs[1:]:

@@ -115,6 +115,7 @@ def fit(rows):
     for k, v in out["rt.FN."].items():
         name, p = k.split(".")
         sc._GLUE.setdefault(name, {})[p] = v
+    sc._GLUE_OF.clear()             # its memo of the glue by path
     for name in sorted({n for n, _, _ in fns}):
         _report(f"{name}", [(sc.fn_value_cost(n, *a)[1] + sc.LINE1, t)
                             for n, a, t in fns if n == name])
