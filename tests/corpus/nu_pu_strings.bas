@@ -1,0 +1,6 @@
+10 A$="ABCDEFGH"
+20 PRINT USING "!";A$
+30 PRINT USING "\    \";A$
+40 PRINT USING "&";A$
+50 PRINT USING "[\ \]";"X"
+60 PRINT USING "_##";5

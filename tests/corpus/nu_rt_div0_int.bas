@@ -1,0 +1,3 @@
+10 A%=5:B%=0
+20 PRINT A%\B%
+30 PRINT "AFTER"

@@ -1,0 +1,3 @@
+10 PRINT
+20 PRINT
+30 X=SQR(-4)

@@ -1,0 +1,3 @@
+10 A$=STRING$(200,"A")
+20 B$=A$+A$
+30 PRINT LEN(B$)
