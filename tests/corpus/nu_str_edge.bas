@@ -1,0 +1,5 @@
+10 PRINT LEFT$("",3);"|";RIGHT$("AB",5);"|";MID$("ABC",4);"|";MID$("ABC",2,0);"|"
+20 PRINT INSTR("ABC","");INSTR("","");INSTR(4,"ABC","")
+30 PRINT LEN(STR$(1E6));STR$(1E-7);STR$(123456789)
+40 PRINT ASC(CHR$(0));LEN(CHR$(0)+CHR$(255))
+50 PRINT "A"<"B";"AB">"A";"A"="A ";"a">"A"

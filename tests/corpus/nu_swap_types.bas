@@ -1,0 +1,4 @@
+10 A%=1:B%=2:SWAP A%,B%:PRINT A%;B%
+20 A$="X":B$="Y":SWAP A$,B$:PRINT A$;B$
+30 A#=1.5:B#=2.5:SWAP A#,B#:PRINT A#;B#
+40 SWAP A,B%
