@@ -119,7 +119,13 @@ class RandomFile:
         self.loc = 0
         self.fields: list = []          # (offset, width, key, setter)
         self.mode = "R"
-        self.past_end = False
+        # EOF: was the last CP/M sector read into the buffer past the end of the file
+        # on disk?  True until a read (tests/corpus/reof_*); the sector in the buffer,
+        # whether it holds a PUT not yet written, and the sectors the disk file has
+        self.past_end = True
+        self.sector: int | None = None
+        self.dirty = False
+        self.disk_sectors = -(-len(self.data) // RECORD)
 
     def close(self) -> None:
         self.path.write_bytes(bytes(self.data))
@@ -311,6 +317,13 @@ class Files:
         if not 1 <= rec <= 32767:
             raise BasicError("RN")
         start = (rec - 1) * f.reclen
+        for sector in range(start // RECORD, (start + f.reclen - 1) // RECORD + 1):
+            if sector != f.sector:       # the runtime reads the sector into its buffer
+                if f.dirty:              # after writing the one it held
+                    f.disk_sectors = max(f.disk_sectors, f.sector + 1)
+                f.past_end = sector >= f.disk_sectors
+                f.sector, f.dirty = sector, False
+        f.dirty = f.dirty or put
         if put:
             if len(f.data) < start:       # records skipped over: never written
                 # whole CP/M sectors skipped hold the formatted E5H; the rest of the
@@ -326,7 +339,6 @@ class Files:
             f.data[start:start + f.reclen] = f.buffer
         else:
             chunk = f.data[start:start + f.reclen]
-            f.past_end = len(chunk) < f.reclen
             f.buffer[:] = bytes(chunk) + bytes(f.reclen - len(chunk))
             self._refresh(f)
         f.loc = rec

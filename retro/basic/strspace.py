@@ -54,16 +54,18 @@ class StringSpace:
             self.temps.append([s, n, LIVE])
         return s
 
-    def free(self, s: str) -> str:
-        """A temporary ``s`` is let go (FRETMP): its bytes come back if it is lowest."""
+    def free(self, s: str, below: bool = False) -> str:
+        """A temporary ``s`` is let go (FRETMP): its bytes come back if it is lowest.
+        ``below``: the lowest string is the result just made from it, which Python may
+        have made the same object (``"" + B$``, a whole LEFT$)."""
         temps = self.temps
         if temps:
             top = temps[-1]
-            if top[0] is s and top[2] == LIVE:
+            if not below and top[0] is s and top[2] == LIVE:
                 temps.pop()
                 self.used -= top[1]
                 return s
-            for e in reversed(temps[-8:]):
+            for e in reversed(temps[-9:-1] if below else temps[-8:]):
                 if e[0] is s and e[2] == LIVE:
                     e[2] = FREED
                     break
@@ -96,9 +98,10 @@ class StringSpace:
         """``fn`` makes a string; the temporaries among ``args`` (bits of ``mask``) are
         let go after (LEFT$, RIGHT$, MID$, ``+``: last operand first)."""
         r = self.new(fn(*args))
+        made = bool(r)
         for i in range(len(args) - 1, -1, -1):
             if mask >> i & 1:
-                self.free(args[i])
+                self.free(args[i], made and args[i] is r)
         return r
 
     def call_first(self, fn, mask: int, *args):

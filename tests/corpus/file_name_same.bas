@@ -1,0 +1,2 @@
+10 OPEN "O",#1,"A.DAT": CLOSE
+20 NAME "A.DAT" AS "A.DAT"

@@ -1,0 +1,7 @@
+10 OPEN "O",#1,"W.DAT"
+20 WRITE #1,"A","B,C",""
+30 PRINT #1,"X,Y";",";"Z"
+40 CLOSE
+50 OPEN "I",#1,"W.DAT"
+60 FOR I=1 TO 6: INPUT #1,A$: PRINT I;"[";A$;"]": NEXT
+70 CLOSE: KILL "W.DAT"

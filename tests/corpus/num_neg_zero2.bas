@@ -1,0 +1,3 @@
+10 A=-0: PRINT A;-A;0*-1
+20 B=-1E-40: PRINT B
+30 PRINT SGN(-0)

@@ -1,0 +1,4 @@
+10 PRINT USING "##.##^^^^";-123.456;.000123;1E-30
+20 PRINT USING "+.##^^^^";1;-1
+30 PRINT USING "##^^^^";5
+40 PRINT USING ".^^^^";5

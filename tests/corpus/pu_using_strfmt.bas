@@ -1,0 +1,5 @@
+10 F$="\ \"
+20 PRINT USING F$;"ABCDEF";"G"
+30 PRINT USING "\\";"ABC"
+40 PRINT USING "!!";"AB";"CD"
+50 PRINT USING "&&";"A";"B"

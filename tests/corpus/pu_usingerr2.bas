@@ -1,0 +1,5 @@
+10 PRINT USING "#####.##";1E10
+20 PRINT USING "##.##";-99.999
+30 PRINT USING "#";10
+40 PRINT USING "$#.##";-1
+50 PRINT USING "**#.#";-12.34
