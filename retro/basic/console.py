@@ -55,9 +55,10 @@ class Console:
         """Characters as OUTDO sends them: wrap at the line width.
 
         Both dialects turn a TAB into spaces up to the next multiple of 8 and send a CR
-        as it is (the column back to 0).  MBASIC (from its OUTDO, measured with WIDTH 0,
-        1, 20 and 255): a printable character goes on a new line when the column *is*
-        the width; control characters neither wrap nor count; a backspace at the left
+        as it is (the column back to 0; a CR LF is one line end on stdout).  MBASIC
+        (from its OUTDO, measured with WIDTH 0, 1, 20 and 255): a printable character
+        goes on a new line when the column *is* the width; control characters neither
+        wrap nor count; a backspace at the left
         margin is not sent; the column stops at 255.  BASCOM: a character wraps when the
         column has reached the width; without a width (255) the column counts modulo
         256 (measured: POS(0) is 45 after 300 characters)."""
@@ -70,7 +71,10 @@ class Console:
         mbasic = self.mbasic
         for ch in text:
             if ch == "\n":
-                buf.append("\n")
+                if buf and buf[-1] == "\r":
+                    buf[-1] = "\n"      # CR LF is a line end on stdout
+                else:
+                    buf.append("\n")
                 col = 0
             elif ch == "\r":
                 buf.append("\r")
@@ -140,6 +144,8 @@ class Console:
         self.newline()
 
     def newline(self) -> None:
+        if self._buf and self._buf[-1] == "\r":
+            self._buf.pop()              # a CR just sent and this line end: one LF
         self._buf.append("\n" + "\0" * self.nulls if self.nulls else "\n")
         self.col = 0
         if self.clock is not None:
