@@ -181,6 +181,8 @@ class Result(Record):
             return f"{o.message}: stopped after {self.budget_s:g} virtual seconds"
         if o.how == "warmboot":
             return o.message
+        if o.how == "unmodelled":
+            return f"{o.message} (in line {o.line})"
         if o.how == "internal":
             return f"{o.message} (in line {o.line}); please report this"
         if o.how == "break":

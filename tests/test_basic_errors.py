@@ -97,3 +97,18 @@ def test_no_line_number_is_a_usage_error(tmp_path, capsys):
     path.write_text('10 PRINT "A"\nPRINT "B"\n')
     status, out = run_basic(path, "bascom")
     assert status == 2 and "line 2" in capsys.readouterr().err
+
+
+@pytest.mark.parametrize("dialect", ["bascom", "mbasic"])
+def test_chain_to_a_program_is_said_not_modelled(tmp_path, monkeypatch, capsys, dialect):
+    # CHAIN to a missing file is the dialect's File not found (tests/corpus/nu_chain);
+    # to one that exists, retro says in one line that it runs one program: status 5
+    monkeypatch.chdir(tmp_path)
+    (tmp_path / "B.BAS").write_text('10 PRINT "B"\n')
+    path = tmp_path / "a.bas"
+    path.write_text('10 PRINT "A"\n20 CHAIN "B.BAS"\n30 PRINT "C"\n')
+    status, out = run_basic(path, dialect)
+    err = capsys.readouterr().err
+    assert status == 5 and out.startswith("A")
+    assert "CHAIN to B.BAS" in err and "line 20" in err and "Traceback" not in err
+    assert "internal" not in err

@@ -26,7 +26,7 @@ from hypothesis import strategies as st
 from retro import cli
 
 EXAMPLES = int(os.environ.get("RETRO_CLI_FUZZ_EXAMPLES", "150"))
-STATUSES = {0, 1, 2, 3, 4, 130}
+STATUSES = {0, 1, 2, 3, 4, 5, 130}
 TALLY: Counter = Counter()
 
 PROGRAMS = [

@@ -149,6 +149,12 @@ class InputExhausted(Exception):
         self.line = line
 
 
+class NotModelled(Exception):
+    """The program asked for something retro does not do (CHAIN to a program that
+    exists: retro runs one program).  Not a BASIC error and not a bug: retro says so
+    in one line and exits with status 5."""
+
+
 class BudgetExceeded(Exception):
     """The virtual-time budget ran out in ``line``."""
 

@@ -14,7 +14,7 @@ from pathlib import Path
 
 from ..numbers import fin
 from .console import Console
-from .errors import BasicError
+from .errors import BasicError, NotModelled
 
 RECORD = 128                  # a CP/M record
 # MBASIC's default number of files (no /F: at the command line); the BASCOM runtime
@@ -226,8 +226,8 @@ class Files:
             up += ".COM" if self.dialect == "bascom" else ".BAS"
         if not self.path(up).exists():
             raise BasicError("FF")
-        raise NotImplementedError(f"CHAIN to {up}: retro runs one program; chaining to "
-                                  "another is not modelled")
+        raise NotModelled(f"CHAIN to {up}: retro runs one program; chaining to another "
+                          "is not modelled")
 
     def rename(self, old: str, new: str) -> None:
         # both runtimes open the old name, then the new one, before BDOS function 23

@@ -23,6 +23,7 @@ from .errors import (
     BasicError,
     BudgetExceeded,
     InputExhausted,
+    NotModelled,
     ProgramEnd,
     ProgramStop,
     WarmBoot,
@@ -53,7 +54,7 @@ def _stack_entries(dialect: str) -> int:
 
 # How a run ended, and the process exit status the command line gives it.
 EXIT = {"end": 0, "input": 0, "error": 1, "usage": 2, "budget": 3, "warmboot": 4,
-        "break": 130, "internal": 70}     # 130: ended by ^C (SIGINT), as shells count it
+        "unmodelled": 5, "break": 130, "internal": 70}   # 130: ^C (SIGINT), as shells count it
 
 
 class ForState(Record):
@@ -262,6 +263,9 @@ class Run:
             line = err.line if err.line is not None else self._line_of(err)
             self._report(err, line)
             return Outcome("error", line, self._error_text(err, line))
+        except NotModelled as nm:           # e.g. CHAIN to a program that exists
+            self.con.flush()
+            return Outcome("unmodelled", self._line_of(nm), str(nm))
         except BrokenPipeError:
             return Outcome("end", None, "the output was closed")
         except Exception as exc:              # a fault of ours, not of the program
