@@ -155,16 +155,8 @@ class Axis:
                     dt = t_end - t0
                     self.x = self.xa + v * (t_end - self.ta)
                     if not self.ideal:
-                        c, g, ro, rc, rr = self.c, self.g, self.r_open, self.r_close, self.r_rev
-                        if g == 0:
-                            c = (c - rc * dt if c - rc * dt > 0.0 else 0.0) if c > 0.0 else \
-                                (c + rc * dt if c + rc * dt < 0.0 else 0.0)
-                        elif c * g < 0.0:
-                            tz = -c * g / rr
-                            c = c + g * rr * dt if dt <= tz else g * min(1.0, ro * (dt - tz))
-                        else:
-                            c = g * min(1.0, c * g + ro * dt)
-                        self.c = c
+                        self.c = c_after(self.c, self.g, dt, self.r_open, self.r_close,
+                                         self.r_rev)
                     self.t = t_end
                 return
         t0, c, g, flow, x, v = self.t, self.c, self.g, self.flow, self.x, self.v
@@ -211,14 +203,7 @@ class Axis:
                 dt = t - t0
                 x = xa + v * (t - ta)
                 if not ideal:
-                    if g == 0:
-                        c = (c - rc * dt if c - rc * dt > 0.0 else 0.0) if c > 0.0 else \
-                            (c + rc * dt if c + rc * dt < 0.0 else 0.0)
-                    elif c * g < 0.0:
-                        tz = -c * g / rr
-                        c = c + g * rr * dt if dt <= tz else g * min(1.0, ro * (dt - tz))
-                    else:
-                        c = g * min(1.0, c * g + ro * dt)
+                    c = c_after(c, g, dt, ro, rc, rr)
                 t0 = t
             if gn is None or gn == g:
                 continue
