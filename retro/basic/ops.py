@@ -36,10 +36,8 @@ def fmt(x) -> str:
 def fmt_bascom(x) -> str:
     """fmt as the BASCOM runtime prints: a double scaled down by 0.1 (fout.dbl_digits)."""
     t = type(x)
-    if t is int:
-        return fout.str_int(x)
-    if t is float:
-        return fout.str_sng(x)
+    if t is int or t is float:
+        return fmt(x)
     return fout.str_dbl(x, True)
 
 

@@ -15,7 +15,7 @@ from ..machine.errors import MachineFault
 from ..numbers import fin, mathb, mathfn, mbf, using
 from ..numbers.errors import DivisionByZero, IllegalFunctionCall, MathError, Overflow
 from ..record import Record
-from . import loopcost, memory, ops, sngcost
+from . import arrays, loopcost, memory, ops, sngcost
 from .arrays import BasicArray
 from .console import Console, UserBreak
 from .errors import (
@@ -146,7 +146,6 @@ class Run:
         )
         ns["WN"] = ops.write_number
         self.strings = None
-        from . import arrays
         arrays.MEMORY.pop("room", None)
         if dialect == "mbasic":
             self._string_space(compiled)
@@ -188,7 +187,6 @@ class Run:
         for py, type_ in compiled.scalars.items():
             ns[py] = ZERO[type_]
         checked = dialect == "mbasic" or "D" in compiled.switches   # /D: checks
-        from . import arrays
         arrays.MEMORY["used"] = 0
         for py, (key, type_) in compiled.arrays.items():
             ns[py] = BasicArray(key, type_, ZERO[type_], checked)
@@ -449,7 +447,6 @@ class Run:
                 v.data = []
                 v.stray = {}
                 v.nbytes = 0
-        from . import arrays
         arrays.MEMORY["used"] = 0             # the arrays' bytes are free again
         self.files.close_all()
         if self.strings is not None:
@@ -528,7 +525,6 @@ class Run:
         printed as "Bytes Free" (its string space is not modelled)."""
         if self.dialect == "bascom":
             return 21788.0 if isinstance(x, str) else 0.0
-        from . import arrays
         if isinstance(x, str):
             self.strings.collect()
         if made is None:              # the variables the run has made so far
@@ -540,7 +536,6 @@ class Run:
         """MBASIC's string space (strspace.py) and the names the compiled code calls."""
         from operator import eq, ge, gt, le, lt, ne
 
-        from . import arrays
         from .strspace import StringSpace
         literals = compiled.literals
         scalars = [py for py, t in compiled.scalars.items() if t == "str"]
