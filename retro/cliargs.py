@@ -143,9 +143,17 @@ def folder(text: str) -> Path:
     return path
 
 
+# Formats matplotlib's own backends (Agg, PDF, SVG, PS) always write: known without
+# importing it (1.25 s here), so that --chart's drawing process imports it while the
+# run goes on; any other suffix is asked of matplotlib.
+ALWAYS_WRITTEN = ("png", "pdf", "svg", "svgz", "eps", "ps")
+
+
 def picture_file(text: str) -> Path:
     """An output file whose suffix names a format matplotlib can write."""
     path = output_file(text)
+    if path.suffix.lower().lstrip(".") in ALWAYS_WRITTEN:
+        return path
     from matplotlib.backend_bases import FigureCanvasBase
 
     formats = FigureCanvasBase.get_supported_filetypes()

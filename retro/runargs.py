@@ -47,7 +47,8 @@ def run_spec(args):
         recorders.append(SamplesCSV(args.csv))
     if arm_records and args.chart is not None:
         recorders.append(StripChart(args.chart, title=f"{args.program.name}  "
-                                                      f"({what}, simulated DINO)"))
+                                                      f"({what}, simulated DINO)",
+                                    background=True))
     if html is not None:
         arm = "simulated DINO" if args.plant != "none" else "no arm"
         recorders.append(HtmlPage(html, title=f"{args.program.name}  ({what}, {arm})"))

@@ -69,3 +69,20 @@ def test_chart_with_only_acceleration(tmp_path):
     (ax,) = fig.axes                                   # no valve lines: one trace only
     assert ax.get_ylabel().startswith("hand accel.")
     assert np.allclose(ax.get_lines()[0].get_ydata(), np.sin(np.linspace(0, 3, 50)))
+
+
+def test_the_chart_drawn_in_its_own_process_is_the_same_file(tmp_path):
+    """``retro run --chart`` draws in a process started with the run (chartjob.py), which
+    imports matplotlib while the program runs: the same bytes as drawn here."""
+    from retro.recorders.chart import chart_data, draw
+    from retro.recorders.chartjob import ChartJob
+
+    samples, events = run()
+    job = ChartJob()                                  # started first, as with a run
+    data = chart_data(samples, events, "TEACH stop, fully extended")
+    job.draw(data, tmp_path / "there.png")
+    draw(data, tmp_path / "here.png")
+    assert (tmp_path / "there.png").read_bytes() == (tmp_path / "here.png").read_bytes()
+    idle = ChartJob()                                 # a run that ended without a chart
+    idle.close()
+    assert idle.proc.returncode is not None

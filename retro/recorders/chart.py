@@ -71,10 +71,27 @@ def _paper(ax):
 def write_chart(samples, events, path, title: str | None = None):
     """Draw the strip chart of ``samples`` over the valve lines of ``events`` into
     ``path``; the matplotlib ``Figure`` is returned (its axes hold what was plotted)."""
+    return draw(chart_data(samples, events, title), path)
+
+
+def chart_data(samples, events, title: str | None = None) -> dict:
+    """What the chart draws, as plain values (no matplotlib): each channel's samples,
+    the valve lines' steps, the time span; ``draw`` makes the picture of it (here, or in
+    the process ``ChartJob`` started, which gets it through marshal)."""
     samples = sorted(samples, key=lambda s: s[0])
     t_end = max([s[0] for s in samples] + [e[0] for e in events] + [0.0])
     chans = _channels(samples)
-    steps = _steps(events, t_end)
+    nan = float("nan")
+    return {"ts": [s[0] for s in samples], "t_end": t_end, "title": title,
+            "channels": [(key, label, [s[1].get(key, nan) for s in samples])
+                         for key, label in chans],
+            "steps": _steps(events, t_end)}
+
+
+def draw(data: dict, path):
+    """The strip chart of ``chart_data``'s ``data`` drawn into ``path``; the ``Figure``."""
+    ts, t_end, title, chans, steps = (data["ts"], data["t_end"], data["title"],
+                                      data["channels"], data["steps"])
     n_lines = len(steps)
     heights = [3.0] * len(chans) + ([0.7 * n_lines + 0.5] if n_lines else [])
     if not heights:
@@ -92,11 +109,9 @@ def write_chart(samples, events, path, title: str | None = None):
                         gridspec_kw={"height_ratios": heights, "hspace": 0.08})
     axes = list(axes) if len(heights) > 1 else [axes]
     fig.patch.set_facecolor(PAPER)
-    ts = [s[0] for s in samples]
-    for i, (key, label) in enumerate(chans):
+    for i, (_key, label, ys) in enumerate(chans):
         ax = axes[i]
         _paper(ax)
-        ys = [s[1].get(key, float("nan")) for s in samples]
         ax.plot(ts, ys, color=INKS[i % len(INKS)], linewidth=1.0)
         ax.axhline(0.0, color="#7a6a60", linewidth=0.6)
         ax.set_ylabel(label, fontsize=9, color="#3a2a20")

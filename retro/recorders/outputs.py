@@ -67,21 +67,41 @@ class SamplesCSV(_PathRecorder):
 
 class StripChart(Record):
     """A strip chart of the arm over the valve lines (``retro/recorders/chart.py``);
-    ``figure``, once written, is the matplotlib ``Figure`` (what it plotted)."""
-    _fields = ("path", "title")           # figure: neither shown nor compared
+    ``figure``, once written, is the matplotlib ``Figure`` (what it plotted).
 
-    def __init__(self, path: Path, title: str | None = None, figure: object = None):
+    ``background=True`` (``retro run --chart``) draws it in a second process started
+    with the run (``retro/recorders/chartjob.py``), which imports matplotlib while the
+    program runs: the same picture, but ``figure`` stays None."""
+    _fields = ("path", "title")           # figure, background: neither shown nor compared
+
+    def __init__(self, path: Path, title: str | None = None, figure: object = None,
+                 background: bool = False):
         self.path = path
         self.title = title
         self.figure = figure
+        self.background = background
+        self._job = None
 
     def start(self, session) -> None:
-        pass
+        if self.background:
+            from .chartjob import ChartJob
+            self._job = ChartJob()
 
     def finish(self, session, result) -> None:
-        from .chart import write_chart
-        self.figure = write_chart(result.samples, result.line_events, self.path,
-                                  title=self.title)
+        import marshal
+
+        from .chart import chart_data, draw
+        data = chart_data(result.samples, result.line_events, self.title)
+        job, self._job = self._job, None
+        if job is not None:
+            try:
+                marshal.dumps(data)
+            except ValueError:            # values marshal cannot carry: drawn here
+                job.close()
+            else:
+                job.draw(data, self.path)
+                return
+        self.figure = draw(data, self.path)
 
 
 class HtmlPage(Record):
