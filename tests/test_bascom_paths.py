@@ -14,10 +14,10 @@ from retro.linetrace import read_lines
 
 MEASURED = REPO / "retro" / "data" / "measured"
 PRELUDE = {"issue19_compares": "DIM B%(20),C%(20),F%(20)", "issue19_exprs": ""}
-# groups whose every sample retro charges within 1 % (the rest, README: the doubles, the
-# terms of 180/190/330, 2*W alone, ABS and negation of a variable, A-B with A=3, B=3.5)
+# groups whose every sample retro charges within 1 % (the rest, README: the doubles,
+# 2*W alone, ABS of a variable, A-B with A=3, B=3.5)
 WITHIN = {"lt1", "ltc", "if340", "lt15", "ltm1", "forel", "forsng", "ifand", "swap", "half",
-          "addorder", "suborder", "msub1", "absm1", "ddivw"}
+          "addorder", "suborder", "msub1", "absm1", "ddivw", "t180", "t330", "neg"}
 
 
 def _rows(name):

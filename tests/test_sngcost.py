@@ -216,10 +216,9 @@ def _shape_lines(tmp):
     return [(int(r["source"]), int(r["tstates"]), got[101 + 10 * k]) for k, r in enumerate(rows)]
 
 
-OFF_SHAPES = {180: "+1.3 to +1.7 %",
-              190: "+1.8 to +2.1 %", 320: "(3.14159265# - ATN(ABS(F/G)))/Y: -0.05 to -2.1 % "
+OFF_SHAPES = {320: "(3.14159265# - ATN(ABS(F/G)))/Y: -0.05 to -2.1 % "
               "(the double divide's value dependence, 76,427-81,401 T over 20 measured "
-              "values, not modelled)", 330: "-0.4 to -1.2 %"}
+              "values, not modelled)"}
 
 
 @pytest.fixture(scope="module")
@@ -227,7 +226,8 @@ def shape_lines(tmp_path_factory):
     return _shape_lines(tmp_path_factory.mktemp("shapes"))
 
 
-@pytest.mark.parametrize("source", [117, 118, 130, 140, 150, 155, 340, 350, 360, 390])
+@pytest.mark.parametrize("source", [117, 118, 130, 140, 150, 155, 180, 190, 330, 340, 350, 360,
+                                    390])
 def test_trident2_shapes_within_one_percent(shape_lines, source):
     for s, measured, ours in shape_lines:
         if s == source:

@@ -16,7 +16,7 @@ from __future__ import annotations
 import math
 
 from ..numbers import errors, mbf
-from . import sngcost
+from . import bascomplan, sngcost
 from .console import ZONE
 from .lazymodel import model as m
 from .names import CLOCK
@@ -117,6 +117,7 @@ class Costs:
     def t(p) -> int:
         return p[1]
 
+
     def site(self, src: str, args: tuple) -> int:
         """T-states of the cost expression ``src`` on ``args`` (a program meets the
         same values again and again: memoised, bounded)."""
@@ -183,7 +184,8 @@ def fn_both2(name: str, raw, x: float, y: float) -> tuple[float, int]:
 
 def one_pass_names() -> dict:
     """The names exprsite's functions use in the compiled code's namespace."""
-    return {"FB_": Fallback, "FNB_": fn_both, "FNB2_": fn_both2, "ADDC_": _add,
+    return {"PLOP_": bascomplan.op, "FNV_": _fn_value_cost, "FB_": Fallback,
+            "FNB_": fn_both, "FNB2_": fn_both2, "ADDC_": _add,
             "MULC_": _mul, "DIVC_": _div, "ABSC_": sngcost.abs_cost, "L2_": _LINE2}
 
 
@@ -328,6 +330,21 @@ def _pair(c, e, leaves: list):
     return None
 
 
+def _static(p, e) -> int:
+    """What statements.expr_cost charges for a single expression _pair models (its
+    loads, operations and functions from the profile)."""
+    if isinstance(e, m.Num):
+        return p["load.const"]
+    if isinstance(e, m.Var):
+        return p["load.sng"]
+    if isinstance(e, m.Unary):
+        return _static(p, e.operand) + p["op.int"]
+    if isinstance(e, m.Binary):
+        return _static(p, e.left) + _static(p, e.right) + (
+            p["fn.POW"] if e.op == "^" else p[_OPKEY[e.op]])
+    return sum(_static(p, a) for a in e.args) + p[f"fn.{e.name}"]
+
+
 def src(tree) -> str:
     """The Python text of a (value, T) pair's tree, over ``SC_`` and ``_0``, ``_1``..."""
     kind = tree[0]
@@ -346,8 +363,8 @@ def _dynamic(e) -> bool:
     """Is there an operation to charge by value in ``e``?"""
     if isinstance(e, m.Binary):
         return e.op in _OPS or e.op == "^" or _dynamic(e.left) or _dynamic(e.right)
-    if isinstance(e, m.Unary):
-        return _dynamic(e.operand)
+    if isinstance(e, m.Unary):        # -X: BASCOM's $UMFA (bascomplan)
+        return (e.op == "-" and isinstance(e.operand, m.Var)) or _dynamic(e.operand)
     if isinstance(e, m.Func):
         return e.name in _FNS or any(_dynamic(a) for a in e.args)
     return False
@@ -416,6 +433,12 @@ def terms(c, e) -> tuple[int, list[str]]:
     if dynamic:
         leaves: list = []
         got = _pair(c, e, leaves)
+        steps = None if got is None else bascomplan.plan(got[1], leaves)
+        if steps is not None and not bascomplan.as_written(steps):
+            # BASCOM's own code for it (bascomplan.py): the whole expression by its steps
+            name = f"PL{len(c.site_sources)}_"
+            c.site_sources.append(bascomplan.function_source(name, steps, len(leaves)))
+            return _static(c.profile, e), [f"{name}({', '.join(leaves)})"]
         if got is not None:
             term = _site(f"SC_.t({src(got[1])})", leaves)
             c.site_trees[term] = (got[1], leaves)     # for exprsite (one evaluation)
