@@ -16,7 +16,6 @@ ends quietly if its stdin closes without data (the run failed before it ended).
 from __future__ import annotations
 
 import marshal
-import os
 import subprocess
 import sys
 from pathlib import Path
@@ -28,13 +27,14 @@ class ChartJob:
     written (RuntimeError, with its message, if it could not be)."""
 
     def __init__(self):
-        env = dict(os.environ)
-        here = str(Path(__file__).resolve().parents[2])     # this retro, not another one
-        env["PYTHONPATH"] = here + (os.pathsep + env["PYTHONPATH"]
-                                    if env.get("PYTHONPATH") else "")
+        # this retro, not another one: its folder goes on the path if it is not there
+        # (an installed retro's site-packages is, and stays behind the standard library)
+        here = str(Path(__file__).resolve().parents[2])
+        code = (f"import sys\nif {here!r} not in sys.path: sys.path.insert(0, {here!r})\n"
+                "from retro.recorders.chartjob import main\nsys.exit(main())")
         self.proc = subprocess.Popen(
-            [sys.executable, "-m", "retro.recorders.chartjob"], stdin=subprocess.PIPE,
-            stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, env=env,
+            [sys.executable, "-c", code], stdin=subprocess.PIPE,
+            stdout=subprocess.DEVNULL, stderr=subprocess.PIPE,
             start_new_session=True)           # not in the terminal's ^C
 
     def draw(self, data: dict, path) -> None:
