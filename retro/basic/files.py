@@ -18,8 +18,9 @@ from .errors import BasicError, NotModelled
 
 RECORD = 128                  # a CP/M record
 # MBASIC's default number of files (no /F: at the command line); the BASCOM runtime
-# takes at least #4 (tests/corpus/file_bad_number_open), we allow its 15
-MAX_FILES = {"mbasic": 3, "bascom": 15}
+# takes #1 to #254, twenty open at once (measured: tests/corpus/kf_*); both take the
+# number as a byte, so one outside 0..255 is an Illegal function call
+MAX_FILES = {"mbasic": 3, "bascom": 254}
 EMPTY = 0xE5                  # what CP/M's freshly formatted sectors hold
 _CH = r"[A-Z0-9$&#%'()\-@^{}~!_]"
 # CP/M keeps the first 8 characters of the name and 3 of the type (compiled at first
@@ -158,6 +159,8 @@ class Files:
         return exact
 
     def _number(self, n) -> int:
+        if not 0 <= n <= 255:
+            raise BasicError("FC")
         if not 1 <= n <= MAX_FILES[self.dialect]:
             raise BasicError("BN")
         return n
@@ -255,7 +258,9 @@ class Files:
                 values.append(text)
             else:
                 try:
-                    values.append(fin.input_value(text, type_) if text else
+                    # BASCOM reads a double as its VAL does, by 0.1 per place
+                    tenth = self.dialect == "bascom"
+                    values.append(fin.input_value(text, type_, tenth) if text else
                                   (0 if type_ == "int" else fin.input_value("0", type_)))
                 except ValueError:
                     values.append(fin.input_value("0", type_))

@@ -6,7 +6,7 @@ from __future__ import annotations
 
 from . import model as m
 from .exprs import CompileFault
-from .statements import assign, charge
+from .statements import assign, charge, file_number
 
 
 def _str(c, e) -> str:
@@ -23,13 +23,13 @@ def _int(c, e) -> str:
 def _open(c, s: m.Open):
     charge(c, "FILE.open", s.mode, s.number, s.name, s.reclen)
     reclen = _int(c, s.reclen) if s.reclen is not None else "None"
-    c.em.emit(f"FILES.open({_str(c, s.mode)}, {_int(c, s.number)}, {_str(c, s.name)}, "
+    c.em.emit(f"FILES.open({_str(c, s.mode)}, {file_number(c, s.number)}, {_str(c, s.name)}, "
               f"{reclen})")
 
 
 def _close(c, s: m.Close):
     charge(c, "FILE.open", *s.numbers)
-    c.em.emit(f"FILES.close([{', '.join(_int(c, n) for n in s.numbers)}])")
+    c.em.emit(f"FILES.close([{', '.join(file_number(c, n) for n in s.numbers)}])")
 
 
 def _kill(c, s: m.Kill):
@@ -70,13 +70,13 @@ def _field(c, s: m.Field):
     for width, target in s.fields:
         key, setter = _field_target(c, target)
         parts.append(f"({_int(c, width)}, {key}, {setter})")
-    c.em.emit(f"FILES.field({_int(c, s.number)}, [{', '.join(parts)}])")
+    c.em.emit(f"FILES.field({file_number(c, s.number)}, [{', '.join(parts)}])")
 
 
 def _get_put(c, s: m.GetPut):
     charge(c, "FILE.io", s.number, s.record)
     rec = _int(c, s.record) if s.record is not None else "None"
-    c.em.emit(f"FILES.get_put({_int(c, s.number)}, {rec}, {s.put!r})")
+    c.em.emit(f"FILES.get_put({file_number(c, s.number)}, {rec}, {s.put!r})")
 
 
 def _lrset(c, s: m.LRSet):

@@ -203,7 +203,9 @@ def _next(c, s: m.Next):
         else:
             if c.dialect == "bascom" and not (f is not None
                                               and id(f) in c.loop_info.reused_var):
-                raise CompileFault("FN")     # the compiler pairs every NEXT with a FOR
+                # the compiler pairs every NEXT with a FOR; a bare NEXT with none open
+                # is a syntax error to it (measured: 20 NEXT gives SN, 20 NEXT I FN)
+                raise CompileFault("FN" if name is not None else "SN")
             em.emit(f"_r = NEXTSLOW({key!r}, {c.current_line})")
             em.emit("if _r is not None: return _r")
         if f is not None and entry is not None and entry.get("exit") is not None \

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from . import model as m
 from .exprs import CompileFault
-from .statements import assign, charge
+from .statements import assign, charge, file_number
 
 
 def _mid_assign(c, s: m.MidAssign):
@@ -68,7 +68,7 @@ def _write(c, s: m.Write):
         charge(c, "PRINT.item", e)
         x = c.exprs.compile(e)
         parts.append(f"WQ({c.exprs.consumed(x)})" if x.type == "str" else f"WN({x.code})")
-    dest = "CON" if s.file is None else f"FOUT_({c.exprs.as_type(s.file, 'int')})"
+    dest = "CON" if s.file is None else f"FOUT_({file_number(c, s.file)})"
     joined = ' + "," + '.join(parts) if parts else "''"
     c.em.emit(f"{dest}.write_line({joined})")
 

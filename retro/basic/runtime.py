@@ -769,7 +769,7 @@ class Run:
         return None
 
     def _peek(self, addr) -> int:
-        addr = _address(addr)
+        addr = _address(addr, self.dialect)
         if self.machine is None:
             return 0
         pin = self._pinned_at(addr) if self.pinned else None
@@ -780,7 +780,7 @@ class Run:
         return self.machine.peek(addr)
 
     def _poke(self, addr, value: int) -> None:
-        addr = _address(addr)
+        addr = _address(addr, self.dialect)
         if not 0 <= value <= 255:
             raise BasicError("FC")
         if self.machine is not None:
@@ -800,10 +800,11 @@ class Run:
         self.rnd.randomize(ops.to_i(seed))
 
 
-def _address(x) -> int:
-    """A PEEK/POKE address: -32768..65535, as the integer or single it was given."""
+def _address(x, dialect: str) -> int:
+    """A PEEK/POKE address, as the integer or single it was given: -32768..65535 in
+    MBASIC, -32768..98303 in BASCOM (measured: PEEK(70000) is PEEK(4464) there)."""
     v = x if type(x) is int else int(ops.f_int(ops.to_s(x)))
-    if not -32768 <= v <= 65535:
+    if not -32768 <= v <= (98303 if dialect == "bascom" else 65535):
         raise BasicError("OV")
     return v & 0xFFFF
 

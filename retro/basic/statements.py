@@ -55,9 +55,14 @@ def compile_line(c, line: m.Line) -> None:
         c.em.cost(c.profile["REM"])
 
 
-def compile_statements(c, stmts: list, line: m.Line) -> None:
-    for s in stmts:
-        if c.traps and c.em.indent == 1:
+def compile_statements(c, stmts: list, line: m.Line, in_branch: bool = False) -> None:
+    for k, s in enumerate(stmts):
+        # MBASIC runs a branch's first statement as part of its IF (it does not pass
+        # NEWSTT), so RESUME goes back to the IF and RESUME NEXT on to the branch's
+        # second statement (measured: IF C<3 THEN ERROR 200 with RESUME 0 tests C
+        # again); BASCOM gives each its own (the same program loops there)
+        shared = in_branch and k == 0 and c.dialect == "mbasic"
+        if c.traps and c.em.indent == 1 and not shared:
             # with ON ERROR each statement starts a block: where RESUME goes back to
             label = c.em.new_label()
             c.em.owner = len(c.stmt_entries)
@@ -130,6 +135,15 @@ def expr_cost(c, e) -> tuple[int, str]:
     if isinstance(e, m.FnCall):
         return sum(expr_cost(c, a)[0] for a in e.args) + p["GOSUB"] + p["RETURN"], "sng"
     return 0, "sng"
+
+
+def file_number(c, e) -> str:
+    """Python text of a file number (``#n``): an integer.  BASCOM takes it as a byte
+    and refuses a constant above 255 (measured: OPEN, PRINT #, CLOSE # of #256: OV)."""
+    if (c.dialect == "bascom" and isinstance(e, m.Num) and e.kind != "dbl"
+            and e.value > 255):
+        raise CompileFault("OV")
+    return c.exprs.as_type(e, "int")
 
 
 def charge(c, key: str, *exprs) -> None:
@@ -210,7 +224,7 @@ def _print(c, s: m.Print):
     dest = "CON"
     if s.file is not None:
         charge(c, "FILE.io", s.file)
-        c.em.emit(f"_f = FOUT_({c.exprs.as_type(s.file, 'int')})")
+        c.em.emit(f"_f = FOUT_({file_number(c, s.file)})")
         dest = "_f"
     if s.using is not None:
         _print_using(c, s, dest)
@@ -278,7 +292,7 @@ def _input(c, s: m.Input):
     if s.line_input and types[0] != "str":
         raise CompileFault("TM")
     if s.file is not None:
-        c.em.emit(f"_in = FILES.input({c.exprs.as_type(s.file, 'int')}, {tuple(types)!r}, "
+        c.em.emit(f"_in = FILES.input({file_number(c, s.file)}, {tuple(types)!r}, "
                   f"{s.line_input!r})")
     else:
         c.em.emit(f"_in = INPUT({s.prompt!r}, {s.question!r}, {tuple(types)!r}, "
@@ -340,7 +354,7 @@ def _branch(c, branch, line) -> None:
     if isinstance(branch, int):
         jump_to_line(c, branch)
     elif branch:
-        compile_statements(c, branch, line)
+        compile_statements(c, branch, line, in_branch=True)
 
 
 def _if_nested(c, s, cond, line):
@@ -360,8 +374,11 @@ def _if_labels(c, s, cond, line):
     em.flush()
     em.emit(f"if not {cond}: return {else_label}")
     _branch(c, s.then, line)
-    if c.traps and em.reachable:
-        # the jump past the ELSE is where RESUME NEXT goes after the THEN's last statement
+    if c.traps and em.reachable and not (c.dialect == "bascom"
+                                         and isinstance(s.orelse, list) and s.orelse):
+        # the jump past the ELSE is where RESUME NEXT goes after the THEN's last
+        # statement; BASCOM's goes on to the ELSE's first (measured: IF C<6 THEN
+        # ERROR 202 ELSE PRINT "W" prints W after RESUME NEXT)
         label = em.new_label()
         em.owner = len(c.stmt_entries)
         c.stmt_entries.append((label, line.number))

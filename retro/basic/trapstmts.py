@@ -3,8 +3,8 @@
 With an ON ERROR anywhere in the program, every statement starts a block of its own
 (statements.compile_statements), so the runner knows which statement an error left
 and where RESUME (that statement) and RESUME NEXT (the one after it) go.  BASCOM
-compiles these only with its switches: ON ERROR GOTO needs /E, RESUME needs /X; it
-refuses the program otherwise, naming the switch.
+compiles these only with its switches: ON ERROR GOTO and RESUME to a line need /E,
+RESUME and RESUME NEXT need /X; it refuses the program otherwise, naming the switch.
 """
 
 from __future__ import annotations
@@ -37,7 +37,9 @@ def _on_error(c, s: m.OnError):
 
 
 def _resume(c, s: m.Resume):
-    _needs_switch(c, "X")
+    # RESUME to a line needs only /E; RESUME, RESUME 0 and RESUME NEXT need /X
+    # (measured: 110 RESUME 40 compiles under /E alone, RESUME 0 does not)
+    _needs_switch(c, "E" if isinstance(s.target, int) else "X")
     charge(c, "RESUME")
     if isinstance(s.target, int):
         label = c.label_of_line(s.target)

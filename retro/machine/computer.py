@@ -47,6 +47,7 @@ class Machine:
         self._console_run = self._path = None    # the routines' Path (its BDOS 2), per run
         self._sites: dict = {}                     # CALL arguments' addresses, per call site
         self._next = VARIABLES
+        self._page_zero = False          # CP/M's page zero, put there when first read
         if kind == "hle":
             axes, adc = AxesHLE(), Adc08HLE()
             self.routines = {name: getattr(axes, name)
@@ -181,7 +182,22 @@ class Machine:
         return self.bus.read(port, self.clock.tstates)
 
     def peek(self, addr: int) -> int:
+        if not self._page_zero:
+            self._install_page_zero()
         return self.memory[addr]
 
     def poke(self, addr: int, value: int) -> None:
+        if not self._page_zero:
+            self._install_page_zero()
         self.memory[addr] = value
+
+    def _install_page_zero(self) -> None:
+        """CP/M's JMP WBOOT and JMP BDOS at 0000H and 0005H, as the system the real
+        binaries ran on has them (PEEK(0) is 195 in both dialects, measured); put there
+        at the first PEEK or POKE, so a run without one never imports the CP/M."""
+        from .cpm.system import BDOS_ENTRY, BIOS_BASE
+
+        self._page_zero = True
+        wboot = BIOS_BASE + 3
+        self.memory[0:3] = bytes([0xC3, wboot & 0xFF, wboot >> 8])
+        self.memory[5:8] = bytes([0xC3, BDOS_ENTRY & 0xFF, BDOS_ENTRY >> 8])
