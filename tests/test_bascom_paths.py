@@ -74,3 +74,21 @@ def test_the_compares_and_teachs_shapes_to_the_t_state(tmp):
     assert len(exact) >= 90
     assert all(t == int(r["tstates"]) for r, t in exact), \
         [(r["statement"], r["setup"], t, r["tstates"]) for r, t in exact if t != int(r["tstates"])]
+
+
+def test_dim_lines_cost_what_the_real_ones_do(tmp):
+    """DIM (TEACH's 275-296) and REM lines: no code in the compiled program, 0 T
+    (bascom_dim_lines.csv, measured with the oracle)."""
+    from retro.cli import main
+    rows = _rows("bascom_dim_lines.csv")
+    assert len(rows) >= 6
+    prog = tmp / "dim.bas"
+    prog.write_text(_program(rows, ""))
+    out = tmp / "dim.csv"
+    main(["run", str(prog), "--plant", "none", "--line-trace", str(out)])
+    trace = read_lines(out)
+    after = {}
+    for (t, n), (t2, _) in zip(trace, trace[1:]):
+        after.setdefault(n, t2 - t)
+    for k, r in enumerate(rows):
+        assert after.get(101 + 10 * k, 0) == int(r["tstates"]), r["statement"]

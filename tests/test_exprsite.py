@@ -43,9 +43,11 @@ def _trident2() -> str:
 
 def test_every_costed_expression_of_trident2_is_evaluated_once():
     src = _source(_trident2())
-    # 12 of the 13: line 340's IF ABS(M-1) < .001 charges its compare on the value
-    # (bascomcost.sng_less_jump), a term of its own after the expression's
-    assert src.count("_sv, _st = SQ") == 12
+    # 3 of the 13 (117, 130, 155: one call each); the other 10 are charged as BASCOM's
+    # code computes them (bascomplan.py, a PLn_ function each, its value left to the
+    # value code: BASCOM re-orders them)
+    assert src.count("_sv, _st = SQ") == 3
+    assert src.count("T += PL") == 10
     # what is left of the two evaluations is only the way back, after a fault
     for line in src.splitlines():
         if ("SC_.site('SC_.t(" in line or 'SC_.site("SC_.t(' in line) and "SCL_(" not in line:

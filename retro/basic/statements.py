@@ -91,16 +91,30 @@ def function_source(c) -> str:
 _OPKEY = {"+": "add", "-": "add", "*": "mul", "/": "div"}
 
 
+def _scan(c, key: str) -> int:
+    """MBASIC: the variable table searched up to the variable (its entries in the order
+    the program made them, ``var.scan`` T each; the profile's load and LET rows are for
+    the table's first entry); BASCOM's variables are addresses (0)."""
+    if c.dialect != "mbasic" or "var.scan" not in c.profile.costs:
+        return 0
+    py = "v" + key
+    if py not in c.scalars:
+        c.scalar(key)
+    return c.profile["var.scan"] * list(c.scalars).index(py)
+
+
 def expr_cost(c, e) -> tuple[int, str]:
     """(T-states, type) of evaluating ``e``, from the profile."""
     p = c.profile
     if isinstance(e, m.Num):
+        if f"load.const.{e.kind}" in p.costs:    # MBASIC: a whole number's token, a double
+            return p[f"load.const.{e.kind}"], e.kind
         return p["load.const"], e.kind
     if isinstance(e, m.Str):
         return p["load.const"], "str"
     if isinstance(e, m.Var):
-        t = c.resolve(e.name)[1]
-        return p[f"load.{t}"], t
+        key, t = c.resolve(e.name)
+        return p[f"load.{t}"] + _scan(c, key), t
     if isinstance(e, m.Index):
         t = c.resolve(e.name)[1]
         total = p[f"load.{t}"] + p["index.int"]
@@ -213,6 +227,8 @@ def _let(c, s: m.Let):
         c.scalar(key)           # MBASIC makes the variable before it works out the value
     if not bascomcost.charge_let(c, s, type_):
         charge(c, f"LET.{type_}", s.expr, *(getattr(s.target, "subscripts", None) or []))
+        if isinstance(s.target, m.Var):
+            c.em.cost(_scan(c, key))
         bascomcost.charge_conversion(c, s, type_)
     value = guarded(c, c.exprs.let_value(s.expr, type_))
     assign(c, s.target, lambda t: value, c.current_line)
