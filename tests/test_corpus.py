@@ -31,13 +31,12 @@ KNOWN = {
                                  "(0,0,128,0); not modelled",
     ("math_dbl_bytes", "mbasic"): "MKD$ of a zero result keeps the FAC's leftover "
                                   "mantissa bytes (LOG(1#)); not modelled",
-    ("mem_gosub_mbasic_plain", "bascom"): "the real stack ran into the program's data "
-                                          "(19400 levels, then 'Overflow at line 12505')",
-    ("string_space_out", "bascom"): "Out of String Space is not modelled",
-    ("fre_variable_sizes", "bascom"): "BASCOM's string space (FRE(\"\")) is not modelled",
-    ("fre_string_garbage", "bascom"): "BASCOM's string space (FRE(\"\")) is not modelled",
-    ("fre_clear_dummy", "bascom"): "BASCOM's string space (FRE(\"\")) is not modelled",
-    ("string_space_fill", "bascom"): "BASCOM's string space (FRE(\"\")) is not modelled",
+    ("mem_gosub_mbasic_plain", "bascom"): "without /E the real GOSUB has no stack check: "
+                                          "its return addresses overwrite the compiled "
+                                          "code and what runs then prints 'Overflow at "
+                                          "line 12505' after 19400; retro stops where the "
+                                          "stack meets the code (level 19418, "
+                                          "bascomstr.gosub_levels) with ERR 0",
     ("bascom_fold_more", "mbasic"): "MKS$ of a zero quotient keeps the FAC's leftover "
                                     "mantissa bytes (0,0,32,0); not modelled",
     ("bascom_val_bytes", "mbasic"): "MKD$ of VAL(\"00.0E-20\"), a zero, keeps the FAC's "
@@ -49,8 +48,6 @@ KNOWN = {
                                   "modelled",
     ("tiny_quotients", "bascom"): "results near 2^-128 (exponent byte 1 and below) and "
                                   "zeros' leftover bytes; not modelled",
-    ("mem_for_gosub_deep", "bascom"): "BASCOM's stack with FOR loops inside the GOSUBs "
-                                      "(19292 levels, not 19335) is not modelled",
 }
 
 

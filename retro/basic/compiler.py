@@ -222,9 +222,12 @@ class ProgramCompiler:
                                    text_bytes=memory.program_bytes(program.lines),
                                    literals=_literals(program, self.data))
         if self.dialect == "bascom":        # BRUN's start-up before the first line
+            from .codesize import layout
             from .startup import SIZES, bascom_startup
             data = self.static_bytes + sum(SIZES.get(t, 4) for t in self.scalars.values())
-            compiled.startup = bascom_startup(program, data)
+            # the memory the linked program takes (retro/basic/codesize.py)
+            compiled.layout = layout(program, data, self.switches)
+            compiled.startup = bascom_startup(program, compiled.layout)
         return compiled
 
     def warn(self, code: str, detail: str = "") -> None:

@@ -389,8 +389,11 @@ class ExprCompiler:
 
     def let_value(self, e: m.Expr, want: str) -> str:
         """The code of the value LET stores: MBASIC keeps a temporary string where it
-        is, copies another variable's, and leaves a literal in the program text."""
+        is, copies another variable's, and leaves a literal in the program text; BASCOM
+        copies every string into its string space."""
         x = self.convert(self.compile(e), want)
+        if want == "str" and self.prog.dialect == "bascom":
+            return f"BSS_({x.code})"       # copied into string space (bascomstr.py)
         if want != "str" or self.prog.dialect != "mbasic":
             return x.code
         if x.temp or isinstance(e, m.FnCall):

@@ -25,7 +25,7 @@ class CompiledProgram(Record):
     _fields = ("source", "pylines", "scalars", "arrays", "constants", "for_loops", "data",
                "calls", "start_label", "line_labels", "functions", "lines", "stmt_entries",
                "owners", "switches", "load_messages", "text_bytes", "literals", "code",
-               "startup")
+               "startup", "layout")
 
     def __init__(self, source: str, pylines: list[int], scalars: dict[str, str],
                  arrays: dict[str, tuple[str, str]], constants: dict[str, object],
@@ -37,7 +37,7 @@ class CompiledProgram(Record):
                  owners: dict[int, int | None] | None = None,
                  switches: frozenset = frozenset(), load_messages: list[str] | None = None,
                  text_bytes: int = 0, literals: frozenset = frozenset(), code: object = None,
-                 startup: int = 0):
+                 startup: int = 0, layout: dict | None = None):
         self.source = source
         self.pylines = pylines            # BASIC line of each line of ``source``
         self.scalars = scalars            # python name -> type
@@ -60,6 +60,7 @@ class CompiledProgram(Record):
         self.literals = literals          # string constants and DATA text: no string space
         self.code = code                  # the compiled ``source`` (a code object), once made
         self.startup = startup            # T-states before the first line (BASCOM: BRUN's)
+        self.layout = layout              # BASCOM: the linked program's memory (codesize.py)
 
     def __getstate__(self) -> dict:
         state = dict(self.__dict__)

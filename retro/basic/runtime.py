@@ -39,17 +39,10 @@ ZERO = {"int": 0, "sng": 0.0, "dbl": Fraction(0), "str": ""}
 # Measured on the real binaries with tests/corpus/mem_gosub_deep (GOSUB recursion) and
 # mem_for_gosub_deep (a FOR and a GOSUB per level), both under ON ERROR: MBASIC 5.21
 # says "Out of memory" at the 85th GOSUB and at the 18th level, which 7 bytes per GOSUB
-# (5.21's frame) and 26 per FOR of a single give; the BASCOM runtime's stack runs
-# into its data at the 19335th GOSUB (its FOR loops are inline code, no stack) and the
-# error it then reports is ERR 0 ("Unprintable Error").  The real depth depends on the
-# program's size; these are those programs' figures.
+# (5.21's frame) and 26 per FOR of a single give.  BASCOM's FOR loops are inline code
+# (no stack) and a GOSUB takes 2 bytes; how many fit depends on the program's layout
+# (bascomstr.gosub_levels; 19334 is mem_gosub_deep's, for a program without one).
 STACK_BYTES = {"mbasic": (7, 26, 84 * 7), "bascom": (1, 0, 19334)}
-
-
-def _stack_entries(dialect: str) -> int:
-    """The fewest entries with which the stack can be full: below it, no check."""
-    g, f, total = STACK_BYTES[dialect]
-    return total // max(g, f)
 
 
 # How a run ended, and the process exit status the command line gives it.
@@ -130,7 +123,7 @@ class Run:
             SETG_=ns.__setitem__, MIDSET=ops.mid_set, WQ=ops.write_quote,
             OPTBASE_=self._option_base, TRACE_=self._trace, TRON_=False, WAIT_=self._wait,
             WIDTH_=self._width, VARPTR_=self._varptr, F_USR=self._usr,
-            CLEAR_=self._clear, NULLS_=self._nulls, SLIM=_stack_entries(dialect),
+            CLEAR_=self._clear, NULLS_=self._nulls, SLIM=self._stack_levels(compiled),
             STACKFULL=self._stack_full,
             F_LPOS=lambda _x=0: 1,
             ONK=self._onk, FORPUSH=self._forpush, NEXTSLOW=self._nextslow, CALL=self._call,
@@ -149,6 +142,8 @@ class Run:
         arrays.MEMORY.pop("room", None)
         if dialect == "mbasic":
             self._string_space(compiled)
+        else:
+            self._bascom_strings(compiled)
         if dialect == "bascom":          # value-dependent IF costs (bascomcost.py)
             from . import bascomcost
             from .exprcost import SC, one_pass_names
@@ -449,7 +444,9 @@ class Run:
                 v.nbytes = 0
         arrays.MEMORY["used"] = 0             # the arrays' bytes are free again
         self.files.close_all()
-        if self.strings is not None:
+        if self.dialect == "bascom":
+            self.strings.clear(sum(type(e) is int for e in ns[STACK]))
+        elif self.strings is not None:
             self.strings.clear()
             self.ns["MADE_"].clear()
 
@@ -521,16 +518,24 @@ class Run:
         """FRE.  MBASIC: its free bytes as memory.py counts them, ``made`` the bytes of
         the variables made so far (the compiler's count), less string space with its
         garbage (strspace.py); FRE of a string collects the garbage first.  BASCOM: FRE
-        of a number is 0 (tests/corpus/fre_values); of a string, the figure BASCOM
-        printed as "Bytes Free" (its string space is not modelled)."""
+        of a number is 0 (tests/corpus/fre_values); of a string, what its string space
+        has left (bascomstr.py)."""
         if self.dialect == "bascom":
-            return 21788.0 if isinstance(x, str) else 0.0
+            return float(self.strings.free()) if isinstance(x, str) else 0.0
         if isinstance(x, str):
             self.strings.collect()
         if made is None:              # the variables the run has made so far
             made = sum(self.ns["MADE_"].values())
         return float(memory.EMPTY_FREE - self.compiled.text_bytes - made
                      - arrays.MEMORY["used"] - self.strings.used)
+
+    def _bascom_strings(self, compiled) -> None:
+        """BASCOM's string space (bascomstr.py), where the program's layout puts it."""
+        from .bascomstr import BascomStrings
+        base = (compiled.layout or {}).get("strings", 0x4000)
+        scalars = [py for py, t in compiled.scalars.items() if t == "str"]
+        self.strings = BascomStrings(base, self.ns, scalars)
+        self.ns["BSS_"] = self.strings.store
 
     def _string_space(self, compiled) -> None:
         """MBASIC's string space (strspace.py) and the names the compiled code calls."""
@@ -589,9 +594,19 @@ class Run:
             raise InputExhausted(None)      # its line: from the traceback
         return text
 
+    def _stack_levels(self, compiled) -> int:
+        """The fewest entries that can fill the stack (below it, no check); BASCOM: the
+        GOSUBs the program's layout leaves room for (bascomstr.gosub_levels)."""
+        self.stack_total = STACK_BYTES[self.dialect][2]
+        if self.dialect == "bascom" and compiled.layout:
+            from .bascomstr import gosub_levels
+            self.stack_total = gosub_levels(compiled.layout, "E" in compiled.switches)
+        return self.stack_total // max(STACK_BYTES[self.dialect][:2])
+
     def _stack_full(self, line=None, more: int | None = None):
         """Is there room on the stack for another GOSUB (or ``more`` bytes)?  STACK_BYTES."""
-        g, f, total = STACK_BYTES[self.dialect]
+        g, f, _ = STACK_BYTES[self.dialect]
+        total = self.stack_total
         used = sum(g if type(e) is int else f for e in self.ns[STACK])
         if used + (g if more is None else more) > total:
             raise BasicError("OM" if self.dialect == "mbasic" else 0, line)

@@ -10,8 +10,10 @@ command to the first line's code the real BRUN 5.30a takes
 (``10 END`` has 366 bytes of code and 17 of data; the code is L80's program end less
 its start, the data its start less 4000H), every row to the T-state.  retro counts a
 program's data bytes (its scalars and DIMmed arrays) but not the code BASCOM makes of
-it: the four listings (matched by :func:`fingerprint` of their lines) take their code
-and data bytes from their rows; any other program is charged the code of ``10 END``.
+it directly: ``retro/basic/codesize.py`` models it (the main module, the library
+modules, the runtime's tail).  The model gives CONTROL and SQBODE to the byte; TEACH
+and TRIDENT2 (matched by :func:`fingerprint` of their lines) still take their code and
+data bytes from their rows, since the model is off by a few bytes there (codesize.py).
 """
 
 from __future__ import annotations
@@ -58,10 +60,10 @@ def _sizes() -> dict[str, tuple[int, int]]:
             for r in measured() if r["fingerprint"]}
 
 
-def bascom_startup(program: m.Program, data_bytes: int) -> int:
-    """T-states from the program's start to its first line; ``data_bytes``: its
-    variables' and DIMmed arrays' bytes (the compiler's count)."""
+def bascom_startup(program: m.Program, layout: dict) -> int:
+    """T-states from the program's start to its first line; ``layout``: where the
+    linked program lies (:func:`retro.basic.codesize.layout`)."""
     got = _sizes().get(fingerprint(program))
     if got is not None:
         return first_line(*got)
-    return first_line(BASE_CODE, BASE_DATA + data_bytes)
+    return first_line(layout["code"], layout["data"])

@@ -1,0 +1,97 @@
+"""BASCOM 5.30a's string space, as the BRUN runtime lays it out (measured, see below).
+
+String space runs from the start-up code L80 put last (``codesize.layout``'s
+``strings``: the program's end less 326 bytes; BRUN runs that code once, then strings
+are made over it) up to ``TOP``, 256 bytes below the stack's top (the stack starts at
+BDOS's entry, D811H under retro's CP/M, and grows down).  Each string a variable or an
+array element holds takes its length + 3 bytes (``OVERHEAD``), copied there on every
+assignment, a literal's too; an empty string takes none.  What a new value leaves
+behind is garbage until the space runs out, or ``FRE("")``, collects it; a string
+that does not fit even then is ``Out of String Space``.
+
+Measured with the oracle (``tests/data/bascom_layout/*.bas`` and their
+``.bascom.out``, the layouts in ``retro/data/measured/bascom_layout.csv``; and
+``tests/corpus/fre_*``, ``string_space_*``): ``FRE("")`` of programs of varied layout
+is ``TOP - strings``, less 13 for a ``STRING$(10,"A")``, 6 for ``"XYZ"`` (a literal is
+copied too), 0 after ``A$=""``; VARPTR and PEEK show the strings one after another
+from the bottom (b1.bas: 16773, 16786, 16794).  ``CLEAR`` (with or without a number)
+sets the top again from inside the runtime, we take it three calls deep (6 bytes of
+return addresses): 6 bytes less, measured at GOSUB depth 0 only.
+"""
+
+from __future__ import annotations
+
+from .arrays import BasicArray
+from .errors import BasicError
+
+STACK_TOP = 0xD811             # SP at the first line: BDOS's entry (retro's CP/M)
+STACK_ROOM = 256               # below it, kept for the stack
+TOP = STACK_TOP + 1 - STACK_ROOM   # string space ends below this
+OVERHEAD = 3                   # each string's bytes besides its text
+CLEAR_CALLS = 6                # CLEAR sets the top from three calls deep
+
+
+class BascomStrings:
+    """The string space of one run: its room and what has been taken of it."""
+
+    def __init__(self, base: int, ns: dict, scalars: list[str]):
+        self.base = base
+        self.top = TOP
+        self.ns = ns
+        self.scalars = scalars
+        self.used = 0              # bytes taken since the last collection, garbage too
+
+    @property
+    def room(self) -> int:
+        return self.top - self.base
+
+    def live(self) -> int:
+        """The bytes the strings held now take (what a collection leaves)."""
+        ns = self.ns
+        n = 0
+        for py in self.scalars:
+            v = ns[py]
+            if v:
+                n += len(v) + OVERHEAD
+        for v in ns.values():
+            if isinstance(v, BasicArray) and v.type == "str":
+                n += sum(len(e) + OVERHEAD for e in v.data if e)
+        return n
+
+    def store(self, s: str) -> str:
+        """A string being assigned: its copy is made in string space."""
+        if s:
+            need = len(s) + OVERHEAD
+            if self.used + need > self.room:
+                self.used = self.live()
+                if self.used + need > self.room:
+                    raise BasicError("OS")
+            self.used += need
+        return s
+
+    def free(self) -> int:
+        """FRE(""): collect, then what is left."""
+        self.used = self.live()
+        return self.room - self.used
+
+    def clear(self, depth: int) -> None:
+        """CLEAR at GOSUB depth ``depth``: everything freed, the top set again."""
+        self.top = TOP - CLEAR_CALLS - 2 * depth
+        self.used = 0
+
+
+# /E: GOSUB is CALL $GOSA, which checks the stack against a limit 340 bytes below the
+# program's end (5 below $MEMRY): mem_gosub_deep stops at its 19335th GOSUB,
+# mem_for_gosub_deep at its 19292nd, both ERR 0 (tests/corpus).
+GOSUB_LIMIT_BELOW_END = 340
+
+
+def gosub_levels(layout: dict, checked: bool) -> int:
+    """How many GOSUBs deep a program can go.  /E (``checked``): the runtime's own
+    check, measured.  Without /E the real program has no check: its return addresses
+    run down over string space and then over its own code (mem_gosub_mbasic_plain
+    prints up to 19400 and then 'Overflow at line 12505'); retro stops with ERR 0 when
+    the stack would reach the main module's code (the real one goes on running
+    overwritten code, which retro does not model)."""
+    limit = layout["end"] - GOSUB_LIMIT_BELOW_END if checked else layout["main_end"]
+    return (STACK_TOP - limit) // 2

@@ -1,0 +1,399 @@
+"""The size of the code BASCOM 5.30a makes of a program, and where L80 then puts it.
+
+Read from BASCOM's own listings (``BASCOM P,P=P``: each line's code offset and the
+instructions it emitted) and L80's load maps (``/M``: where each library module went)
+of the programs in ``retro/data/measured/bascom_layout.csv`` and
+``bascom_code_lines.csv`` (made by ``tools/bascom_codesize_probe.py``).  The linked
+program, from 4000H::
+
+    4000H  data: the runtime's 17 bytes, the scalars, the DIMmed arrays, FOR limits
+    start  the main module: 20 bytes of set-up, CALL $530, each line's code,
+           CALL $END, then its constants (POOL_BASE + each distinct constant)
+           the library modules the code calls that BRUN does not hold (a compare
+           family, the math routines, CLEAR, AXES and ADC08 ...: LIBRARY)
+           the runtime's tail, TAIL bytes: $MEMRY and $COMAD (TAIL_KEPT bytes), then
+           the start-up code BRUN runs once; string space begins over it
+    end    (L80's program end)
+
+Each statement's bytes are the 8080 instructions BASCOM emits for it (a CALL, LXI,
+LHLD or SHLD is 3 bytes, a DW 2, a DB, DAD, MOV, PUSH or POP 1); expressions are in
+``codesizeexpr.py``.  Where a shape was not measured the size is the nearest measured
+shape's, and :func:`layout` counts it in ``guessed``.  What is not modelled: /D's code,
+common subexpressions of singles (TRIDENT2's lines 180-330: BASCOM computes ``S*B`` once)
+and their temporaries in the data area, PRINT USING, the file statements, DEF FN, and
+the library modules of most runtime routines (each math function's own module: only
+TRIDENT2's set of SIN, COS, ATN, EXP and ``^`` is measured, as one).
+"""
+
+from __future__ import annotations
+
+from . import model as m
+from .codesizeexpr import ExprSizer, fold
+
+PROLOGUE = 20 + 3          # offset 0..13H: set-up and its jump; I00000: CALL $530
+EPILOGUE = 3               # the CALL $END after the last line
+POOL_BASE = 2              # the constant pool's fixed bytes (every listing)
+TAIL = 335                 # $MEMRY .. L80's end: every map
+TAIL_KEPT = 9              # what string space does not take of it: end - 326
+ORIGIN = 0x4000            # L80 links the program here (BRUN below it)
+RUNTIME_DATA = 17          # the runtime's own bytes at 4000H (10 END's data)
+LINE_ENTRY = 4             # /E: each line's number and address, for ERL
+STR_CONST = 3              # a string constant: its 3-byte descriptor, then its text
+NUM_CONST = {"int": 2, "sng": 4, "dbl": 8}
+
+# The library modules L80 takes from BASLIB (their bytes between the main module and
+# the tail in the maps), by the runtime names the main module calls.
+LIBRARY = {
+    "JA": 42,       # $LTJA..$EQJA: compare two singles in memory and jump (FOR's NEXT too)
+    "JC": 40,       # $LTJC..$EQJC: compare the FAC with a single in memory
+    "JG": 41,       # $LTJG..$EQJG: compare a single with zero
+    "CLEAR": 80,    # $CLX, $CLR
+    "AXES": 638,    # AXES.MAC (M80): PORTS, CLRALL, ENABLE, AXIS
+    "ADC08": 10,    # ADC08.MAC
+    # the math routines, as the maps of TRIDENT2, mixed_types, precedence,
+    # nu_rt_err_after_blank and probe_exprs lay them out (MATH_LIBS: which each needs)
+    "$SIN": 6, "$COS": 6, "$ATN": 6, "$EXP": 6, "$LOG": 6, "$SQR": 6,   # the entries
+    "BEX": 56,      # $BEXA..$BEXG: ^
+    "EB": 176,      # $EB, $EB3, $EB5, $EXPB
+    "LOG2": 76,     # $LOG2, $LOG20, $LOG21
+    "PLX": 57,      # $PLX, $PLY: polynomials
+    "EXPM": 15,     # EXP, $EXP1
+    "SINCOS": 84,   # COS, SIN
+    "FR2": 29,
+    "ATAN": 124,    # ATAN, $ATANA
+    "PIO2": 8,
+    "FONE": 4,
+    "SQRT": 61,
+    "ALOG": 15,
+    "RND": 171,     # $RAN, $RA0
+    "USING": 588,   # $PR0B, $PRU, $$PPRU: PRINT USING
+    "PEEK": 17, "POKE": 23,
+    "INKEY": 29,
+    "HEXOCT": 138,  # $HXF, $HEX, $OCF, $OCT (hex_oct_err uses both)
+    # /E (mem_for_gosub_deep's map): GOSUB and RETURN through the runtime, ON ERROR, ERR
+    # ($ERL's module came with ON ERROR there, without an ERL in the program)
+    # ($RETA's module came with $GOSA's, without a RETURN in the program)
+    "GOSA": 19 + 19, "OEGA": 14 + 29 + 35, "ERN": 14,
+    "READ": 300,    # $REAA..$READ, $RSTA, $RSTB (d1.bas: READ X)
+}
+
+class Sizer(ExprSizer):
+    """Walks a program as BASCOM compiles it and counts its bytes."""
+
+    def __init__(self, switches=frozenset()):
+        self.switches = switches
+        self.temps = 0                             # data bytes: FOR limits (nnF!)
+        self.data_lines = False                    # DATA: one more byte of constants
+        self.deftype = {}
+        self.consts: set = set()
+        self.libs: set = set()
+        self.guessed = 0
+        self.loops: list = []                      # the open FORs' types
+        self.reused: set = set()                   # elements the statement uses twice
+        self.cached: set = set()                   # ... already in T:01/T:02
+        self.shared: set = set()                   # subscripts of two integer elements
+        self.pushed: set = set()                   # ... already computed and pushed
+
+    # ---- types
+    # ---- statements
+    def stmt(self, s) -> int:
+        f = getattr(self, "s_" + type(s).__name__, None)
+        if f is None:
+            self.guessed += 1
+            return 6
+        return f(s)
+
+    def s_Rem(self, s): return 0
+    def s_Data(self, s):
+        # JMP over it, DW the next DATA, the text after the word (its blank too), DB 0
+        self.data_lines = True
+        return 3 + 2 + len(s.text) + 1
+
+    def s_Read(self, s: m.Read) -> int:
+        self.libs.add("READ")
+        n = 0
+        for t in s.targets:                # LXI H,X! CALL $REAA
+            n += (3 if self.is_mem(t) else self.address(t)) + 3
+        return n
+
+    def s_Restore(self, s) -> int:
+        self.libs.add("READ")
+        self.guessed += 1
+        return 3
+    def s_Dim(self, s): return 0           # noqa: E704
+    def s_Goto(self, s): return 3          # noqa: E704  JMP Lnnnnn
+
+    def s_Gosub(self, s):
+        if "E" in self.switches:           # CALL $GOSA DW Lnnnnn: the stack checked
+            self.libs.add("GOSA")
+            return 5
+        return 3                           # CALL Lnnnnn
+
+    def s_Return(self, s):
+        if "E" in self.switches:
+            self.libs.add("GOSA")
+            self.guessed += 1
+            return 3                       # CALL $RETA (its size not measured)
+        return 1                           # RET
+
+    def s_OnError(self, s):
+        self.libs.add("OEGA")
+        return 5                           # CALL $OEGA DW Lnnnnn
+    def s_End(self, s): return 3           # noqa: E704  CALL $END
+    def s_StopStmt(self, s): return 3      # noqa: E704
+
+    def s_DefType(self, s):
+        for first, last in s.letters:
+            for c in range(ord(first.upper()), ord(last.upper()) + 1):
+                self.deftype[chr(c)] = s.kind
+        return 0
+
+    def s_Let(self, s: m.Let) -> int:
+        t = self.vtype(s.target.name)
+        e = s.expr
+        tgt = s.target
+        if t == "int":
+            n = self.int_hl(e)
+            if isinstance(tgt, m.Var) or self.is_mem(tgt):
+                return n + 3                       # SHLD V%
+            if repr(tgt) in self.cached:           # XCHG LHLD T:02 MOV M,E INX H MOV M,D
+                return n + 7
+            self.guessed += 1
+            return self.address(tgt) + 1 + n + 1 + 4   # PUSH H .. POP D, MOV M,E ...
+        if t == "str":
+            if self.is_mem(e):
+                self.const(e)
+                n = 6                              # LXI D,A$ LXI H,src
+            else:
+                n = self.str_hl(e) + 3             # LXI D,A$
+            if not self.is_mem(tgt):               # PUSH H .. XCHG POP H, CALL $SASB
+                return self.address(tgt) + 1 + (n - 3) + 2 + 3
+            return n + 3                           # CALL $SASA
+        conv = 3 if self.etype(e) not in (t, "int") and not self.is_mem(e) else 0
+        if self.is_mem(tgt):
+            if self._fmem(e, self.etype(e)):
+                self.mem_const(e, t)
+                return 7                           # CALL $FASA DW V DW src
+            return self.fac(e) + conv + 5          # CALL $FASO DW V
+        return self.fac(e) + conv + self.address(tgt) + 3
+
+    def s_Print(self, s: m.Print) -> int:
+        if s.using is not None:
+            self.libs.add("USING")
+        if s.using is not None or s.file is not None:
+            self.guessed += 1
+        n = 3                                      # CALL $PR0A
+        items = [it if isinstance(it, tuple) else ("expr", it) for it in s.items]
+        items = [it for it in items if it[0] in ("expr", "tab", "spc")]
+        if not items:
+            self.consts.add(("str", ""))
+            return n + 6                           # LXI H,"" CALL $PV2D
+        for it in items:
+            e = it[1]
+            if it[0] != "expr":
+                n += self.int_hl(e) + 3
+                continue
+            t = self.etype(e)
+            if isinstance(e, (m.Var, m.Str)) or (isinstance(e, m.Num) and t == "int"):
+                self.mem_const(e, t) if t != "int" else None
+                self.const(e)
+                n += 6                             # LXI H,x CALL $PV1A
+            elif isinstance(e, m.Num):
+                self.mem_const(e, t)
+                n += 6
+            elif t == "str":
+                n += self.str_hl(e) + 3
+            elif t == "int":
+                n += self.int_hl(e) + 3            # CALL $PV1C
+            else:
+                n += self.fac(e) + 6               # LXI H,$AC% CALL $PV1A
+        return n
+
+    def s_Input(self, s: m.Input) -> int:
+        self.consts.add(("str", s.prompt or ""))
+        # LXI H,prompt CALL $IN0A DB 0 CALL $IPUA DB n, a DB per type
+        n = 3 + 3 + 1 + 3 + 1 + len(s.targets)
+        for t in s.targets:
+            n += (3 if self.is_mem(t) else self.address(t)) + 3   # LXI H,V CALL $IPUB
+        return n
+
+    def s_If(self, s: m.If) -> int:
+        n = self.condition(s.cond)
+        if isinstance(s.then, list):
+            n += sum(self.stmt(x) for x in s.then)
+        if s.orelse is not None:
+            n += 3                                 # JMP over the ELSE
+            n += 3 if isinstance(s.orelse, int) else sum(self.stmt(x) for x in s.orelse)
+        return n
+
+    def s_For(self, s: m.For) -> int:
+        t = self.vtype(s.var)
+        if t == "int":
+            self.guessed += 1
+            return self.int_hl(s.start) + 3 + (0 if isinstance(s.end, m.Num) else
+                                               self.int_hl(s.end) + 3) + 3
+        n = 0
+        if not isinstance(fold(s.end), m.Num):     # the limit kept in nnF!
+            self.temps += NUM_CONST[t]
+            if self.is_mem(s.end) and self.etype(s.end) != "int":
+                n += 7                             # CALL $FASA DW nnF! DW N
+            else:
+                n += self.fac(s.end) + 5           # ... CALL $FASO DW nnF!
+        else:
+            self.mem_const(s.end, t)
+        if s.step is not None:
+            self.guessed += 1
+            n += 0 if isinstance(s.step, m.Num) else 7
+            self.mem_const(s.step, t)
+        else:
+            self.consts.add((t, repr(1.0)))
+        if isinstance(s.start, m.Num):
+            self.mem_const(s.start, t)
+            n += 5                                 # CALL $LFMA DW start
+        else:
+            n += self.fac(s.start)
+        self.libs.add("JA")
+        self.loops.append(t)
+        return n + 3                               # JMP to the test in NEXT's code
+
+    def s_Next(self, s: m.Next) -> int:
+        n = 0
+        for _ in s.vars or [None]:
+            t = self.loops.pop() if self.loops else "sng"
+            # CALL $FADA DW I DW step, CALL $FASO DW I, CALL $LEJA DW I DW lim DW loop
+            n += 21 if t != "int" else 14
+        return n
+
+    def s_Call(self, s: m.Call) -> int:
+        name = s.name.upper()
+        if name in ("PORTS", "CLRALL", "ENABLE", "AXIS"):
+            self.libs.add("AXES")
+        elif name == "ADC08":
+            self.libs.add("ADC08")
+        n = 3
+        args = s.args
+        for i, a in enumerate(args):
+            if self.is_mem(a):
+                n += 3
+            else:
+                n += self.address(a) + (2 if i < len(args) - 1 or len(args) > 1 else 0)
+        return n
+
+    def s_Poke(self, s):
+        self.libs.add("POKE")
+        self.guessed += 1
+        return self.int_hl(s.addr) + 1 + self.int_hl(s.value) + 4
+
+    def s_Out(self, s):
+        self.guessed += 1
+        return self.int_hl(s.port) + 1 + self.int_hl(s.value) + 4
+
+    def s_OnGoto(self, s: m.OnGoto) -> int:
+        return self.int_hl(s.expr) + 3 + 1 + 2 * len(s.targets)
+
+    def s_NoOp(self, s) -> int:
+        if s.keyword == "CLEAR":
+            self.libs.add("CLEAR")
+            return 3                               # CALL $CLR
+        return 0
+
+
+# Which modules each routine takes: measured for ^ (mixed_types, precedence: BEX, EB,
+# LOG2, PLX) and SQR (nu_rt_err_after_blank: SQRT, then SIN/COS's and ATN's modules
+# too); TRIDENT2's ATN, COS, EXP, SIN and ^ together take every module listed for them
+# (653 bytes, to the byte); how SIN's, COS's, ATN's, EXP's and LOG's split among them
+# is not measured one at a time (guessed from the names).
+_TRIG = ["SINCOS", "FR2", "PIO2", "FONE", "PLX"]
+MATH_LIBS = {
+    "^": ["BEX", "EB", "LOG2", "PLX"],
+    "SQR": ["$SQR", "SQRT", "ATAN", *_TRIG],
+    "SIN": ["$SIN", *_TRIG], "COS": ["$COS", *_TRIG],
+    "ATN": ["$ATN", "ATAN", "PIO2", "FONE", "PLX"],
+    "EXP": ["$EXP", "EXPM", "EB", "LOG2", "PLX"],
+    "LOG": ["$LOG", "ALOG", "EB", "LOG2", "PLX"],
+    "TAN": ["SINCOS", *_TRIG],
+    "RND": ["RND"], "PEEK": ["PEEK"], "POKE": ["POKE"], "INKEY$": ["INKEY"],
+    "HEX$": ["HEXOCT"], "OCT$": ["HEXOCT"],
+}
+
+
+def _has_code(line: m.Line) -> bool:
+    return any(not isinstance(s, (m.Rem, m.Data, m.Dim, m.DefType)) for s in line.statements)
+
+
+def _elements(x, out: dict) -> None:
+    """Count the integer array elements with variable subscripts in a statement."""
+    if isinstance(x, m.Index) and not all(isinstance(s, m.Num) for s in x.subscripts):
+        out[repr(x)] = out.get(repr(x), 0) + 1
+    if isinstance(x, (list, tuple)):
+        for y in x:
+            _elements(y, out)
+    elif hasattr(x, "__slots__") and not isinstance(x, (str, int, float)):
+        for f in getattr(x, "__dataclass_fields__", ()):
+            _elements(getattr(x, f), out)
+
+
+def _sub_repr(text: str) -> str:
+    """The repr of the one subscript of an Index repr's ``[...])`` tail."""
+    return text[1:-2]
+
+
+def line_bytes(sizer: Sizer, line: m.Line) -> int:
+    n = 0
+    for s in line.statements:
+        # BASCOM keeps an integer element used twice in a statement in temporaries
+        counts: dict = {}
+        _elements(s, counts)
+        sizer.reused = {k for k, c in counts.items() if c > 1 and k.startswith("Index(name='")
+                        and sizer.vtype(k.split("'")[1]) == "int"}
+        sizer.cached = set()
+        subs: dict = {}
+        for k in counts:
+            if k.startswith("Index(name='") and sizer.vtype(k.split("'")[1]) == "int":
+                sub = k.split("subscripts=", 1)[1]
+                subs[sub] = subs.get(sub, 0) + 1
+        sizer.shared = {_sub_repr(k) for k, c in subs.items() if c > 1}
+        sizer.pushed = set()
+        n += sizer.stmt(s)
+    return n
+
+
+def main_bytes(program: m.Program, switches=frozenset()) -> tuple[int, Sizer]:
+    """The main module's bytes (the listing's last code offset) and the walk."""
+    sz = Sizer(switches)
+    n = PROLOGUE + sum(line_bytes(sz, ln) for ln in program.lines) + EPILOGUE
+    if "E" in sz.switches:                 # /E: a line number and address per line
+        n += LINE_ENTRY * sum(1 for ln in program.lines if _has_code(ln))
+    if "D" in sz.switches:
+        sz.guessed += len(program.lines)   # /D's code (line numbers, checks): not modelled
+    pool = POOL_BASE + sz.data_lines + sum(STR_CONST + len(v) if k == "str" else
+                                           NUM_CONST[k] for k, v in sz.consts)
+    return n + pool, sz
+
+
+def code_bytes(program: m.Program, switches=frozenset()) -> int:
+    """L80's program end less its start: main module, library modules, tail."""
+    n, sz = main_bytes(program, switches)
+    return n + library_bytes(sz.libs) + TAIL
+
+
+def library_bytes(libs: set) -> int:
+    """The library modules' bytes: each routine's modules, each module once."""
+    mods = set()
+    for k in libs:
+        mods.update(MATH_LIBS.get(k, [k]))
+    return sum(LIBRARY[k] for k in mods)
+
+
+def layout(program: m.Program, data_bytes: int, switches=frozenset()) -> dict:
+    """Where the linked program lies: ``data`` (from 4000H, the runtime's 17 bytes and
+    the FOR limits BASCOM keeps included), ``start`` (the main module), ``main_end``,
+    ``end`` (L80's), ``code`` (end - start), ``strings`` (where string space begins)
+    and ``guessed`` (statements of shapes not measured)."""
+    n, sz = main_bytes(program, switches)
+    data = RUNTIME_DATA + data_bytes + sz.temps
+    code = n + library_bytes(sz.libs) + TAIL
+    start = ORIGIN + data
+    end = start + code
+    return {"data": data, "start": start, "main_end": start + n, "code": code, "end": end,
+            "strings": end - TAIL + TAIL_KEPT, "guessed": sz.guessed}

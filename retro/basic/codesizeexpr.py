@@ -1,0 +1,393 @@
+"""BASCOM 5.30a's code for expressions and conditions, in bytes (codesize.py's walk).
+
+Singles and doubles go through the runtime's accumulator (FAC): an operation on two
+memory operands is ``CALL $op DW a DW b`` (7), on the FAC and memory ``CALL $op DW b``
+(5), on the FAC and a temporary ``CALL $op DB t`` (4, after ``CALL $STMA DB t`` put the
+left side there, 4).  Integers are inline code in HL.  Each size is the instructions
+BASCOM's listings show for the shape (a CALL, LXI, LHLD or SHLD is 3 bytes, a DW 2, a
+DB, DAD, MOV, PUSH or POP 1); a shape not measured counts in ``guessed``.
+"""
+
+from __future__ import annotations
+
+from . import model as m
+
+_INT_FUNCS = {"ERR", "ERL", "LEN", "ASC", "INSTR", "PEEK", "INP", "CINT", "POS", "LPOS", "VARPTR",
+              "FIX_", "EOF", "LOC", "LOF", "CVI"}
+_DBL_FUNCS = {"CDBL", "CVD"}
+_MATH = {"SIN", "COS", "TAN", "ATN", "EXP", "LOG", "SQR"}
+_CMP = {"=", "<>", "<", ">", "<=", ">="}
+
+
+
+class ExprSizer:
+    """The bytes of expressions; :class:`codesize.Sizer` adds the statements."""
+
+    def vtype(self, name: str) -> str:
+        c = name[-1]
+        if c in "%!#$":
+            return {"%": "int", "!": "sng", "#": "dbl", "$": "str"}[c]
+        return self.deftype.get(name[0].upper(), "sng")
+
+    def etype(self, e) -> str:
+        if isinstance(e, m.Num):
+            return e.kind
+        if isinstance(e, m.Str):
+            return "str"
+        if isinstance(e, (m.Var, m.Index)):
+            return self.vtype(e.name)
+        if isinstance(e, m.FnCall):
+            return self.vtype(e.name)
+        if isinstance(e, m.Func):
+            n = e.name.upper()
+            if n.endswith("$"):
+                return "str"
+            if n in _INT_FUNCS:
+                return "int"
+            if n in _DBL_FUNCS:
+                return "dbl"
+            if n in ("ABS", "SGN", "INT", "FIX") and e.args:
+                t = self.etype(e.args[0])
+                return "int" if t == "int" and n != "INT" else t if t != "str" else "sng"
+            if n in _MATH and e.args and self.etype(e.args[0]) == "dbl":
+                return "dbl"
+            return "sng"
+        if isinstance(e, m.Unary):
+            return "int" if e.op == "NOT" else self.etype(e.operand)
+        if isinstance(e, m.Binary):
+            if e.op in _CMP or e.op in ("AND", "OR", "XOR", "EQV", "IMP", "\\", "MOD"):
+                return "int"
+            a, b = self.etype(e.left), self.etype(e.right)
+            if "str" in (a, b):
+                return "str"
+            if e.op == "/" and a == b == "int":
+                return "sng"
+            if e.op == "^":
+                return "dbl" if "dbl" in (a, b) else "sng"
+            order = ["int", "sng", "dbl"]
+            return max(a, b, key=order.index)
+        return "sng"
+
+    # ---- memory operands
+    def is_mem(self, e) -> bool:
+        """A scalar or a constant: a DW operand of a runtime call."""
+        return isinstance(e, (m.Var, m.Num, m.Str)) or (
+            isinstance(e, m.Index) and all(isinstance(s, m.Num) for s in e.subscripts))
+
+    def _fmem(self, e, t: str) -> bool:
+        """A memory operand of a single or double operation: a constant of any type
+        (converted at compile time) or a scalar that is not an integer."""
+        return isinstance(e, m.Num) or (self.is_mem(e) and t != "int")
+
+    def const(self, e) -> None:
+        if isinstance(e, m.Str):
+            self.consts.add(("str", e.text))
+        elif isinstance(e, m.Num) and e.kind != "int":
+            self.consts.add((e.kind, repr(e.value)))
+
+    def mem_const(self, e, kind: str) -> None:
+        """A numeric leaf used as a ``kind`` memory operand: its pool entry."""
+        if isinstance(e, m.Num):
+            if kind == "int":
+                return
+            self.consts.add((kind, repr(float(e.value) if e.kind == "int" else e.value)))
+        elif isinstance(e, m.Str):
+            self.const(e)
+
+    # ---- addresses of array elements (into HL)
+    def address(self, e: m.Index) -> int:
+        if all(isinstance(s, m.Num) for s in e.subscripts):
+            return 3                               # LXI H,A%+offset
+        if len(e.subscripts) == 1 and repr(e.subscripts[0]) in self.shared:
+            key = repr(e.subscripts[0])
+            if key in self.pushed:
+                return 1 + 4                       # POP H, LXI D,A DAD D
+            self.pushed.add(key)
+            return self.int_hl(e.subscripts[0]) + 1 + 1 + 4   # DAD H PUSH H LXI D,A DAD D
+        n = 0
+        for i, s in enumerate(e.subscripts):
+            n += self.int_hl(s)
+            if i:
+                n += 8                             # times the dimension, add (guessed)
+                self.guessed += 1
+        # times the element's bytes: DAD H (2), DAD H DAD H (4), CALL $IMUG DB 3,0 (a
+        # string's descriptor, 3), then LXI D,A DAD D
+        scale = {"int": 1, "sng": 2, "dbl": 3, "str": 5}[self.vtype(e.name)]
+        return n + scale + 4
+
+    # ---- integers into HL
+    def int_hl(self, e) -> int:
+        e = fold(e)
+        t = self.etype(e)
+        if t in ("sng", "dbl"):
+            if isinstance(e, m.Var) or (isinstance(e, m.Num)):
+                self.mem_const(e, t)
+                return 6                           # LXI H,X! CALL $CINA
+            return self.fac(e) + 6                 # LXI H,$AC% CALL $CINA
+        if isinstance(e, (m.Num, m.Var)):
+            return 3                               # LXI H,n / LHLD V%
+        if isinstance(e, m.Index):
+            if all(isinstance(s, m.Num) for s in e.subscripts):
+                return 3                           # LHLD A%+offset
+            key = repr(e)
+            if key in self.cached:
+                return 3                           # LHLD T:01
+            if key in self.reused:                 # used again in the line: kept in temps
+                self.cached.add(key)
+                return self.address(e) + 3 + 5 + 3   # SHLD T:02, MOV E,M .. PUSH D POP H, SHLD T:01
+            return self.address(e) + 4             # MOV E,M INX H MOV D,M XCHG
+        if isinstance(e, m.Unary):
+            if e.op == "-":
+                return self.int_hl(e.operand) + 3  # CALL $NEGI (guessed)
+            return self.int_hl(e.operand) + 6      # NOT: MOV A,L CMA MOV L,A ...
+        if isinstance(e, m.Binary):
+            if e.op in ("+", "-") and isinstance(e.right, m.Num):
+                return self.int_hl(e.left) + 4     # LXI D,+-n DAD D
+            if e.op == "+":
+                return self.int_hl(e.left) + 1 + self.int_hl(e.right) + 1   # XCHG .. DAD D
+            if e.op == "-":
+                return self.int_de(e.right) + self.int_hl(e.left) + 6       # SUB/SBB
+            if e.op == "*" and isinstance(e.right, m.Num) and _pow2(e.right.value):
+                return self.int_hl(e.left) + _pow2(e.right.value)            # DAD H each
+            if e.op in _CMP:
+                return self.compare_value(e)
+            if e.op in ("*", "\\", "MOD") and isinstance(fold(e.right), m.Num):
+                return self.int_hl(e.left) + 5     # CALL $MODA DB n,n
+            self.guessed += 1
+            return self.int_hl(e.left) + 1 + self.int_hl(e.right) + 3       # XCHG, CALL
+        if isinstance(e, m.Func):
+            n = e.name.upper()
+            if n in ("PEEK", "INP") and e.args:
+                if n == "PEEK":
+                    self.libs.add("PEEK")
+                return self.int_hl(e.args[0]) + 3
+            if n in ("LEN", "ASC") and e.args:
+                return self.str_hl(e.args[0]) + 3
+            if n == "ABS":
+                return self.int_hl(e.args[0]) + 3  # CALL $ABI
+            if n == "ERR":
+                self.libs.add("ERN")
+                return 3                           # CALL $ERN
+            if n == "ERL":
+                return 3
+            self.guessed += 1
+            return sum(self.int_hl(a) for a in e.args) + 3
+        self.guessed += 1
+        return 6
+
+    def compare_value(self, e) -> int:
+        """A comparison as a value in HL (0 or -1), for AND and OR."""
+        a, b = fold(e.left), fold(e.right)
+        if self.etype(a) == self.etype(b) == "int" and isinstance(b, m.Num) and b.value == 0:
+            element = isinstance(a, m.Index) and repr(a) not in self.cached
+            if e.op == "<":                        # DAD H SBB A MOV H,A MOV L,A
+                return self.int_hl(a) + element + 4
+            if e.op == ">":                        # MOV A,H ADD A JC; ORA L SUI 1 CMC SBB A ..
+                return self.int_hl(a) + 12
+        self.guessed += 1
+        return self.condition(e) + 6
+
+    # ---- singles and doubles into the FAC
+    def fac(self, e) -> int:
+        e = fold(e)
+        t = self.etype(e)
+        if t == "int":
+            return self.int_hl(e) + 3              # CALL $CISA
+        if isinstance(e, (m.Var, m.Num)):
+            self.mem_const(e, t)
+            return 5                               # CALL $LFMA DW x
+        if isinstance(e, m.Index):
+            if all(isinstance(s, m.Num) for s in e.subscripts):
+                return 5
+            return self.address(e) + 3             # CALL $LFMH (guessed)
+        if isinstance(e, m.Unary):
+            if e.op == "-" and self.is_mem(e.operand):
+                self.mem_const(e.operand, t)
+                return 5                           # CALL $UMFA DW x
+            return self.fac(e.operand) + (3 if e.op == "-" else 0)
+        if isinstance(e, m.Binary):
+            return self.fac_binary(e, t)
+        if isinstance(e, m.Func):
+            n = e.name.upper()
+            if n == "FRE":
+                if e.args:
+                    self.const(e.args[0]) if not isinstance(e.args[0], m.Str) else None
+                return 3                           # CALL $FREA / $FR$A
+            if n == "RND":
+                self.libs.add("RND")
+                return 3 + (sum(self.fac(a) for a in e.args) if e.args and not
+                            self.is_mem(e.args[0]) else 3 * bool(e.args))
+            if n == "VAL" and e.args:
+                return self.str_hl(e.args[0]) + 3
+            if len(e.args) == 1:
+                a = e.args[0]
+                if self.etype(a) == "int" and n in ("ABS", "SGN", "INT", "FIX"):
+                    return self.int_hl(a) + 6
+                if n in _MATH or n in ("ABS", "SGN", "INT", "FIX"):
+                    if n in _MATH:
+                        self.libs.add(n)
+                    if isinstance(a, m.Var) or (isinstance(a, m.Num)):
+                        self.mem_const(a, t)
+                        return 6                   # LXI H,X! CALL $SIN
+                    return self.fac(a) + 6         # LXI H,$AC% CALL $SIN
+            self.guessed += 1
+            return sum(self.fac(a) for a in e.args) + 3
+        if isinstance(e, m.FnCall):
+            self.guessed += 1
+            return sum(self.fac(a) + 5 for a in e.args) + 3
+        self.guessed += 1
+        return 5
+
+    def fac_binary(self, e: m.Binary, t: str) -> int:
+        if e.op == "^":
+            self.libs.add("^")
+        lt, rt = self.etype(e.left), self.etype(e.right)
+        conv = 0
+        if t == "dbl":                              # a single side made double: CDPB
+            conv = 3 * ((lt == "sng" and not self.is_mem(e.left)) +
+                        (rt == "sng" and not self.is_mem(e.right)))
+        lm = self._fmem(e.left, lt)
+        rm = self._fmem(e.right, rt)
+        if lm:
+            self.mem_const(e.left, t)
+        if rm:
+            self.mem_const(e.right, t)
+        if lm and rm:
+            return 7 + conv                        # CALL $FADA DW a DW b
+        if rm:
+            return self.fac(e.left) + 5 + conv     # CALL $FADC DW b
+        if lm:
+            return self.fac(e.right) + 5 + conv    # CALL $BSUG DW a (reversed)
+        return self.fac(e.left) + 4 + self.fac(e.right) + 4 + conv   # $STMA DB t, $FADE DB t
+
+    # ---- strings: the descriptor's address into HL
+    def str_hl(self, e) -> int:
+        if isinstance(e, (m.Var, m.Str)):
+            self.const(e)
+            return 3                               # LXI H,A$
+        if isinstance(e, m.Index):
+            return self.address(e)
+        if isinstance(e, m.Binary) and e.op == "+":
+            a, b = e.left, e.right
+            n = (3 if self.is_mem(a) else self.str_hl(a) + 1) + \
+                (3 if self.is_mem(b) else self.str_hl(b) + 1)
+            self.const(a)
+            self.const(b)
+            return n + 3                           # LXI D,a LXI H,b CALL $AD$A
+        if isinstance(e, m.Func):
+            n = e.name.upper()
+            if n in ("HEX$", "OCT$", "INKEY$"):
+                self.libs.add(n)
+            if n == "STRING$" and len(e.args) == 2:
+                return self.int_de(e.args[0]) + self.str_or_int(e.args[1]) + 3
+            if n in ("CHR$", "STR$", "SPACE$", "HEX$", "OCT$", "MKI$", "MKS$", "MKD$"):
+                a = e.args[0]
+                return (self.int_hl(a) if n in ("CHR$", "SPACE$") else self.fac_or_hl(a)) + 3
+            if n in ("LEFT$", "RIGHT$") and len(e.args) == 2:
+                return self.int_de(e.args[1]) + self.str_hl(e.args[0]) + 3
+            if n == "MID$":
+                return sum(self.int_de(a) for a in e.args[1:]) + self.str_hl(e.args[0]) + 3 \
+                    + 3 * (len(e.args) == 2)
+            self.guessed += 1
+            return sum(self.str_or_int(a) for a in e.args) + 3
+        self.guessed += 1
+        return 6
+
+    def int_de(self, e) -> int:
+        """An integer into DE (the right side of a subtraction or a compare)."""
+        e = fold(e)
+        if isinstance(e, m.Num):
+            return 3                               # LXI D,n
+        if isinstance(e, m.Index) and self.etype(e) == "int" and not all(
+                isinstance(s, m.Num) for s in e.subscripts) and repr(e) not in self.reused:
+            return self.address(e) + 3             # MOV E,M INX H MOV D,M
+        return self.int_hl(e) + 1                  # XCHG
+
+    def str_or_int(self, e) -> int:
+        return self.str_hl(e) if self.etype(e) == "str" else self.int_hl(e)
+
+    def fac_or_hl(self, e) -> int:
+        if isinstance(e, m.Var):
+            self.const(e)
+            return 3                               # LXI H,X!
+        return self.fac(e) + 3
+
+    # ---- conditions: the jump to ``target_bytes`` (a DW or a JMP's operand)
+    def condition(self, e, target: int = 2) -> int:
+        """Bytes of a test of ``e`` that jumps (``target``: 2 for the DW of a runtime
+        compare, the JZ/JC of integer code folded in)."""
+        if isinstance(e, m.Binary) and e.op in _CMP:
+            lt, rt = self.etype(e.left), self.etype(e.right)
+            if "str" in (lt, rt):
+                return self._strcmp(e)
+            if lt == rt == "int":
+                return self._intcmp(e)
+            kind = "dbl" if "dbl" in (lt, rt) else "sng"
+            if isinstance(e.right, m.Num) and e.right.value == 0 and self.is_mem(e.left):
+                self.libs.add("JG")
+                self.mem_const(e.left, kind)
+                return 5 + 2                       # CALL $EQJG DW x DW L
+            lm, rm = self._fmem(e.left, lt), self._fmem(e.right, rt)
+            if lm and rm:
+                self.libs.add("JA")
+                self.mem_const(e.left, kind)
+                self.mem_const(e.right, kind)
+                return 7 + 2                       # CALL $LTJA DW a DW b DW L
+            if rm:
+                self.libs.add("JC")
+                self.mem_const(e.right, kind)
+                return self.fac(e.left) + 5 + 2    # CALL $LTJC DW b DW L
+            self.guessed += 1
+            self.libs.add("JC")
+            return self.fac(e.right) + 5 + 2
+        if isinstance(e, m.Binary) and e.op in ("AND", "OR"):
+            # left SHLD T:01; right; PUSH H LHLD T:01 XCHG POP H; MOV A,H ANA D MOV H,A
+            # MOV A,L ANA E MOV L,A; MOV A,H ORA L JNZ
+            return self.int_hl(e.left) + 3 + self.int_hl(e.right) + 6 + 6 + 5
+        t = self.etype(e)
+        if t == "int":
+            return self.int_hl(e) + 5              # MOV A,H ORA L JZ
+        if self.is_mem(e):
+            self.libs.add("JG")
+            self.mem_const(e, t)
+            return 7
+        self.guessed += 1
+        return self.fac(e) + 6
+
+    def _strcmp(self, e) -> int:
+        a, b = e.left, e.right
+        self.const(a)
+        self.const(b)
+        return (3 if self.is_mem(a) else self.str_hl(a) + 1) + \
+            (3 if self.is_mem(b) else self.str_hl(b) + 1) + 3 + 2   # CALL $EQTA DW L
+
+    def _intcmp(self, e) -> int:
+        a, b = e.left, e.right
+        a, b = fold(a), fold(b)
+        element = isinstance(a, m.Index) and not all(isinstance(s, m.Num) for s in a.subscripts)
+        if isinstance(b, m.Num) and e.op in ("=", "<>"):
+            if b.value == 0:
+                return self.int_hl(a) + 5          # MOV A,H ORA L JZ
+            # LXI D,-n DAD D MOV A,H ORA L JZ; an element comes by PUSH D POP H
+            return self.int_hl(a) + 9 + (element and repr(a) not in self.cached)
+        if isinstance(b, m.Num):
+            return self.int_hl(a) + 13             # LXI D,-n MOV A,H RAL JC DAD D DAD H JC
+        return self.int_de(b) + self.int_hl(a) + 14   # sign test, SUB/SBB, JC
+
+
+def _pow2(v) -> int:
+    try:
+        v = int(v)
+    except (TypeError, ValueError):
+        return 0
+    if v > 1 and v & (v - 1) == 0:
+        return v.bit_length() - 1
+    return 0
+
+
+def fold(e):
+    """A constant the compiler folds: ``-1`` is the constant -1."""
+    if isinstance(e, m.Unary) and e.op in "-+" and isinstance(e.operand, m.Num):
+        v = e.operand.value
+        return m.Num(-v if e.op == "-" else v, e.operand.kind)
+    return e

@@ -1,0 +1,2 @@
+10 CLEAR
+20 PRINT FRE("")

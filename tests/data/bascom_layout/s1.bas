@@ -1,0 +1,10 @@
+10 A$=STRING$(10,"A")
+20 PRINT FRE("")
+30 A$=""
+40 PRINT FRE("")
+50 B$="XYZ"
+60 PRINT FRE("")
+70 B$=B$
+80 PRINT FRE("")
+90 C$=B$
+100 PRINT FRE("")

@@ -1,0 +1,91 @@
+"""BASCOM's code size and layout (retro/basic/codesize.py) against L80's maps and
+BASCOM's listings (retro/data/measured/bascom_layout.csv, bascom_code_lines.csv), and
+BASCOM's string space (retro/basic/bascomstr.py) against FRE("") of the real programs
+(tests/data/bascom_layout/*.bascom.out)."""
+
+import csv
+
+import pytest
+from conftest import REPO, run_basic
+
+from retro.basic import codesize as cs
+from retro.basic import compile_program, parse_program
+from retro.basic.bascomstr import gosub_levels
+
+MEASURED = REPO / "retro" / "data" / "measured"
+LAYOUT = REPO / "tests" / "data" / "bascom_layout"
+
+# The programs the model reproduces to the byte: the layout of each (data, start, the
+# main module's end, the library modules' end, the end) and every line's code.
+EXACT = ["CONTROL", "SQBODE", "fre_variable_sizes", "fre_string_garbage", "fre_clear_dummy",
+         "string_space_fill", "string_space_out", "mem_gosub_mbasic_plain",
+         "mem_for_gosub_deep", "c0", "c2", "z0", "z00", "z2", "ip", "prog_average_input",
+         "con_inp_q", "chr_high_bytes"]
+
+
+def _rows(name: str) -> list[dict]:
+    with open(MEASURED / name, newline="") as f:
+        return list(csv.DictReader(line for line in f if not line.startswith("#")))
+
+
+def _layout(row: dict) -> dict:
+    source = (REPO / row["source"]).read_text(encoding="latin-1")
+    return compile_program(parse_program(source), "bascom", row["switches"]).layout
+
+
+@pytest.mark.parametrize("name", EXACT)
+def test_the_layout_to_the_byte(name):
+    row = {r["program"]: r for r in _rows("bascom_layout.csv")}[name]
+    lay = _layout(row)
+    assert lay["guessed"] == 0
+    got = (lay["data"], lay["start"], lay["main_end"], lay["end"] - cs.TAIL, lay["end"])
+    want = tuple(int(row[k]) for k in ("data", "start", "main_end", "lib_end", "end"))
+    assert got == want
+
+
+@pytest.mark.parametrize("name", ["TEACH", "TRIDENT2"])
+def test_the_two_listings_the_model_misses(name):
+    """TEACH: every line's code to the byte, 4 bytes short in its constants; TRIDENT2:
+    BASCOM reuses common subexpressions of singles (S*B, EXP(S*B) in line 180) and
+    keeps 8 temporaries of 8 bytes in its data, which the model does not: 19 bytes of
+    code over, 64 of data under.  startup.py takes their sizes from their rows."""
+    row = {r["program"]: r for r in _rows("bascom_layout.csv")}[name]
+    lay = _layout(row)
+    code = lay["end"] - lay["start"]
+    want = int(row["end"]) - int(row["start"])
+    assert (code - want, lay["data"] - int(row["data"])) == \
+        {"TEACH": (-4, -4), "TRIDENT2": (19, -64)}[name]
+
+
+def test_every_line_of_the_exact_programs():
+    want: dict = {}
+    for r in _rows("bascom_code_lines.csv"):
+        want.setdefault(r["program"], {})[int(r["line"])] = int(r["bytes"])
+    sources = {r["program"]: r for r in _rows("bascom_layout.csv")}
+    checked = 0
+    for name in EXACT + ["TEACH"]:
+        row = sources[name]
+        program = parse_program((REPO / row["source"]).read_text(encoding="latin-1"))
+        sizer = cs.Sizer(frozenset(row["switches"].replace("/", "")))
+        for line in program.lines:
+            got = cs.line_bytes(sizer, line)
+            if line.number in want[name]:
+                assert got == want[name][line.number], (name, line.text)
+                checked += 1
+    assert checked > 550
+
+
+@pytest.mark.parametrize("name", ["a1", "a2", "a3", "a4", "a5", "s1", "c0", "c2"])
+def test_fre_of_the_string_space(name, tmp_path, capsys):
+    """FRE("") where the real runtime's string space lies: from the program's end less
+    326 bytes up to 256 below the stack; each string its length + 3; CLEAR 6 less."""
+    status, out = run_basic(LAYOUT / f"{name}.bas", "bascom", None, max_virtual_seconds=10.0)
+    assert (status, out) == (0, (LAYOUT / f"{name}.bascom.out").read_text())
+
+
+def test_gosub_levels_with_e():
+    """/E: $GOSA stops at the 19335th GOSUB of mem_gosub_deep and the 19292nd of
+    mem_for_gosub_deep (tests/corpus), where the stack comes 340 bytes below the end."""
+    row = {r["program"]: r for r in _rows("bascom_layout.csv")}["mem_for_gosub_deep"]
+    lay = _layout(row)
+    assert gosub_levels(lay, True) == 19291
