@@ -32,7 +32,8 @@ RUNS = {
 # element) and elements indexed by a single, as the real TEACH's trace and the
 # oracle's lines measure them; an integer element with constant subscripts set to a
 # constant (LXI H / SHLD); TEACH's IF B%(I) < 0 AND C%(I) > 0 by its 8080 code and a FOR
-# that is not entered (the real TEACH's last two gaps, issue 19)
+# that is not entered (the real TEACH's last two gaps, issue 19); INPUT of a single read
+# with its single operations by value (CONTROL's and SQBODE's logs moved; TEACH's not)
 TEACH_EVENTS_SHA256 = "af9c679f519a73a5f4f4dd19c38ca4c0319c0f99378c72265254448c6cc94757"
 
 

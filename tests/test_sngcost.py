@@ -92,9 +92,10 @@ def test_retro_charges_the_measured_lines_as_modelled(tmp_path):
 
 
 def test_input_lines_by_their_typed_text(tmp_path):
-    """INPUT D,X for every measured typed line: the model is a fit of the reading's
-    path (digits as integer or single, the scaling, signs), within 12 % of each line
-    and within 1 % over all forty."""
+    """INPUT D,X for every measured typed line: the reading's path (digits as integer
+    or single, the scaling, signs) with its single operations by value, the glue
+    fitted: within 2.5 % of each line (28 of the 40 within 1 %) and within 1 % over all
+    forty; INPUT F (bascom_input1_lines.csv) within 2 % of each of its ten."""
     with open(MEASURED.parent / "bascom_input_lines.csv", newline="") as f:
         rows = [(r["typed"], int(r["tstates"])) for r in
                 csv.DictReader(line for line in f if not line.startswith("#"))]
@@ -102,8 +103,16 @@ def test_input_lines_by_their_typed_text(tmp_path):
     got = _run_lines(tmp_path, source, "".join(t + "\n" for t, _ in rows))
     ours = [got[100 + 10 * k] for k in range(len(rows))]
     for (typed, measured), t in zip(rows, ours):
-        assert abs(t - measured) <= 0.12 * measured, (typed, t, measured)
+        assert abs(t - measured) <= 0.025 * measured, (typed, t, measured)
     assert abs(sum(ours) - sum(m for _, m in rows)) <= 0.01 * sum(m for _, m in rows)
+    with open(MEASURED.parent / "bascom_input1_lines.csv", newline="") as f:
+        one = [(r["typed"], int(r["tstates"])) for r in
+               csv.DictReader(line for line in f if not line.startswith("#"))]
+    source = "".join(f"{100 + 10 * k} INPUT F\n" for k in range(len(one))) + "9999 END\n"
+    got = _run_lines(tmp_path, source, "".join(t + "\n" for t, _ in one))
+    assert len(one) == 10
+    for k, (typed, measured) in enumerate(one):
+        assert abs(got[100 + 10 * k] - measured) <= 0.02 * measured, (typed, measured)
 
 
 TRIDENT2_REAL = REPO / "retro" / "data" / "measured" / "TRIDENT2.bascom.lines.csv"

@@ -490,35 +490,65 @@ def print_number(x: float) -> int:
 
 
 # --------------------------------------------------------------------------- INPUT
-def fin_features(text: str) -> dict[str, int]:
-    """The path of reading the typed line ``text`` (INPUT's values, comma separated):
-    digits read while the value is a small integer (integer arithmetic), digits read
-    as a single (each a multiply by ten and an add), the scaling by powers of ten a
-    point or an exponent asks for (down: a division each), signs."""
+def fin_path(text: str, types: tuple = ("sng", "sng")) -> tuple[dict[str, int], int]:
+    """The path of reading the typed line ``text`` (INPUT's values, comma separated) into
+    targets of ``types``, as MBASIC's FIN reads a single: (the path's counts, the
+    T-states of its single operations by value).  A whole number below 32768 is read in
+    integer arithmetic (``idigit`` each) and converted when stored into a single ($CSNG,
+    by value); otherwise each digit after the whole part is MUL10 (an FADD of 4x and x,
+    then times 2) and an FADD of the digit, each place of the scaling down a division by
+    ten and each one up a MUL10, by value; the counts carry the glue (``rt.FIN.*``)."""
     f = {"base": 1}
-    for item in text.split(","):
+    dyn = 0
+    for n, item in enumerate(text.split(",")):
         item = item.strip().upper()
-        sign = item.startswith(("-", "+"))
-        body = item[1:] if sign else item
-        mant, _, exp = body.partition("E")
+        target = types[n] if n < len(types) else "sng"
+        f["item"] = f.get("item", 0) + 1
+        f["char"] = f.get("char", 0) + len(item)
+        neg = item.startswith("-")
+        if neg:
+            f["neg"] = f.get("neg", 0) + 1
+        mant, _, exp = item.lstrip("+-").partition("E")
         whole, dot, frac = mant.partition(".")
         try:
             e = int(exp) if exp else 0
-            small = not dot and not exp and int(whole or "0") < 32768
+            v = int(whole or "0")
+            digits = [int(d) for d in frac]
         except ValueError:
-            e, small = 0, False
-        f["item"] = f.get("item", 0) + 1
-        f["char"] = f.get("char", 0) + len(item)
-        f["neg"] = f.get("neg", 0) + item.startswith("-")
-        if small:
-            f["idigit"] = f.get("idigit", 0) + len(whole)
             continue
-        scale = e - len(frac)
+        f["idigit"] = f.get("idigit", 0) + len(whole)
+        if not dot and not exp and v < 32768:
+            if target == "sng":
+                dyn += csng(-v if neg else v) + LINE1
+            continue
         f["single"] = f.get("single", 0) + 1
-        f["fdigit"] = f.get("fdigit", 0) + len(whole) + len(frac)
-        f["down"] = f.get("down", 0) + max(0, -scale)
-        f["up"] = f.get("up", 0) + max(0, scale)
-    return f
+        x = float(v)
+        for d in digits:
+            f["fdigit"] = f.get("fdigit", 0) + 1
+            x, c = _mul10(x)
+            r = mbf.sadd(x, float(d))
+            dyn += c + (_add_fast(float(d), x, False, r) if d and x else 0)
+            x = r
+        scale = e - len(frac)
+        for _ in range(max(0, -scale)):
+            f["down"] = f.get("down", 0) + 1
+            q = _safe(mbf.sdiv, x, 10.0)
+            dyn += _div_fast(x, 10.0, q)
+            x = q
+        for _ in range(max(0, scale)):
+            f["up"] = f.get("up", 0) + 1
+            x, c = _mul10(x)
+            dyn += c
+    return f, dyn
+
+
+def _mul10(x: float) -> tuple[float, int]:
+    """MUL10: x times 4 (the exponent), plus x (an FADD, by value), times 2."""
+    if not x:
+        return 0.0, 0
+    q = _safe(mbf.smul, x, 4.0)
+    t = _safe(mbf.sadd, q, x)
+    return _safe(mbf.smul, t, 2.0), _add_fast(x, q, False, t)
 
 
 _FIN = _coef("rt.FIN.")
@@ -539,7 +569,8 @@ def input_line(text: str, types: tuple = ("sng", "sng")) -> int:
         digits = len(body.lstrip("-"))
         return _ININT["base"] + _ININT["digit"] * digits + \
             _ININT["sign"] * (len(body) - digits)
-    return _dot(_FIN, fin_features(text))
+    f, dyn = fin_path(text, types)
+    return _dot(_FIN, f) + dyn
 
 
 def string_compare(a: str, b: str) -> int:

@@ -131,10 +131,18 @@ def fit(rows):
     with open(MEASURED.parent / "bascom_input_lines.csv", newline="") as f:
         typed = [(r["typed"], int(r["tstates"])) for r in
                  csv.DictReader(line for line in f if not line.startswith("#"))]
-    out["rt.FIN."] = _lstsq([sc.fin_features(s) for s, _ in typed], [t for _, t in typed])
+    with open(MEASURED.parent / "bascom_input1_lines.csv", newline="") as f:
+        one = [(r["typed"], int(r["tstates"])) for r in
+               csv.DictReader(line for line in f if not line.startswith("#"))]
+    # INPUT D,X and INPUT F: the reading's single operations by value, the glue fitted
+    paths = [sc.fin_path(s) for s, _ in typed] + [sc.fin_path(s, ("sng",)) for s, _ in one]
+    ys = [t for _, t in typed] + [t for _, t in one]
+    out["rt.FIN."] = _lstsq([f for f, _ in paths], [t - d for (_, d), t in zip(paths, ys)])
     sc._FIN.clear()
     sc._FIN.update(out["rt.FIN."])
+    sc.input_line.cache_clear()
     _report("INPUT D,X", [(sc.input_line(s), t) for s, t in typed])
+    _report("INPUT F", [(sc.input_line(s, ("sng",)), t) for s, t in one])
     return out
 
 
