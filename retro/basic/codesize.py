@@ -84,6 +84,8 @@ class Sizer(ExprSizer):
         self.switches = switches
         self.temps = 0                             # data bytes: FOR limits (nnF!)
         self.data_lines = False                    # DATA: one more byte of constants
+        self.dimmed: set = set()                   # arrays a DIM declares
+        self.used_arrays: dict = {}                # name -> (type, subscripts): any use
         self.deftype = {}
         self.consts: set = set()
         self.libs: set = set()
@@ -120,7 +122,10 @@ class Sizer(ExprSizer):
         self.libs.add("READ")
         self.guessed += 1
         return 3
-    def s_Dim(self, s): return 0           # noqa: E704
+    def s_Dim(self, s):
+        for name, _ in s.arrays:
+            self.dimmed.add(name.upper())
+        return 0
     def s_Goto(self, s): return 3          # noqa: E704  JMP Lnnnnn
 
     def s_Gosub(self, s):
@@ -338,9 +343,29 @@ def _sub_repr(text: str) -> str:
     return text[1:-2]
 
 
+def _arrays(x, sizer: Sizer) -> None:
+    """Note each array the statement uses (an undeclared one is DIMmed 10)."""
+    if isinstance(x, m.Index):
+        sizer.used_arrays.setdefault(x.name.upper(), (sizer.vtype(x.name), len(x.subscripts)))
+    if isinstance(x, (list, tuple)):
+        for y in x:
+            _arrays(y, sizer)
+    elif hasattr(x, "__dataclass_fields__"):
+        for f in x.__dataclass_fields__:
+            _arrays(getattr(x, f), sizer)
+
+
+def auto_arrays(sizer: Sizer) -> int:
+    """The data bytes of arrays used without a DIM: 11 elements a subscript."""
+    return sum(NUM_CONST.get(t, 3) * 11 ** k for name, (t, k) in sizer.used_arrays.items()
+               if name not in sizer.dimmed)
+
+
 def line_bytes(sizer: Sizer, line: m.Line) -> int:
     n = 0
     for s in line.statements:
+        if not isinstance(s, m.Dim):
+            _arrays(s, sizer)
         # BASCOM keeps an integer element used twice in a statement in temporaries
         counts: dict = {}
         _elements(s, counts)
@@ -391,7 +416,7 @@ def layout(program: m.Program, data_bytes: int, switches=frozenset()) -> dict:
     ``end`` (L80's), ``code`` (end - start), ``strings`` (where string space begins)
     and ``guessed`` (statements of shapes not measured)."""
     n, sz = main_bytes(program, switches)
-    data = RUNTIME_DATA + data_bytes + sz.temps
+    data = RUNTIME_DATA + data_bytes + sz.temps + auto_arrays(sz)
     code = n + library_bytes(sz.libs) + TAIL
     start = ORIGIN + data
     end = start + code

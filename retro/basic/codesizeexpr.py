@@ -119,8 +119,10 @@ class ExprSizer:
     def int_hl(self, e) -> int:
         e = fold(e)
         t = self.etype(e)
+        if isinstance(e, m.Num):
+            return 3                               # LXI H,n: converted when compiled
         if t in ("sng", "dbl"):
-            if isinstance(e, m.Var) or (isinstance(e, m.Num)):
+            if isinstance(e, m.Var):
                 self.mem_const(e, t)
                 return 6                           # LXI H,X! CALL $CINA
             return self.fac(e) + 6                 # LXI H,$AC% CALL $CINA
@@ -137,8 +139,8 @@ class ExprSizer:
                 return self.address(e) + 3 + 5 + 3   # SHLD T:02, MOV E,M .. PUSH D POP H, SHLD T:01
             return self.address(e) + 4             # MOV E,M INX H MOV D,M XCHG
         if isinstance(e, m.Unary):
-            if e.op == "-":
-                return self.int_hl(e.operand) + 3  # CALL $NEGI (guessed)
+            if e.op == "-":                        # XRA A SUB L MOV L,A SBB H SUB L MOV H,A
+                return self.int_hl(e.operand) + 6
             return self.int_hl(e.operand) + 6      # NOT: MOV A,L CMA MOV L,A ...
         if isinstance(e, m.Binary):
             if e.op in ("+", "-") and isinstance(e.right, m.Num):
@@ -220,7 +222,7 @@ class ExprSizer:
             if n == "VAL" and e.args:
                 return self.str_hl(e.args[0]) + 3
             if len(e.args) == 1:
-                a = e.args[0]
+                a = fold(e.args[0])
                 if self.etype(a) == "int" and n in ("ABS", "SGN", "INT", "FIX"):
                     return self.int_hl(a) + 6
                 if n in _MATH or n in ("ABS", "SGN", "INT", "FIX"):
@@ -250,7 +252,11 @@ class ExprSizer:
         rm = self._fmem(e.right, rt)
         if lm:
             self.mem_const(e.left, t)
-        if rm:
+        right = fold(e.right)
+        if rm and e.op == "/" and isinstance(right, m.Num) and right.value:
+            # a divide by a constant is a multiply by its inverse, made at compile time
+            self.mem_const(m.Num(1 / float(right.value), t), t)
+        elif rm:
             self.mem_const(e.right, t)
         if lm and rm:
             return 7 + conv                        # CALL $FADA DW a DW b
