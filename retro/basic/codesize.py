@@ -103,7 +103,14 @@ class Sizer(ExprSizer):
         if f is None:
             self.guessed += 1
             return 6
-        return f(s)
+        try:
+            return f(s)
+        except (AttributeError, TypeError, ValueError, KeyError, IndexError,
+                ZeroDivisionError, OverflowError, RecursionError):
+            # a shape the walk does not know (the fuzzers' programs): a size is only an
+            # estimate and must never stop a program from compiling
+            self.guessed += 1
+            return 6
 
     def s_Rem(self, s): return 0
     def s_Data(self, s):
@@ -280,8 +287,11 @@ class Sizer(ExprSizer):
         for i, a in enumerate(args):
             if self.is_mem(a):
                 n += 3
-            else:
+            elif isinstance(a, m.Index):
                 n += self.address(a) + (2 if i < len(args) - 1 or len(args) > 1 else 0)
+            else:                          # a value: computed into a temporary (guessed)
+                self.guessed += 1
+                n += (self.int_hl(a) if self.etype(a) == "int" else self.fac(a)) + 6
         return n
 
     def s_Poke(self, s):
