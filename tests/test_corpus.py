@@ -48,6 +48,10 @@ KNOWN = {
                                   "modelled",
     ("tiny_quotients", "bascom"): "results near 2^-128 (exponent byte 1 and below) and "
                                   "zeros' leftover bytes; not modelled",
+    ("lm_dim2", "bascom"): "BASCOM's compiler adds SN after BS at PRINT M(1) and reports "
+                           "ND for an undimensioned X(11); not modelled",
+    ("lm_intdiv", "bascom"): "BASCOM's compiler stops reporting after the OV of 40000\\2 "
+                             "(no /X for the RESUME NEXT); not modelled",
 }
 
 

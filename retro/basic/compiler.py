@@ -65,6 +65,7 @@ class ProgramCompiler:
         self.calls: list[tuple[str, int, int]] = []
         self.errors: list[tuple[int, str, str]] = []
         self.warnings = 0                           # of the errors, those only warnings
+        self.div0_seen = False                      # BASCOM: a /0 in constant arithmetic
         self.array_first_use: dict = {}             # key -> (line, text) of its first use
         self.em = Emitter()
         self.line_labels: dict[int, int] = {}

@@ -92,6 +92,14 @@ class ExprCompiler:
             return Compiled(repr(value), "str", value)
         return Compiled(self.prog.constant(value), "dbl", value)
 
+    def _fault_code(self, exc: MathError) -> str:
+        """BASCOM's code for a fault in its floating constant arithmetic: once it has met
+        a division by zero, an overflow too is reported as /0 (measured:
+        tests/corpus/lm_overflow2, 1E38*100 after 1/0; err_exp_overflow, OV alone)."""
+        if isinstance(exc, DivisionByZero):
+            self.prog.div0_seen = True
+        return "/0" if self.prog.div0_seen else "OV"
+
     def _fold(self, fn, args, type_: str) -> Compiled | None:
         """The constant result, or None when MBASIC must meet the fault at run time."""
         try:
@@ -100,7 +108,7 @@ class ExprCompiler:
             if isinstance(exc, DivisionByZero) and type_ == "int":
                 return None     # measured: BASCOM refuses 5/0 but compiles 5\0
             if self.prog.dialect == "bascom":
-                raise CompileFault("/0" if isinstance(exc, DivisionByZero) else "OV")
+                raise CompileFault("OV" if type_ == "int" else self._fault_code(exc))
             return None
         if type_ == "int" and type(value) is not int:
             if self.prog.dialect == "bascom":
@@ -112,7 +120,7 @@ class ExprCompiler:
     def _Num(self, e: m.Num) -> Compiled:
         if e.overflow:
             if self.prog.dialect == "bascom":
-                raise CompileFault("OV")
+                raise CompileFault("/0" if self.prog.div0_seen else "OV")
             self.prog.note_load_overflow()
         return self.const(e.value, e.kind)
 
@@ -259,7 +267,7 @@ class ExprCompiler:
                 k = b if k is None else mbf.smul(k, b)
                 c = None if c is None else mbf.smul(c, b)
         except MathError as exc:
-            raise CompileFault("/0" if isinstance(exc, DivisionByZero) else "OV") from None
+            raise CompileFault(self._fault_code(exc)) from None
         code = term if k is None else f"SMUL({term}, {k!r})"
         if c is not None:
             code = f"SADD({code}, {c!r})"

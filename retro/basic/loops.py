@@ -25,9 +25,13 @@ class LoopInfo:
     guess: dict = field(default_factory=dict)        # (id(Next), var index) -> For
     labelled_nexts: set = field(default_factory=set)
     wrong_next: dict = field(default_factory=dict)   # id(For) -> line of a NEXT naming another
+    bad_next: set = field(default_factory=set)       # id(Next) that skipped open FORs
     reused_var: set = field(default_factory=set)     # id(For) inside an open FOR of its variable
     wend_of: dict = field(default_factory=dict)      # id(While) -> Wend
     while_of: dict = field(default_factory=dict)     # id(Wend) -> While
+    # MBASIC's own pairing (_mbasic_scan): id(For) -> (Next, var index, line, name)
+    mb_closing: dict = field(default_factory=dict)
+    mb_guess: dict = field(default_factory=dict)     # (id(Next), var index) -> For
 
 
 def _all_statements(program: m.Program):
@@ -44,11 +48,38 @@ def _all_statements(program: m.Program):
             yield ln.number, s
 
 
+def _mbasic_scan(info: LoopInfo, stmts: list) -> None:
+    """MBASIC's FOR looks ahead in the text for its NEXT by counting alone: each FOR
+    counts up, each variable of a NEXT (or a bare NEXT) counts down, and the one that
+    brings the count to zero is this FOR's NEXT whatever it names.  The FOR keeps that
+    place, and at run time only a NEXT at that place may step the loop (NXTSCN and the
+    text-pointer test in NEXT; measured: tests/corpus/lm_nf_*)."""
+    for p, (_n, f) in enumerate(stmts):
+        if not isinstance(f, m.For):
+            continue
+        count = 1
+        for number, s in stmts[p + 1:]:
+            if isinstance(s, m.For):
+                count += 1
+            elif isinstance(s, m.Next):
+                for k, name in enumerate(s.vars or [None]):
+                    count -= 1
+                    if not count:
+                        info.mb_closing[id(f)] = (s, k, number, name)
+                        info.mb_guess[(id(s), k)] = f
+                        info.labelled_nexts.add(id(s))
+                        break
+                if not count:
+                    break
+
+
 def match_loops(program: m.Program) -> LoopInfo:
     info = LoopInfo()
     fors: list[m.For] = []
     whiles: list[m.While] = []
-    for number, s in _all_statements(program):
+    stmts = list(_all_statements(program))
+    _mbasic_scan(info, stmts)
+    for number, s in stmts:
         if isinstance(s, m.For):
             if any(f.var == s.var for f in fors):
                 info.reused_var.add(id(s))
@@ -56,14 +87,22 @@ def match_loops(program: m.Program) -> LoopInfo:
         elif isinstance(s, m.Next):
             names = s.vars or [None]
             for k, name in enumerate(names):
-                while fors:
-                    f = fors.pop()
-                    if name is None or f.var == name:
-                        info.closing[id(f)] = (id(s), k)
-                        info.guess[(id(s), k)] = f
-                        info.labelled_nexts.add(id(s))
-                        break
+                # BASCOM's pairing: the nearest open FOR of that name closes, the ones
+                # inside it are dropped (FN at this NEXT); none of that name: FN, and
+                # the open FORs stay open (measured: lm_nested_for, for_next_names_other)
+                at = next((i for i in range(len(fors) - 1, -1, -1)
+                           if name is None or fors[i].var == name), None)
+                if at is None:
+                    info.bad_next.add(id(s))
+                    continue
+                for f in fors[at + 1:]:
                     info.wrong_next.setdefault(id(f), number)
+                    info.bad_next.add(id(s))
+                f = fors[at]
+                del fors[at:]
+                info.closing[id(f)] = (id(s), k)
+                info.guess[(id(s), k)] = f
+                info.labelled_nexts.add(id(s))
         elif isinstance(s, m.While):
             whiles.append(s)
         elif isinstance(s, m.Wend) and whiles:
@@ -131,20 +170,26 @@ def _for(c, s: m.For):
                 f"TO_S({names['step']}))")
     else:
         em.emit(f"{CLOCK} += FORCOST({type_!r}, {var}, {names['lim']}, {names['step']})")
-    closing = c.loop_info.closing.get(id(s))
-    if closing is None and c.dialect == "mbasic":
+    if c.dialect == "mbasic":
         # MBASIC's FOR looks ahead in the text for its NEXT (measured: the body never
-        # runs): none is FOR Without NEXT here; a NEXT naming another variable first is
-        # NEXT without FOR at that NEXT's line
-        wrong = c.loop_info.wrong_next.get(id(s))
-        em.flush()
-        em.emit("ERR('FN')" if wrong is None else f"ERR('NF', {wrong})")
+        # runs): none is FOR Without NEXT here; one naming another variable is NEXT
+        # without FOR at that NEXT's line
+        closing = c.loop_info.mb_closing.get(id(s))
+        if closing is None:
+            em.flush()
+            em.emit("ERR('FN')")
+        elif closing[3] is not None and c.resolve(closing[3])[0] != key:
+            em.flush()
+            em.emit(f"ERR('NF', {closing[2]})")
+    else:
+        closing = c.loop_info.closing.get(id(s))
     em.emit(f"FORPUSH({names['id']})")
     exit_label = em.new_label()
     names["exit"] = exit_label
     if closing is None:
-        if c.dialect == "bascom":
-            # the compiler finds the unclosed FOR at the end of the program
+        if c.dialect == "bascom" and id(s) not in c.loop_info.wrong_next:
+            # the compiler finds the unclosed FOR at the end of the program (one a
+            # NEXT of another variable skipped was reported at that NEXT)
             c.end_errors.append((None, "FN", ""))
         exit_code = "ERR('FN')"
     else:
@@ -173,9 +218,16 @@ def _done(names: dict, var: str) -> str:
 def _next(c, s: m.Next):
     names_list = s.vars or [None]
     em = c.em
+    guess = c.loop_info.mb_guess if c.dialect == "mbasic" else c.loop_info.guess
+    if c.dialect == "bascom" and id(s) in c.loop_info.bad_next:
+        # measured (tests/corpus/lm_nested_for): FOR I, FOR J, NEXT I, NEXT J is FN at
+        # both NEXTs, and none at the end
+        raise CompileFault("FN")
     for k, name in enumerate(names_list):
-        f = c.loop_info.guess.get((id(s), k))
+        f = guess.get((id(s), k))
         entry = c.for_loops.get(id(f)) if f is not None else None
+        # MBASIC: only the loop whose FOR found this place may step here
+        mine = entry["id"] if entry is not None and c.dialect == "mbasic" else None
         key = c.resolve(name)[0] if name is not None else None
         type_ = entry["type"] if entry else (c.resolve(name)[1] if name else "sng")
         em.flush()
@@ -198,7 +250,7 @@ def _next(c, s: m.Next):
             em.emit(f"        return {entry['body']}")
             em.emit(f"    {STACK}.pop()")
             em.emit("else:")
-            em.emit(f"    _r = NEXTSLOW({key!r}, {c.current_line})")
+            em.emit(f"    _r = NEXTSLOW({key!r}, {c.current_line}, {mine})")
             em.emit("    if _r is not None: return _r")
         else:
             if c.dialect == "bascom" and not (f is not None
@@ -206,7 +258,7 @@ def _next(c, s: m.Next):
                 # the compiler pairs every NEXT with a FOR; a bare NEXT with none open
                 # is a syntax error to it (measured: 20 NEXT gives SN, 20 NEXT I FN)
                 raise CompileFault("FN" if name is not None else "SN")
-            em.emit(f"_r = NEXTSLOW({key!r}, {c.current_line})")
+            em.emit(f"_r = NEXTSLOW({key!r}, {c.current_line}, {mine})")
             em.emit("if _r is not None: return _r")
         if f is not None and entry is not None and entry.get("exit") is not None \
                 and em.indent == 1:

@@ -81,6 +81,7 @@ class Print(Stmt):
     using: Expr | None = None
     file: Expr | None = None     # PRINT #n
     qmark: bool = False          # written "?" (BASCOM does not take it)
+    before: list = field(default_factory=list)   # items printed before USING
 
 
 @dataclass(slots=True)

@@ -42,6 +42,12 @@ def _tv(tok):
     return tok.value if isinstance(tok, Token) else tok
 
 
+def _split_using(rest) -> tuple[list, object, list]:
+    """[items before] USING fmt ; [items after] -> (before, fmt, after)."""
+    at = next(i for i, t in enumerate(rest) if _is_tok(t, "USING"))
+    return list(rest[:at]), rest[at + 1], list(rest[at + 3:])
+
+
 _RELOPS = {"=": "=", "<": "<", ">": ">", "<>": "<>", "><": "<>", "<=": "<=", "=<": "<=",
            ">=": ">=", "=>": ">="}
 _DEFTYPE = {"DEFINT": "int", "DEFSNG": "sng", "DEFDBL": "dbl", "DEFSTR": "str"}
@@ -128,8 +134,9 @@ class _ToModel(Transformer):
     def print_stmt(self, p, *items):
         return m.Print(list(items), qmark=p.value == "?")
 
-    def print_using_stmt(self, p, _u, fmt, _s, *items):
-        return m.Print(list(items), using=fmt, qmark=p.value == "?")
+    def print_using_stmt(self, p, *rest):
+        before, fmt, items = _split_using(rest)
+        return m.Print(items, using=fmt, qmark=p.value == "?", before=before)
 
     def tab_item(self, _t, e, _r):
         return ("tab", e)
@@ -162,8 +169,9 @@ class _ToModel(Transformer):
     def print_file_stmt(self, _p, _h, num, _c, *items):
         return m.Print(list(items), file=num)
 
-    def print_file_using_stmt(self, _p, _h, num, _c, _u, fmt, _s, *items):
-        return m.Print(list(items), using=fmt, file=num)
+    def print_file_using_stmt(self, _p, _h, num, _c, *rest):
+        before, fmt, items = _split_using(rest)
+        return m.Print(items, using=fmt, file=num, before=before)
 
     def write_stmt(self, _w, *items):
         return m.Write(_exprs(items))

@@ -42,7 +42,15 @@ ZERO = {"int": 0, "sng": 0.0, "dbl": Fraction(0), "str": ""}
 # (5.21's frame) and 26 per FOR of a single give.  BASCOM's FOR loops are inline code
 # (no stack) and a GOSUB takes 2 bytes; how many fit depends on the program's layout
 # (bascomstr.gosub_levels; 19334 is mem_gosub_deep's, for a program without one).
-STACK_BYTES = {"mbasic": (7, 26, 84 * 7), "bascom": (1, 0, 19334)}
+STACK_BYTES = {"mbasic": (7, 26, 600), "bascom": (1, 0, 19334)}
+# MBASIC checks for room (GETSTK) before it pushes, and each check wants its own amount
+# left free: a GOSUB 10 bytes, a FOR 26, the expression of the statement a GOSUB goes to
+# 12 (so a GOSUB that fits can still fail in the line it goes to).  Fitted to what the
+# real 5.21 says in tests/corpus: mem_gosub_deep (85th level), mem_for_deep and
+# gosub_deep_recursion_small ("in" the line gone to), mem_for_gosub_deep (18th level)
+# and lm_deepfor (a FOR per level: "in" the GOSUB's own line); only the differences
+# with the total (600, our own origin) mean anything.
+MBASIC_NEED = {"gosub": 10, "for": 26, "expr": 12}
 
 
 # How a run ended, and the process exit status the command line gives it.
@@ -485,6 +493,10 @@ class Run:
         if type_ != "str":
             self.machine.memory[addr:addr + SIZE[type_]] = to_bytes(self.ns[name], type_)
             self.pinned[addr] = (name, type_)
+        else:
+            # a string's descriptor starts with its length (measured: PEEK(VARPTR(C$)),
+            # tests/corpus/lm_varptr); the address after it is not modelled
+            self.machine.memory[addr] = len(self.ns[name]) & 0xFF
         return addr if addr < 32768 else addr - 65536
 
     def _end(self, past_last_line: bool = False):
@@ -601,15 +613,25 @@ class Run:
         if self.dialect == "bascom" and compiled.layout:
             from .bascomstr import gosub_levels
             self.stack_total = gosub_levels(compiled.layout, "E" in compiled.switches)
-        return self.stack_total // max(STACK_BYTES[self.dialect][:2])
+        room = self.stack_total
+        if self.dialect == "mbasic":
+            room -= max(MBASIC_NEED.values())     # a check may fail this far below the top
+        return room // max(STACK_BYTES[self.dialect][:2])
 
     def _stack_full(self, line=None, more: int | None = None):
         """Is there room on the stack for another GOSUB (or ``more`` bytes)?  STACK_BYTES."""
         g, f, _ = STACK_BYTES[self.dialect]
         total = self.stack_total
         used = sum(g if type(e) is int else f for e in self.ns[STACK])
+        if self.dialect == "mbasic":
+            free = total - used
+            if free < MBASIC_NEED["gosub" if more is None else "for"]:
+                raise BasicError("OM")                  # in this statement's own line
+            if more is None and free - g < MBASIC_NEED["expr"]:
+                raise BasicError("OM", line)            # in the line it goes to
+            return
         if used + (g if more is None else more) > total:
-            raise BasicError("OM" if self.dialect == "mbasic" else 0, line)
+            raise BasicError(0, line)
 
     def _forpush(self, fs: ForState) -> None:
         stack = self.ns[STACK]
@@ -626,8 +648,10 @@ class Run:
                 break
         stack.append(fs)
 
-    def _nextslow(self, key: str | None, line: int):
-        """NEXT that does not close the innermost loop the compiler expected."""
+    def _nextslow(self, key: str | None, line: int, mine: ForState | None = None):
+        """NEXT that does not close the innermost loop the compiler expected.  MBASIC:
+        the loop found must be ``mine``, the one whose FOR found this NEXT in the text
+        (None: no FOR did), else NEXT without FOR."""
         ns = self.ns
         stack = ns[STACK]
         i = len(stack) - 1
@@ -643,6 +667,8 @@ class Run:
             raise BasicError("NF")
         del stack[i + 1:]
         fs = stack[i]
+        if self.dialect == "mbasic" and fs is not mine:
+            raise BasicError("NF")
         v = ns[fs.var]
         step = ns[fs.step]
         if fs.type == "dbl":
@@ -726,13 +752,15 @@ class Run:
         self.data_ptr += 1
         if type_ == "str":
             return text
-        if quoted:
-            raise BasicError("SN", line)
         try:
+            if quoted:
+                raise ValueError(text)
             return (fin.input_value(text, type_, self.dialect == "bascom") if text.strip()
                     else ZERO[type_])
         except (ValueError, Overflow):
-            raise BasicError("SN", line)
+            self.data_ptr -= 1          # the pointer stays on the bad item (measured)
+            # ERL: the DATA's line in MBASIC, the READ's in BASCOM (tests/corpus/lm_data*)
+            raise BasicError("SN", line if self.dialect == "mbasic" else None)
 
     def _restore(self, line: int | None) -> None:
         if line is None:
@@ -810,7 +838,8 @@ class Run:
     def _randomize(self, seed) -> None:
         """RANDOMIZE [seed]: without one, MBASIC asks for it (an integer)."""
         if seed is None:
-            self.con.write("Random number seed (-32768 to 32767)")
+            self.con.write("Random number seed (-32768 to 32767)" if self.dialect == "mbasic"
+                           else "Random Number Seed (-32768 to 32767) ")
             seed = self._input(None, True, ("int",), 0)[0]
         self.rnd.randomize(ops.to_i(seed))
 

@@ -243,11 +243,21 @@ def _print(c, s: m.Print):
         c.em.emit(f"_f = FOUT_({file_number(c, s.file)})")
         dest = "_f"
     if s.using is not None:
+        if s.before:
+            charge(c, "PRINT")
+            _print_items(c, s.before, dest)
         _print_using(c, s, dest)
         return
     charge(c, "PRINT")
+    last = _print_items(c, s.items, dest)
+    if not (isinstance(last, tuple) and last[0] in ("comma", "semi")):
+        c.em.emit(f"{dest}.newline()")
+
+
+def _print_items(c, items: list, dest: str):
+    """Each item of a PRINT in turn; the last one (a separator keeps the line open)."""
     last = None
-    for item in s.items:
+    for item in items:
         last = item
         if isinstance(item, tuple):
             kind = item[0]
@@ -265,8 +275,7 @@ def _print(c, s: m.Print):
             c.em.emit(f"{dest}.item({c.exprs.consumed(x)})")
         else:
             c.em.emit(f"{dest}.number(FMT({guarded(c, x.code)}))")
-    if not (isinstance(last, tuple) and last[0] in ("comma", "semi")):
-        c.em.emit(f"{dest}.newline()")
+    return last
 
 
 def _print_using(c, s: m.Print, dest: str = "CON"):

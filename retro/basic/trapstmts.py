@@ -37,9 +37,10 @@ def _on_error(c, s: m.OnError):
 
 
 def _resume(c, s: m.Resume):
-    # RESUME to a line needs only /E; RESUME, RESUME 0 and RESUME NEXT need /X
-    # (measured: 110 RESUME 40 compiles under /E alone, RESUME 0 does not)
-    _needs_switch(c, "E" if isinstance(s.target, int) else "X")
+    if not (isinstance(s.target, int) and s.target):
+        # RESUME, RESUME 0 and RESUME NEXT need /X; RESUME n does not (BASCOM manual;
+        # measured: tests/corpus/lm_strspace compiles its RESUME 60 without /X)
+        _needs_switch(c, "X")
     charge(c, "RESUME")
     if isinstance(s.target, int):
         label = c.label_of_line(s.target)
