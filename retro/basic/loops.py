@@ -93,7 +93,8 @@ def match_loops(program: m.Program) -> LoopInfo:
                 at = next((i for i in range(len(fors) - 1, -1, -1)
                            if name is None or fors[i].var == name), None)
                 if at is None:
-                    info.bad_next.add(id(s))
+                    if name is not None:        # (a bare NEXT with none open: SN)
+                        info.bad_next.add(id(s))
                     continue
                 for f in fors[at + 1:]:
                     info.wrong_next.setdefault(id(f), number)
