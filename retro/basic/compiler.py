@@ -118,6 +118,9 @@ class ProgramCompiler:
 
     def array(self, key: str, ndims: int | None = None) -> str:
         if key in self.bad_dims:
+            # ND once, at the array's first use after the refused DIM (measured:
+            # tests/corpus/lm_primes, dim_expr)
+            self.bad_dims.discard(key)
             raise CompileFault("ND")
         if self.dialect == "bascom" and ndims is not None:
             # the compiler knows each array's number of subscripts (DIM or first use)

@@ -295,9 +295,9 @@ class Files:
         if f.mode == "R":
             return f.loc
         if f.mode == "I":
-            # MBASIC's OPEN reads the first sector already (measured: LOC is 1 before
-            # any INPUT #, tests/corpus/lm_filemode); the BASCOM runtime's first read does
-            first = 1 if self.dialect == "mbasic" and f.size else 0
+            # OPEN reads the first sector already (measured in both dialects: LOC is 1
+            # before any INPUT #, tests/corpus/lm_filemode)
+            first = 1 if f.size else 0
             return max(-(-f.pos // RECORD), first)
         return len(f.data()) // RECORD
 

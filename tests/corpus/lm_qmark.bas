@@ -1,0 +1,4 @@
+10 REM ? IS PRINT
+20 ? "HELLO"
+30 ?1;2
+40 ? TAB(5)"X"
