@@ -8,7 +8,8 @@ Exit statuses of ``retro run`` (see README):
     2  usage error (bad arguments, file not found, a line without a line number)
     3  stopped by the virtual-time budget (--max-virtual-seconds)
     4  the program jumped to 0000H, CP/M's warm boot (e.g. an AXES error path)
-    5  the program asked for something retro does not model (CHAIN to a program)
+    5  the program asked for something retro does not model (CHAIN to a tokenized
+       program, or to a BASCOM .COM without its source)
    70  an internal error of retro itself (a bug: please report it)
 """
 

@@ -229,6 +229,7 @@ def cmd_oracle(args) -> int:
                 # as the corpus keeps them (tests/corpus/NAME.switches)
                 sw = prog.with_suffix(".switches")
                 switches = sw.read_text(encoding="latin-1").strip() if sw.exists() else ""
+            disk = _disk_files(prog)
         except OSError as exc:
             print(f"retro: cannot read {exc.filename}: {exc.strerror}", file=sys.stderr)
             return 2
@@ -236,11 +237,12 @@ def cmd_oracle(args) -> int:
             try:
                 r = run_real_full(source, dialect, lines, trace=args.trace,
                                   max_tstates=args.max_tstates,
-                                  switches=switches if dialect == "bascom" else "")
+                                  switches=switches if dialect == "bascom" else "",
+                                  disk=disk)
             except MissingBinary as exc:
                 print(f"retro: {exc}", file=sys.stderr)
                 return 2
-            except BuildFailed as exc:
+            except (BuildFailed, ValueError) as exc:
                 print(f"retro: {prog}: the real toolchain failed: {exc}", file=sys.stderr)
                 return 1
             stem = args.out / f"{prog.stem}.{dialect}"
@@ -252,14 +254,40 @@ def cmd_oracle(args) -> int:
                   file=sys.stderr)
             if args.compare:
                 verdict = compare_with_interpreter(source, dialect, lines, r,
-                                                   switches if dialect == "bascom" else "")
+                                                   switches if dialect == "bascom" else "",
+                                                   disk)
                 differs = differs or not verdict.startswith("same")
                 print(f"{prog.stem}.{dialect}: interpreter {verdict}", file=sys.stderr)
     return 1 if differs else 0
 
 
-def compare_with_interpreter(source: str, dialect: str, lines, real, switches: str = "") -> str:
+def _disk_files(prog: Path) -> dict:
+    """The files of ``NAME.disk/`` next to ``NAME.bas``: more of drive A: for the run
+    (the programs a CHAIN loads, data files), name -> bytes."""
+    folder = prog.with_suffix(".disk")
+    if not folder.is_dir():
+        return {}
+    return {p.name.upper(): p.read_bytes() for p in sorted(folder.iterdir()) if p.is_file()}
+
+
+def compare_with_interpreter(source: str, dialect: str, lines, real, switches: str = "",
+                             disk=None) -> str:
     """'same', or where retro's interpreter's console differs from the real binary's."""
+    import os
+    import tempfile
+
+    here = os.getcwd()
+    with tempfile.TemporaryDirectory(prefix="retro-compare-") as tmp:
+        for name, data in (disk or {}).items():
+            (Path(tmp) / name).write_bytes(data)
+        os.chdir(tmp)                     # the program's drive A:
+        try:
+            return _compare_here(source, dialect, lines, real, switches)
+        finally:
+            os.chdir(here)
+
+
+def _compare_here(source: str, dialect: str, lines, real, switches: str) -> str:
     from .session import RunSpec, Session, SessionError
 
     try:

@@ -90,19 +90,23 @@ def strip_mbasic(raw: str) -> str:
 
 def run_real(source: str, dialect: str = "bascom", input_lines=(), trace: bool = False,
              devices=None, sink=None, max_tstates: int = DEFAULT_BUDGET, interactive=None,
-             switches: str = ""):
+             switches: str = "", disk=None):
     """Run ``source`` through the real binaries: (console text, kind, trace or None).
 
     See the module docstring; :func:`run_real_full` returns the whole :class:`RealRun`.
     """
     r = run_real_full(source, dialect, input_lines, trace, devices, sink, max_tstates,
-                      interactive, switches)
+                      interactive, switches, disk)
     return r.text, r.kind, r.trace
 
 
 def run_real_full(source, dialect="bascom", input_lines=(), trace=False, devices=None,
                   sink=None, max_tstates=DEFAULT_BUDGET, interactive=None,
-                  switches="") -> RealRun:
+                  switches="", disk=None) -> RealRun:
+    """``disk``: more files for drive A: (name -> bytes), e.g. the programs a CHAIN
+    loads; for BASCOM each ``NAME.BAS`` among them is also compiled, with the same
+    switches, to the ``NAME.COM`` its runtime's CHAIN loads (none when it refuses
+    it)."""
     if dialect not in ("bascom", "mbasic"):
         raise ValueError(f"unknown dialect {dialect!r}")
     if dialect == "mbasic":
@@ -116,12 +120,22 @@ def run_real_full(source, dialect="bascom", input_lines=(), trace=False, devices
                            build.report.encode("latin-1"), build=build)
         binaries = binaries_folder(("BRUN.COM",))
         command, files = "P", ("BRUN.COM",)
+    extra = dict(disk or {})
+    for name, data in list(extra.items()) if dialect == "bascom" else ():
+        if name.upper().endswith(".BAS"):
+            other = compile_bascom(data.decode("latin-1"), switches=switches)
+            if not other.refused:          # a program BASCOM refused has no .COM
+                extra[name[:-4] + ".COM"] = other.com
     tr = Trace() if trace else None
     recorder = _Recorder(devices, tr)
     with tempfile.TemporaryDirectory(prefix="retro-real-") as tmp:
         drive = Path(tmp)
         stage(drive, files, binaries)
         (drive / "P.BAS").write_bytes(text_for_cpm(source))
+        for name, data in extra.items():
+            (drive / name.upper()).write_bytes(
+                text_for_cpm(data.decode("latin-1")) if name.upper().endswith(".BAS")
+                else data)
         if build is not None:
             (drive / "P.COM").write_bytes(build.com)
         session = Session(drive, input_lines, devices=recorder, sink=sink,

@@ -132,6 +132,7 @@ class Session:
         self.basic_run = basic.Run(self.compiled, spec.dialect, self.console,
                                    machine=self.machine,
                                    max_tstates=int(spec.max_virtual_seconds * spec.hz))
+        self.basic_run.source_text = text          # CHAIN MERGE merges into it
         if spec.stamps:
             self.console.clock = lambda: self.basic_run.tstates   # output in virtual time
         self._start_recorders()

@@ -78,8 +78,13 @@ def expected_status(text: str, dialect: str) -> int:
     # under a small WIDTH the message wraps: its lines joined end with it
     from retro.basic.errors import MESSAGES
     joined = text.replace("\n", "")
-    return 1 if any(re.search(re.escape(msg) + r" in \d+$", joined)
-                    for _n, msg in MESSAGES.values()) else 0
+    if any(re.search(re.escape(msg) + r" in \d+$", joined) for _n, msg in MESSAGES.values()):
+        return 1
+    # an error with no line (CHAIN to a line the new program lacks: in direct mode);
+    # MBASIC's Overflow and Division by zero are warnings, the run goes on
+    last = text.rstrip("\n").rsplit("\n", 1)[-1]
+    return 1 if any(last == msg for _n, msg in MESSAGES.values()
+                    if msg not in ("Overflow", "Division by zero")) else 0
 
 
 _ADDRESS = re.compile("".join(c + "\n?" for c in " at address ") + "([0-9A-F]\n?){4}")

@@ -99,16 +99,30 @@ def test_no_line_number_is_a_usage_error(tmp_path, capsys):
     assert status == 2 and "line 2" in capsys.readouterr().err
 
 
-@pytest.mark.parametrize("dialect", ["bascom", "mbasic"])
-def test_chain_to_a_program_is_said_not_modelled(tmp_path, monkeypatch, capsys, dialect):
+def test_chain_runs_the_other_program(tmp_path, monkeypatch, capsys):
     # CHAIN to a missing file is the dialect's File not found (tests/corpus/nu_chain);
-    # to one that exists, retro says in one line that it runs one program: status 5
+    # to one that exists the run goes on there (tests/corpus/chain_*, measured)
     monkeypatch.chdir(tmp_path)
     (tmp_path / "B.BAS").write_text('10 PRINT "B"\n')
     path = tmp_path / "a.bas"
-    path.write_text('10 PRINT "A"\n20 CHAIN "B.BAS"\n30 PRINT "C"\n')
+    path.write_text('10 PRINT "A"\n20 CHAIN "B"\n30 PRINT "C"\n')
+    assert run_basic(path, "mbasic") == (0, "A\nB\n")
+
+
+@pytest.mark.parametrize("dialect,what", [("mbasic", "tokenized"), ("bascom", "no source")])
+def test_chain_retro_cannot_follow_is_said_not_modelled(tmp_path, monkeypatch, capsys,
+                                                        dialect, what):
+    # a program MBASIC saved tokenized, or a .COM without the source retro compiles it
+    # from: one retro: line naming the line, status 5
+    monkeypatch.chdir(tmp_path)
+    if what == "tokenized":
+        (tmp_path / "B.BAS").write_bytes(b"\xff\x00\x01")
+    else:
+        (tmp_path / "B.COM").write_bytes(b"\xc9")
+    path = tmp_path / "a.bas"
+    path.write_text('10 PRINT "A"\n20 CHAIN "B"\n30 PRINT "C"\n')
     status, out = run_basic(path, dialect)
     err = capsys.readouterr().err
     assert status == 5 and out.startswith("A")
-    assert "CHAIN to B.BAS" in err and "line 20" in err and "Traceback" not in err
+    assert "CHAIN to B" in err and "line 20" in err and "Traceback" not in err
     assert "internal" not in err

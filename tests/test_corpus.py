@@ -5,6 +5,8 @@ Each ``NAME.bas`` was run by the real MBASIC 5.21 and the real BASCOM 5.30a + L8
 made); their console output is stored in ``NAME.mbasic.out`` and ``NAME.bascom.out``.
 Nothing there was written by hand.  retro must print the same bytes, with the same exit
 status; lines of BASCOM runtime errors are compared up to the address (ours is our own).
+``NAME.disk/`` holds more files of the disk (the programs a CHAIN loads; made with
+``retro oracle``, which compiles each ``.BAS`` there for BASCOM).
 When BASCOM refused the program (``NAME.bascom.status`` says so), ``NAME.bascom.out``
 is the compiler's report; retro must refuse it too, with the same codes on the same
 lines.
@@ -12,6 +14,7 @@ lines.
 
 import os
 import re
+import shutil
 from pathlib import Path
 
 import pytest
@@ -96,6 +99,10 @@ def compile_codes(report: str) -> list[tuple[int, str]]:
 
 
 def _run(case: str, dialect: str, tmp_path: Path):
+    disk = CORPUS / f"{case}.disk"      # more of drive A: (the programs a CHAIN loads)
+    if disk.is_dir():
+        for f in disk.iterdir():
+            shutil.copyfile(f, tmp_path / f.name)
     cwd = os.getcwd()
     os.chdir(tmp_path)              # the program's files live in its drive A:
     try:

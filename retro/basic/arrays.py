@@ -20,7 +20,7 @@ MEMORY = {"free": 29763, "used": 0}
 
 class BasicArray:
     __slots__ = ("name", "type", "bounds", "data", "zero", "checked", "stray", "strides", "lo",
-                 "nbytes")
+                 "nbytes", "common")
 
     def __init__(self, name: str, type_: str, zero, checked: bool):
         self.name = name
@@ -33,8 +33,12 @@ class BasicArray:
         self.strides: tuple[int, ...] = ()
         self.lo = 0                  # OPTION BASE: the lowest subscript
         self.nbytes = 0
+        self.common = False          # BASCOM: came through a CHAIN's COMMON, DIMmed
 
     def dim(self, bounds: tuple[int, ...]) -> None:
+        if self.common and bounds == self.bounds:
+            self.common = False      # the new program's own DIM of it: its data stay
+            return
         if self.bounds is not None:
             raise BasicError("DD")
         if any(b < 0 for b in bounds):

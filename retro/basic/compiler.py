@@ -48,8 +48,9 @@ def parse_switches(text: str) -> frozenset:
 
 class ProgramCompiler:
     def __init__(self, program: m.Program, dialect: str = "bascom", switches: str = "",
-                 line_trace: bool = False):
+                 line_trace: bool = False, entry: int | None = None):
         self.program = program
+        self.entry = entry                  # a line the run may start at (CHAIN's)
         self.line_trace = line_trace        # LT_(line, T-state) at each line's start
         self.dialect = dialect
         self.switches = parse_switches(switches)
@@ -176,7 +177,8 @@ class ProgramCompiler:
     def compile(self) -> CompiledProgram:
         program = self.program
         self.data = datastmts.collect_data(program, self.dialect)
-        targets = statements.line_targets(program)
+        targets = statements.line_targets(program) | (
+            {self.entry} if self.entry is not None else set())
         for ln in program.lines:
             if ln.number in targets:
                 self.line_labels[ln.number] = self.em.new_label()
@@ -284,7 +286,9 @@ def _checked_int(fn):
 
 
 def compile_program(program: m.Program, dialect: str = "bascom",
-                    switches: str = "", line_trace: bool = False) -> CompiledProgram:
+                    switches: str = "", line_trace: bool = False,
+                    entry: int | None = None) -> CompiledProgram:
     """``switches``: BASCOM's, e.g. ``'/E/X'`` (ignored by MBASIC); ``line_trace``: the
-    program records the T-state at which each line starts (``Run.line_starts``)."""
-    return ProgramCompiler(program, dialect, switches, line_trace).compile()
+    program records the T-state at which each line starts (``Run.line_starts``);
+    ``entry``: a line the run may start at (``line_labels`` has it: CHAIN's line)."""
+    return ProgramCompiler(program, dialect, switches, line_trace, entry).compile()

@@ -14,7 +14,7 @@ from pathlib import Path
 
 from ..numbers import fin
 from .console import Console
-from .errors import BasicError, NotModelled
+from .errors import BasicError
 
 RECORD = 128                  # a CP/M record
 # MBASIC's default number of files (no /F: at the command line); the BASCOM runtime
@@ -220,18 +220,6 @@ class Files:
             raise BasicError("FF")
         # an open file is not looked for (measured, both: OPEN then KILL is no error)
         path.unlink()
-
-    def chain(self, name: str) -> None:
-        """CHAIN: MBASIC loads NAME (.BAS when no type is given), the BASCOM runtime
-        NAME.COM.  A missing file is File not found (measured, both dialects);
-        running another program from a program is not something retro does."""
-        up = name.strip()
-        if "." not in up:
-            up += ".COM" if self.dialect == "bascom" else ".BAS"
-        if not self.path(up).exists():
-            raise BasicError("FF")
-        raise NotModelled(f"CHAIN to {up}: retro runs one program; chaining to another "
-                          "is not modelled")
 
     def rename(self, old: str, new: str) -> None:
         # both runtimes open the old name, then the new one, before BDOS function 23

@@ -38,12 +38,45 @@ def _kill(c, s: m.Kill):
 
 
 def _chain(c, s: m.Chain):
-    charge(c, "FILE.open", s.name)
-    c.em.emit(f"FILES.chain({_str(c, s.name)})")
+    """CHAIN [MERGE] name [,line][,ALL][,DELETE a-b]: the run goes on in another program
+    (retro/basic/chain.py).  BASCOM's compiler takes only CHAIN name (measured: a line,
+    ALL and MERGE are SN)."""
+    if c.dialect == "bascom" and (s.merge or s.line is not None or s.all or s.delete):
+        raise CompileFault("SN")
+    charge(c, "FILE.open", s.name, s.line)
+    line = _int(c, s.line) if s.line is not None else "None"
+    c.em.emit(f"CHAIN_({_str(c, s.name)}, {line}, {s.all!r}, {s.merge!r}, {s.delete!r})")
 
 
 def _common(c, s: m.Common):
-    """COMMON names what a CHAIN passes on; by itself it does nothing."""
+    """COMMON names what a CHAIN passes on; by itself it does nothing.  The program's
+    COMMON variables, in text order, are the constant ``COMMON_`` of its namespace:
+    (key, is an array) each.  BASCOM's compiler wants every COMMON before the code (CO;
+    measured: DIM may come first, DATA and an assignment may not) and an array in one
+    DIMmed before it (CN)."""
+    if c.dialect == "bascom":
+        before, dims = _statements_before(c, s)
+        if any(not isinstance(t, (m.Dim, m.Common, m.DefType)) for t in before):
+            raise CompileFault("CO")
+        if any(is_array and c.resolve(name)[0] not in dims for name, is_array in s.items):
+            raise CompileFault("CN")
+    kept = c.constants.setdefault("COMMON_", ())
+    c.constants["COMMON_"] = kept + tuple((c.resolve(name)[0], is_array)
+                                          for name, is_array in s.items)
+
+
+def _statements_before(c, s) -> tuple[list, set]:
+    """The statements of the program before ``s`` in the text, and the keys of the
+    arrays their DIMs name."""
+    before, dims = [], set()
+    for line in c.program.lines:
+        for t in line.statements:
+            if t is s:
+                return before, dims
+            before.append(t)
+            if isinstance(t, m.Dim):
+                dims.update(c.resolve(name)[0] for name, _bounds in t.arrays)
+    return before, dims
 
 
 def _rename(c, s: m.Rename):

@@ -325,11 +325,15 @@ class Kill(Stmt):
 @dataclass(slots=True)
 class Chain(Stmt):
     name: Expr
+    merge: bool = False
+    line: Expr | None = None         # where the new program starts (MBASIC)
+    all: bool = False                # ALL: every variable goes on
+    delete: tuple | None = None      # DELETE a-b: (a, b), lines dropped before a MERGE
 
 
 @dataclass(slots=True)
 class Common(Stmt):
-    pass
+    items: list = field(default_factory=list)     # (name, is an array)
 
 
 @dataclass(slots=True)

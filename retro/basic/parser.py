@@ -256,11 +256,30 @@ class _ToModel(Transformer):
     def kill_stmt(self, _k, name):
         return m.Kill(name)
 
-    def chain_stmt(self, _c, _merge, name, *_rest):
-        return m.Chain(name)
+    def chain_stmt(self, _c, merge, name, *rest):
+        args: list = []                      # what follows each comma (None: nothing)
+        for x in rest:
+            if _is_tok(x, "COMMA"):
+                args.append(None)
+            elif x is not None:
+                args[-1] = x.children
+        chain = m.Chain(name, merge is not None)
+        for k, kids in enumerate(args):
+            if not kids:
+                continue
+            if _is_tok(kids[0], "DELETE"):
+                chain.delete = _line_range(kids[1:])
+            elif k == 0:
+                chain.line = kids[0]
+            elif isinstance(kids[0], m.Var) and kids[0].name == "ALL" and len(kids) == 1:
+                chain.all = True
+            else:
+                raise ValueError("CHAIN's options are [line][,ALL][,DELETE a-b]")
+        return chain
 
-    def common_stmt(self, _c, *_items):
-        return m.Common()
+    def common_stmt(self, _c, *items):
+        return m.Common([(str(it.children[0]), it.children[1] is not None)
+                         for it in items if not _is_tok(it, "COMMA")])
 
     def name_stmt(self, _n, old, word, new):
         if word.value != "AS":
@@ -383,6 +402,34 @@ class _ToModel(Transformer):
 
     def width_stmt(self, _w, width):
         return m.Width(width)
+
+
+def _line_range(items) -> tuple[int, int]:
+    """DELETE's ``a-b``, ``a``, ``-b`` or ``a-``, as lexed: line numbers, a MINUS, or a
+    negated number (``-300``)."""
+    numbers: list = []
+    for x in items:
+        if _is_tok(x, "LINENUM"):
+            numbers.append(int(x.value))
+        elif _is_tok(x, "MINUS"):
+            numbers.append("-")
+        elif isinstance(x, m.Unary) and x.op == "-" and isinstance(x.operand, m.Num):
+            numbers += ["-", int(x.operand.value)]
+        elif isinstance(x, m.Num) and x.kind == "int":
+            numbers.append(int(x.value))
+        else:
+            raise ValueError("DELETE takes line numbers")
+    if numbers == [] or numbers.count("-") > 1:
+        raise ValueError("DELETE takes a-b")
+    if "-" not in numbers:
+        if len(numbers) != 1:
+            raise ValueError("DELETE takes a-b")
+        return numbers[0], numbers[0]
+    k = numbers.index("-")
+    lo, hi = numbers[:k], numbers[k + 1:]
+    if len(lo) > 1 or len(hi) > 1:
+        raise ValueError("DELETE takes a-b")
+    return (lo[0] if lo else 0), (hi[0] if hi else 65529)
 
 
 def _is_tok(x, type_=None) -> bool:

@@ -15,7 +15,7 @@ from ..machine.errors import MachineFault
 from ..numbers import fin, mathb, mathfn, mbf, using
 from ..numbers.errors import DivisionByZero, IllegalFunctionCall, MathError, Overflow
 from ..record import Record
-from . import arrays, loopcost, memory, ops, sngcost
+from . import arrays, chain, loopcost, memory, ops, sngcost
 from .arrays import BasicArray
 from .console import Console, UserBreak
 from .errors import (
@@ -82,7 +82,7 @@ class Outcome(Record):
 
 class Run:
     def __init__(self, compiled: CompiledProgram, dialect: str, console: Console,
-                 machine=None, max_tstates: int | None = None, drive=None):
+                 machine=None, max_tstates: int | None = None, drive=None, files=None):
         # Long on purpose: every attribute of a run and every name of its namespace is
         # declared here, once (none appears on the fly).
         self.compiled = compiled
@@ -104,7 +104,9 @@ class Run:
         self.resume_stmt = 0
         self.tron = False
         self.option_base_set = False
-        self.files = Files(drive, dialect)
+        self.files = files if files is not None else Files(drive, dialect)
+        self.start = compiled.start_label   # where the run starts (CHAIN's line)
+        self.source_text: str | None = None   # the BASIC text, for CHAIN MERGE
         self.pinned: dict[int, tuple] = {}     # VARPTR'd variables: address -> (name, type)
         ns: dict = {}
         self.ns = ns
@@ -132,7 +134,7 @@ class Run:
             OPTBASE_=self._option_base, TRACE_=self._trace, TRON_=False, WAIT_=self._wait,
             WIDTH_=self._width, VARPTR_=self._varptr, F_USR=self._usr,
             CLEAR_=self._clear, NULLS_=self._nulls, SLIM=self._stack_levels(compiled),
-            STACKFULL=self._stack_full,
+            STACKFULL=self._stack_full, CHAIN_=partial(chain.request, self),
             F_LPOS=lambda _x=0: 1,
             ONK=self._onk, FORPUSH=self._forpush, NEXTSLOW=self._nextslow, CALL=self._call,
             OUTP=self._out, POKE_=self._poke, RANDOMIZE_=self._randomize, RND=self.rnd.rnd,
@@ -217,7 +219,7 @@ class Run:
 
     def _loop(self) -> None:
         blocks = self.ns[BLOCKS]
-        b = self.compiled.start_label
+        b = self.start
         while True:
             try:
                 while True:
@@ -231,6 +233,27 @@ class Run:
                 b = self._trapped(err, b)
 
     def run(self) -> Outcome:
+        while True:
+            try:
+                return self._run_once()
+            except chain.ChainRequest as req:
+                try:
+                    chain.go_on(self, req)
+                    continue
+                except BasicError as err:     # e.g. the line to start at is not there
+                    self._report(err, None)
+                    return Outcome("error", None, self._error_text(err, None))
+                except NotModelled as nm:
+                    self.con.flush()
+                    return Outcome("unmodelled", None, str(nm))
+                except chain.CommonMismatch:
+                    self.files.close_all()
+                    self.con.write("COMMON mismatch")   # measured: and the run ends
+                    self.con.newline()
+                    self.con.flush()
+                    return Outcome("end")
+
+    def _run_once(self) -> Outcome:
         for message in self.compiled.load_messages:   # MBASIC's, as it loaded the lines
             self.con.write(message)
             self.con.newline()
@@ -264,7 +287,9 @@ class Run:
             line = err.line if err.line is not None else self._line_of(err)
             self._report(err, line)
             return Outcome("error", line, self._error_text(err, line))
-        except NotModelled as nm:           # e.g. CHAIN to a program that exists
+        except chain.ChainRequest:
+            raise
+        except NotModelled as nm:           # e.g. CHAIN to a tokenized program
             self.con.flush()
             return Outcome("unmodelled", self._line_of(nm), str(nm))
         except BrokenPipeError:

@@ -1,0 +1,2 @@
+10 PRINT A;B$;C(2);D%
+20 PRINT "END"

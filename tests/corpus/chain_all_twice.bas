@@ -1,0 +1,2 @@
+10 A=4:B$="KEEP"
+20 CHAIN "T",,ALL

@@ -1,0 +1,4 @@
+10 COMMON X()
+20 DIM X(3)
+30 X(1)=5
+40 CHAIN "T"

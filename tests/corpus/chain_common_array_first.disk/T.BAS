@@ -1,0 +1,3 @@
+10 DIM X(3)
+20 COMMON X()
+30 PRINT X(1)

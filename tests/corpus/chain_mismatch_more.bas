@@ -1,0 +1,3 @@
+10 COMMON A
+20 A=1
+30 CHAIN "T"

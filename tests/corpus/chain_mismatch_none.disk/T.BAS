@@ -1,0 +1,1 @@
+10 PRINT "NO COMMON";A

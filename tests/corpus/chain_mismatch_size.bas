@@ -1,0 +1,3 @@
+10 COMMON A,B
+20 A=1:B=2
+30 CHAIN "T"

@@ -1,0 +1,3 @@
+10 COMMON A$
+20 A$="S"
+30 CHAIN "T"

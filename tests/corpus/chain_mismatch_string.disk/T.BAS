@@ -1,0 +1,2 @@
+10 COMMON X%,Y%
+20 PRINT X%;Y%

@@ -1,0 +1,3 @@
+10 COMMON A
+20 A=4
+40 CHAIN "T",99

@@ -1,0 +1,2 @@
+10 A=3:B$="X"
+20 CHAIN "THREE"

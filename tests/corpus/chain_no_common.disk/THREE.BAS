@@ -1,0 +1,2 @@
+10 PRINT "THREE";A;"[";B$;"]"
+20 CHAIN "FOUR"
