@@ -177,3 +177,24 @@ def test_with_stdout_redirected_at_a_terminal_the_prompt_appears(tmp_path):
     out = transcript.read_text()
     assert out.startswith("INPUT 2*ZETA*WN, WN^2\n? 1,100\nYMAG =")    # the typed line kept
     assert "\nretro: the input ran out" in term.text
+
+
+def test_a_ctrl_c_while_the_arm_is_built_waits_until_it_is_built():
+    """The default arm is built at the first OUT (importing numpy): a ^C then must not
+    leave a half-built arm (or a half-imported numpy) to the recordings that follow."""
+    import os
+
+    from retro.machine.plantlink import LazyArm
+
+    class Built:
+        value = 42
+
+    def build():
+        os.kill(os.getpid(), signal.SIGINT)           # ^C in the middle of the build
+        time.sleep(0.05)
+        return Built()
+
+    arm = LazyArm(build)
+    with pytest.raises(KeyboardInterrupt):
+        arm.value
+    assert arm.built and arm.value == 42

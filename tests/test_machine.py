@@ -197,3 +197,14 @@ def test_the_machine_owns_the_clock_and_a_run_counts_on_it():
     assert m.clock.seconds() == m.clock.tstates / 1e6
     with pytest.raises(ValueError, match="above 0 Hz"):
         Clock(0)
+
+
+@pytest.mark.parametrize("dialect, out", [("bascom", "\nType Mismatch at address 4010\n\n"),
+                                          ("mbasic", "Type mismatch in 20\n")])
+def test_a_string_passed_to_a_routine_is_the_dialects_type_mismatch(tmp_path, dialect, out):
+    """The machine refuses a string argument (MachineFault TM); the run reports it as the
+    dialect does, through the compiled code's direct CALL (runtime.Run._caller)."""
+    prog = tmp_path / "s.bas"
+    prog.write_text('10 A$="X"\n20 CALL AXIS(A$, B%)\n30 PRINT "NO"\n')
+    status, text = run_basic(prog, dialect)
+    assert (status, text) == (1, out)

@@ -136,7 +136,7 @@ class Run:
             CLEAR_=self._clear, NULLS_=self._nulls, SLIM=self._stack_levels(compiled),
             STACKFULL=self._stack_full, CHAIN_=partial(chain.request, self),
             F_LPOS=lambda _x=0: 1,
-            ONK=self._onk, FORPUSH=self._forpush, NEXTSLOW=self._nextslow, CALL=self._call,
+            ONK=self._onk, FORPUSH=self._forpush, NEXTSLOW=self._nextslow, CALL=self._caller(),
             OUTP=self._out, POKE_=self._poke, RANDOMIZE_=self._randomize, RND=self.rnd.rnd,
             F_PEEK=self._peek, F_INP=self._inp, F_POS=lambda _x=0: console.pos(),
             # FRE: no BASIC heap to measure; the figure BASCOM printed as "Bytes Free"
@@ -795,6 +795,25 @@ class Run:
         self.data_ptr = next((i for i, d in enumerate(data) if d[0] >= line), len(data))
 
     # -- the machine
+    def _caller(self):
+        """The compiled code's ``CALL``: a routine the machine has goes to it directly
+        (TEACH makes 51,106 CALLs: one Python call fewer each); any other name, and no
+        machine, through ``_call``."""
+        machine = self.machine
+        if machine is None:
+            return self._call
+        routines, call, run = machine.routines, machine.call, self
+
+        def call_(name: str, values: tuple, keys: tuple, types: tuple, line: int,
+                  where=None):
+            if name in routines:
+                try:
+                    return call(name, values, keys, types, run)
+                except MachineFault as fault:     # as _call reports it
+                    raise BasicError(fault.code) from None
+            return run._call(name, values, keys, types, line, where)
+        return call_
+
     def _call(self, name: str, values: tuple, keys: tuple, types: tuple, line: int,
               where=None):
         if self.machine is None or not self.machine.has(name):

@@ -34,7 +34,7 @@ class LazyArm:
             raise AttributeError(name)
         arm = self.__dict__["_arm"]
         if arm is None:
-            arm = self.__dict__["_arm"] = self.__dict__["_build"]()
+            arm = _whole(self.__dict__, self.__dict__["_build"])
         value = getattr(arm, name)
         if callable(value) and hasattr(value, "__self__"):
             self.__dict__[name] = value          # a bound method: the next call is direct
@@ -43,6 +43,30 @@ class LazyArm:
     @property
     def built(self) -> bool:
         return self._arm is not None
+
+
+def _whole(into: dict, build):
+    """``into["_arm"] = build()`` with ^C held until it is done, then let through: a ^C
+    in the middle of importing numpy leaves a half-imported numpy, and the recordings
+    of the interrupted run (which go on to use the arm) would fail on it."""
+    import threading
+    if threading.current_thread() is not threading.main_thread():
+        into["_arm"] = arm = build()
+        return arm
+    import signal
+    caught = []
+    old = signal.signal(signal.SIGINT, lambda *_: caught.append(True))
+    try:
+        into["_arm"] = arm = build()
+    finally:
+        if old is not None:
+            signal.signal(signal.SIGINT, old)
+    if caught and callable(old):
+        old(signal.SIGINT, None)          # Python's handler: KeyboardInterrupt, now
+    elif caught and old == signal.SIG_DFL:
+        import os
+        os.kill(os.getpid(), signal.SIGINT)
+    return arm
 
 
 class PlantLink:
