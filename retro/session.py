@@ -168,10 +168,7 @@ class Session:
             run = self.basic_run
             outcome = run.run()
             tstates, line_starts, stamps = run.tstates, run.line_starts, self.console.stamps
-        # a second ^C must not lose the recordings (with none asked for, nothing to
-        # hold ^C for: importing signal alone, its enums, was 4 % of retro's start-up)
-        spec = self.spec
-        with _sigint_deferred(bool(spec.recorders or spec.sample_ms or spec.tail_s)):
+        with _sigint_deferred():               # a second ^C must not lose the recordings
             self.result = Result(self.stdout.getvalue() if self._captured else None,
                                  outcome, tstates, self.spec.hz,
                                  events=self.machine.bus.events, arm=self.arm,
@@ -330,16 +327,11 @@ def _terminal(console, stdout) -> None:
 class _sigint_deferred:
     """While the run's records are written, ^C waits; it is raised after them."""
 
-    def __init__(self, needed: bool = True):
-        self.needed = needed
-
     def __enter__(self):
-        self.caught = False
-        self.old = None
-        if not self.needed:
-            return self
         import signal
         import threading
+        self.caught = False
+        self.old = None
         if threading.current_thread() is threading.main_thread():
             def hold(_signum, _frame):
                 self.caught = True
@@ -347,8 +339,8 @@ class _sigint_deferred:
         return self
 
     def __exit__(self, *exc):
+        import signal
         if self.old is not None:
-            import signal
             signal.signal(signal.SIGINT, self.old)
         if self.caught and exc[0] is None:
             raise KeyboardInterrupt

@@ -25,12 +25,10 @@ def directory() -> Path | None:
 
 
 def stamp(sub: str, keep) -> list[str]:
-    """``sub/name:size:mtime`` of each file of ``retro/sub`` whose name ``keep(name)``
-    accepts, by name (os.scandir: no Path per file, every start-up stamps ~100)."""
+    """``name:size:mtime`` of each file of ``retro/sub`` for which ``keep(path)`` holds."""
     parts = []
-    with os.scandir(ROOT / sub) as it:
-        entries = sorted((e.name, e) for e in it if keep(e.name))
-    for name, e in entries:
-        st = e.stat()
-        parts.append(f"{sub}/{name}:{st.st_size}:{st.st_mtime_ns}")
+    for p in sorted((ROOT / sub).iterdir()):
+        if keep(p):
+            st = p.stat()
+            parts.append(f"{sub}/{p.name}:{st.st_size}:{st.st_mtime_ns}")
     return parts

@@ -23,9 +23,8 @@ RECORD = 128                  # a CP/M record
 MAX_FILES = {"mbasic": 3, "bascom": 254}
 EMPTY = 0xE5                  # what CP/M's freshly formatted sectors hold
 _CH = r"[A-Z0-9$&#%'()\-@^{}~!_]"
-# CP/M keeps the first 8 characters of the name and 3 of the type (compiled at first
-# use, by re's own cache: not at start-up, for programs without files)
-_NAME = rf"^(?:[A-P]:)?({_CH}{{1,8}}){_CH}*(?:\.({_CH}{{0,3}}){_CH}*)?$"
+# CP/M keeps the first 8 characters of the name and 3 of the type
+_NAME = re.compile(rf"^(?:[A-P]:)?({_CH}{{1,8}}){_CH}*(?:\.({_CH}{{0,3}}){_CH}*)?$")
 
 
 class _Sink(io.StringIO):
@@ -146,7 +145,7 @@ class Files:
     # -- names
     def path(self, name: str) -> Path:
         up = name.strip().upper()
-        m = re.match(_NAME, up)
+        m = _NAME.match(up)
         if not m:
             raise BasicError("NM")
         base = m.group(1) + ("." + m.group(2) if m.group(2) else "")

@@ -37,6 +37,7 @@ import math
 from functools import lru_cache
 
 from ..numbers import errors, fout, mathb, mathfn, mbf, sng
+from . import sngfast
 from .loopcost import _fadd, _mbf
 from .timing import load
 
@@ -45,24 +46,9 @@ LINE2 = _P["LET.sng"] + 2 * _P["load.sng"]   # C=A op B less the operation
 LINE1 = _P["LET.sng"] + _P["load.sng"]       # C=F(A) less the function
 
 
-def _groups() -> dict[str, dict[str, int]]:
-    """The ``rt.NAME.`` rows by prefix, in one pass over the profile (not one per table
-    at import)."""
-    out: dict[str, dict[str, int]] = {}
-    for k, v in _P.costs.items():
-        if k.startswith("rt."):
-            dot = k.find(".", 3)
-            if dot > 0:
-                out.setdefault(k[:dot + 1], {})[k[dot + 1:]] = v
-    return out
-
-
-_GROUPS = _groups()
-
-
 def _coef(prefix: str) -> dict[str, int]:
-    """The ``prefix`` rows (``rt.NAME.``) of the profile, the prefix taken off."""
-    return dict(_GROUPS.get(prefix, {}))
+    n = len(prefix)
+    return {k[n:]: v for k, v in _P.costs.items() if k.startswith(prefix)}
 
 
 def _mant(b) -> int:
@@ -184,6 +170,7 @@ def _safe(op, a, b):
 
 
 _sadd, _ssub, _smul, _sdiv = mbf.sadd, mbf.ssub, mbf.smul, mbf.sdiv
+_fast_add, _fast_poly = sngfast.add, sngfast.poly
 _LO2, _HI2, _SPLIT, _SPLIT25, _tie = sng._LO2, sng._HI2, sng._SPLIT, sng._SPLIT25, sng._tie
 
 
@@ -204,6 +191,10 @@ class _Costed:
     # each operation's _safe written out: a call less per operation
     def add(self, a, b):
         self.na += 1
+        got = _fast_add(a, b, False)
+        if got is not None:
+            self.t += got[1] - LINE2
+            return got[0]
         try:
             r = _sadd(a, b)
         except errors.MathError as e:
@@ -218,6 +209,10 @@ class _Costed:
         self.ns += 1
         if self.whole is None and b == int(b):
             self.whole = b
+        got = _fast_add(-b, a, True) if b else None
+        if got is not None:
+            self.t += got[1] - LINE2
+            return got[0]
         try:
             r = _ssub(a, b)
         except errors.MathError as e:
@@ -293,6 +288,10 @@ class _Costed:
         n = len(coeffs) - 1
         self.nm += n
         self.na += n
+        got = _fast_poly(x, coeffs)
+        if got is not None:
+            self.t += got[1] - 2 * n * LINE2
+            return got[0]
         t = self.t - 2 * n * LINE2
         xm = int(abs(_frexp(x)[0]) * 16777216.0) if x else 0
         xneg, xpos = x < 0, x > 0
@@ -466,12 +465,13 @@ def fout_features(x: float) -> dict[str, int]:
     up = down = muls = 0
     if ax >= fout._S_HI:
         while ax >= fout._S_HI:
-            muls += div_line(ax, 10.0)
-            ax = fout.div10(ax)
+            q = fout.div10(ax)
+            muls += _div_fast(ax, 10.0, q)          # div_line without its dict
+            ax = q
             down += 1
     else:
         while ax < fout._S_LO:
-            muls += mul_line(ax, 10.0)
+            muls += _mul_fast(ax, 10.0)             # mul_line without its dict
             ax = fout.mul10(ax)
             up += 1
     digits = fout.sng_digits(abs(x))[0]
@@ -617,6 +617,7 @@ def _refresh() -> None:
     _D_ZERO, _D_BASE, _D_BIT, _D_BELOW, _D_NEG = (
         d("zero"), d("base"), d("bit"), d("below"), d("neg"))
     _M_BYTE2, _M_BYTE3 = _M_BASE + 2 * _M_BYTE, _M_BASE + 3 * _M_BYTE
+    sngfast.bind(globals())
 
 
 # the alignment before FADD's add (UNPACK, SHIFTR, MOV ORA LXI JP) by the shift n
