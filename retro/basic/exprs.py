@@ -71,6 +71,8 @@ class ExprCompiler:
         if have == want and not (want == "int" and self._maybe_float(c)):
             return c
         fn = {"int": ops.to_i, "sng": ops.to_s, "dbl": ops.to_d}[want]
+        if want == "int" and self.prog.dialect == "bascom" and "T" in self.prog.switches:
+            fn = ops.to_i_floor             # /T: INT, not rounding (runtime.py too)
         if c.const is not NOCONST:
             folded = self._fold(fn, (c.const,), want)
             if folded is not None:

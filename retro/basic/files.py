@@ -49,8 +49,8 @@ class SeqOut:
 
 
 class SeqIn:
-    def __init__(self, path: Path):
-        raw = path.read_bytes()
+    def __init__(self, path: Path | None):
+        raw = path.read_bytes() if path is not None else b""
         end = raw.find(b"\x1a")
         self.text = (raw if end < 0 else raw[:end]).decode("latin-1")
         self.size = len(raw)
@@ -193,6 +193,10 @@ class Files:
             path.write_bytes(b"")
         elif mode == "I":
             if not path.exists():
+                if self.dialect == "bascom":
+                    # the runtime's file stays open on nothing (measured: OPEN it again
+                    # is File Already Open, INPUT # Input Past End, EOF -1, until CLOSE)
+                    self.open_files[n] = SeqIn(None)
                 raise BasicError("FF")
             f = SeqIn(path)
         else:

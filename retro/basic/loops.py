@@ -196,8 +196,11 @@ def _for(c, s: m.For):
     else:
         exit_code = str(exit_label)
     em.flush()
-    em.emit(f"if {_done(names, var)}:")
-    em.emit(f"    {STACK}.pop(); return {exit_code}")
+    if not (c.dialect == "bascom" and "T" in c.switches):
+        # /T (BASIC-80 4.51's conventions): the body runs once before any test
+        # (measured: FOR I=1 TO 0 prints I=1, then I is 2)
+        em.emit(f"if {_done(names, var)}:")
+        em.emit(f"    {STACK}.pop(); return {exit_code}")
     body = em.new_label()
     names["body"] = body
     em.place(body)

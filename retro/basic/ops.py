@@ -233,6 +233,12 @@ def f_sgn(x):
     return (x > 0) - (x < 0)
 
 
+def to_i_floor(x):
+    """BASCOM's /T (BASIC-80 4.51 conventions): a number made an integer is INT of it,
+    not rounded (measured: B%=-1.5 is -2, CINT(2.7) 2, X(1.7) is X(1), 7.9\\2 is 3)."""
+    return x if type(x) is int else to_i(f_int(x))
+
+
 def f_int(x):
     t = type(x)
     if t is int:

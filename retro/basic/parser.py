@@ -297,7 +297,7 @@ class _ToModel(Transformer):
 
     # -- control
     def if_stmt(self, _if, cond, _then, then, _else, orelse):
-        return m.If(cond, then, orelse)
+        return m.If(cond, [] if then is None else then, orelse)
 
     def if_goto_stmt(self, _if, cond, _goto, line, _else, orelse):
         return m.If(cond, line.value, orelse)

@@ -184,6 +184,8 @@ class Run:
                       # BASCOM: an EXP overflow, a 0^-1 stop the program
                       EXP=ns["REXP"], POW=ns["RPOW"])
             ns.update(sngcost.shared_functions(ns))     # a value the costing computed
+        if dialect == "bascom" and "T" in compiled.switches:
+            ns.update(TO_I=ops.to_i_floor, F_CINT=ops.to_i_floor)   # /T: INT, not rounding
         if dialect == "bascom" and "D" in compiled.switches:
             checked_ops = ops.bascom_checked_int_ops()
             ns.update(checked_ops)

@@ -1,0 +1,2 @@
+10 PRINT "HI"
+40 IF X THEN

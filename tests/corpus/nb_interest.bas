@@ -1,0 +1,6 @@
+10 P#=1000#:R#=.065#
+20 FOR Y%=1 TO 10
+30 P#=P#*(1#+R#)
+40 PRINT Y%;:PRINT USING "$$#####.##";P#
+50 NEXT
+60 PRINT P#

@@ -1,0 +1,6 @@
+10 LINE INPUT "NAME? ";N$
+20 PRINT "HELLO, ";N$;"!"
+30 LINE INPUT L$
+40 PRINT LEN(L$);"[";L$;"]"
+50 INPUT "AGE";A%
+60 PRINT N$;" IS";A%

@@ -1,0 +1,3 @@
+10 OPEN "O",#1,"T.DAT"
+20 PRINT #1,"HELLO"
+30 INPUT #1,A$

@@ -1,0 +1,3 @@
+10 DIM A(10)
+20 DIM A(20)
+30 PRINT "X"

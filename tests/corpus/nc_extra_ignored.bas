@@ -1,0 +1,4 @@
+10 INPUT "X,Y";X,Y
+20 PRINT X*Y
+30 INPUT "S";S$
+40 PRINT "[";S$;"]"

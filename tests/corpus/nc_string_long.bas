@@ -1,0 +1,5 @@
+10 A$="X"
+20 FOR I=1 TO 9
+30 A$=A$+A$
+40 PRINT LEN(A$);
+50 NEXT

@@ -1,0 +1,4 @@
+10 A$="SAY ""HI""":B=-1.5:C%=7
+20 WRITE A$,B,C%
+30 WRITE
+40 PRINT A$
