@@ -28,10 +28,6 @@ CASES = sorted(p.stem for p in CORPUS.glob("*.bas"))
 # Cases where retro still differs from the real binary, and why (strict: a case that
 # starts to pass must leave this list).
 KNOWN = {
-    ("math_sin_bytes", "mbasic"): "MKS$ of a zero result keeps the FAC's leftover "
-                                  "mantissa bytes (SIN(0) gives 0,0,192,0); not modelled",
-    ("math_log_grid", "mbasic"): "MKS$(LOG(1)) keeps the FAC's leftover mantissa bytes "
-                                 "(0,0,128,0); not modelled",
     ("math_dbl_bytes", "mbasic"): "MKD$ of a zero result keeps the FAC's leftover "
                                   "mantissa bytes (LOG(1#)); not modelled",
     ("mem_gosub_mbasic_plain", "bascom"): "without /E the real GOSUB has no stack check: "
@@ -40,17 +36,23 @@ KNOWN = {
                                           "line 12505' after 19400; retro stops where the "
                                           "stack meets the code (level 19418, "
                                           "bascomstr.gosub_levels) with ERR 0",
-    ("bascom_fold_more", "mbasic"): "MKS$ of a zero quotient keeps the FAC's leftover "
-                                    "mantissa bytes (0,0,32,0); not modelled",
     ("bascom_val_bytes", "mbasic"): "MKD$ of VAL(\"00.0E-20\"), a zero, keeps the FAC's "
                                     "leftover mantissa bytes; not modelled",
-    ("nu_math_cos_sng_bits", "mbasic"): "MKS$ of TAN(0), a zero, keeps the FAC's leftover "
-                                        "mantissa byte (1,0,0,0); not modelled",
-    ("tiny_quotients", "mbasic"): "results near 2^-128: MKS$ of a zero keeps the FAC's "
-                                  "leftover bytes, a product of exponent byte 1; not "
-                                  "modelled",
     ("tiny_quotients", "bascom"): "results near 2^-128 (exponent byte 1 and below) and "
                                   "zeros' leftover bytes; not modelled",
+    ("lm_zero_bytes_more", "mbasic"): "zeros' leftover bytes after constant folding "
+                                      "(1.5-1.5), INT/FIX, EXP's underflow, VAL and a "
+                                      "zero integer made single; not modelled",
+    ("lm_zero_bytes_more", "bascom"): "zeros' leftover bytes of BASCOM's constant "
+                                      "folding (1.5-1.5 keeps 0,0,192); not modelled",
+    ("lm_clear2", "bascom"): "CLEAR in a subroutine: the real RETURN then ends the "
+                             "program silently; retro's BASCOM still returns",
+    ("lm_fnrecur", "bascom"): "BASCOM's compiler refuses a DEF FN that uses itself (UF, "
+                              "SN); retro compiles it",
+    ("lm_fre1", "bascom"): "BASCOM's string space (FRE(\"\")) is off by 2 here; not "
+                           "modelled",
+    ("lm_hexneg", "bascom"): "BASCOM's HEX$ of -32768.4 and 65535.4 (Overflow); not "
+                             "modelled",
     ("lm_dim2", "bascom"): "BASCOM's compiler adds SN after BS at PRINT M(1) and reports "
                            "ND for an undimensioned X(11); not modelled",
     ("lm_intdiv", "bascom"): "BASCOM's compiler stops reporting after the OV of 40000\\2 "

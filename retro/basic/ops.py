@@ -12,8 +12,9 @@ below accept that.  Compiled BASCOM code wraps integers silently.
 
 from __future__ import annotations
 
-from ..numbers import dblb, fin, fout, mathb, mathfn, mbf
+from ..numbers import dblb, fac, fin, fout, mathb, mathfn, mbf
 from ..numbers.errors import MathError, Overflow
+from ..numbers.fac import SZero
 from ..numbers.values import to_d, to_i, to_s  # noqa: F401  (ops.to_i etc.)
 from .errors import BasicError
 from .names import builtin
@@ -28,7 +29,7 @@ def fmt(x) -> str:
     t = type(x)
     if t is int:
         return fout.str_int(x)
-    if t is float:
+    if t is float or t is SZero:
         return fout.str_sng(x)
     return fout.str_dbl(x)
 
@@ -36,7 +37,7 @@ def fmt(x) -> str:
 def fmt_bascom(x) -> str:
     """fmt as the BASCOM runtime prints: a double scaled down by 0.1 (fout.dbl_digits)."""
     t = type(x)
-    if t is int or t is float:
+    if t is int or t is float or t is SZero:
         return fmt(x)
     return fout.str_dbl(x, True)
 
@@ -87,15 +88,20 @@ class Arith:
         m = mathb if self.dialect == "bascom" else mathfn   # BASLIB's own math routines
         # BASLIB's doubles share an extension byte across operations: one per run
         d = dblb.Doubles() if self.dialect == "bascom" else mbf
-        raw = {"SADD": mbf.sadd, "SSUB": mbf.ssub, "SMUL": mbf.smul, "SDIV": mbf.sdiv,
+        # MBASIC's single zeros keep the FAC's other bytes (retro.numbers.fac)
+        s = mbf if self.dialect == "bascom" else fac
+        raw = {"SADD": s.sadd, "SSUB": s.ssub, "SMUL": s.smul, "SDIV": s.sdiv,
                "DADD": d.dadd, "DSUB": d.dsub, "DMUL": d.dmul, "DDIV": d.ddiv,
                "POW": m.spow, "SQR": m.ssqr, "SIN": m.ssin, "COS": m.scos,
                "TAN": m.stan, "ATN": m.satn, "EXP": m.sexp, "LOG": m.slog}
+        if self.dialect == "mbasic":
+            raw.update(mathfn.FAC_FUNCTIONS)
         one_arg = {"SQR", "SIN", "COS", "TAN", "ATN", "EXP", "LOG"}
         ns = {k: (self.soft1 if k in one_arg else self.soft2)(v) for k, v in raw.items()}
         ns.update(("R" + k, v) for k, v in raw.items())
         ns.update({
-            "SNEG": mbf.sneg, "DNEG": mbf.dneg,
+            # NEG flips the sign bit of a zero too, in both (measured: lm_zero_bytes)
+            "SNEG": fac.neg, "DNEG": mbf.dneg,
             "TO_S": to_s, "TO_D": to_d, "TO_I": to_i, "FMT": fmt,
             "IDIV": _int2(mbf.idiv), "IMOD": _int2(mbf.imod),
         })
@@ -132,7 +138,7 @@ def _mbasic_int_ops(sadd, ssub, smul) -> dict:
     def INEG(a):
         if type(a) is int:
             return -a if a != -32768 else 32768.0
-        return mbf.sneg(a)
+        return fac.neg(a)
     return {"IADD": IADD, "ISUB": ISUB, "IMUL": IMUL, "INEG": INEG}
 
 
@@ -224,7 +230,7 @@ def f_abs(x):
     t = type(x)
     if t is int:
         return x if x >= 0 else (-x if x != -32768 else 32768.0)
-    if t is float:
+    if t is float or t is SZero:
         return x if x >= 0 else mbf.sneg(x)
     return x if x >= 0 else mbf.dneg(x)
 
@@ -243,7 +249,7 @@ def f_int(x):
     t = type(x)
     if t is int:
         return x
-    if t is float:
+    if t is float or t is SZero:
         return mbf.int_s(x)
     return mbf.int_d(x)
 
@@ -252,7 +258,7 @@ def f_fix(x):
     t = type(x)
     if t is int:
         return x
-    if t is float:
+    if t is float or t is SZero:
         return mbf.fix_s(x)
     return mbf.fix_d(x)
 
@@ -359,14 +365,21 @@ def f_val(s: str):
     """VAL: a double in both dialects, every digit kept (FIN entered at FINDBL):
     measured, ``VAL("1.1")/3`` prints .3666666666666667 in MBASIC and BASCOM, and
     ``MKD$(VAL(S$))`` is the whole double (tests/corpus/bascom_val_bytes, _read_bytes,
-    val_is_double); a single takes it rounded (``A=VAL(S$)``)."""
-    return to_d(fin.val(s))
+    val_is_double); a single takes it rounded (``A=VAL(S$)``).  An octal constant with
+    an 8 or 9 is a Syntax error in MBASIC (measured: VAL("&O9"), lm_valodd)."""
+    try:
+        return to_d(fin.val(s))
+    except ValueError:
+        raise BasicError("SN") from None
 
 
 def f_val_bascom(s: str):
     """BASCOM's VAL: as f_val, the double scaled by 0.1 (fin._fin's ``tenth``);
-    measured with MKD$ and MKS$ on 210 strings."""
-    return to_d(fin.val(s, True))
+    measured with MKD$ and MKS$ on 210 strings.  VAL("&O9") is 0 there (measured)."""
+    try:
+        return to_d(fin.val(s, True))
+    except ValueError:
+        return to_d(0)
 
 
 def _whole(x) -> int:
@@ -531,7 +544,7 @@ def bascom_double_effects(doubles) -> dict:
         # every subscript A%(I) comes here: a whole single in range is its own CINT
         # (mbf.cint_s's first test, written out), without two more calls
         t = type(x)
-        if t is float:
+        if t is float or t is SZero:
             if -32768.0 <= x < 32768.0:
                 n = int(x)
                 if n == x:

@@ -481,9 +481,11 @@ class Run:
         self.files.close_all()
         if self.dialect == "bascom":
             self.strings.clear(sum(type(e) is int for e in ns[STACK]))
-        elif self.strings is not None:
-            self.strings.clear()
-            self.ns["MADE_"].clear()
+        else:
+            ns[STACK].clear()       # MBASIC's CLEAR resets the stack: a RETURN after it
+            if self.strings is not None:    # has no GOSUB (measured: lm_clear2)
+                self.strings.clear()
+                self.ns["MADE_"].clear()
 
     def _nulls(self, n: int) -> int:
         if not 0 <= n <= 255:

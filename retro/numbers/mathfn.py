@@ -29,7 +29,7 @@ from __future__ import annotations
 
 import math
 
-from . import errors, mbf
+from . import errors, fac, mbf
 from .sng import _HI2, _LO2, _SPLIT, _SPLIT25, _tie
 from .sng import sadd as _sadd
 from .sng import smul as _smul
@@ -181,6 +181,34 @@ class _Fast:
 _FAST = _Fast()
 
 
+class _FacFast(_Fast):
+    """_Fast with MBASIC's zeros that keep the FAC's bytes (retro.numbers.fac)."""
+
+    __slots__ = ()
+
+    def __init__(self) -> None:
+        self.add, self.sub, self.mul, self.div = fac.sadd, fac.ssub, fac.smul, fac.sdiv
+
+
+class _FacRun(_Run):
+    __slots__ = ()
+
+    def add(self, a: float, b: float) -> float:
+        return self._soft(fac.sadd, a, b)
+
+    def sub(self, a: float, b: float) -> float:
+        return self._soft(fac.ssub, a, b)
+
+    def mul(self, a: float, b: float) -> float:
+        return self._soft(fac.smul, a, b)
+
+    def div(self, a: float, b: float) -> float:
+        return self._soft(fac.sdiv, a, b)
+
+
+_FAC_FAST = _FacFast()
+
+
 def _evaluate(body, *args) -> float:
     try:
         return body(_FAST, *args)
@@ -193,9 +221,22 @@ def _evaluate(body, *args) -> float:
     return run.result(body(run, *args))
 
 
+def _evaluate_fac(body, *args) -> float:
+    """_evaluate with MBASIC's zeros (the interpreter's own run of the functions)."""
+    try:
+        return body(_FAC_FAST, *args)
+    except _Again:
+        pass
+    except errors.MathError as e:
+        if e.fatal:
+            raise
+    run = _FacRun()
+    return run.result(body(run, *args))
+
+
 def _poly(run: _Run, x: float, coeffs: tuple[float, ...]) -> float:
     # POLY: Horner, acc = x*acc (x in the registers), then acc = c + acc
-    if run is _FAST:
+    if run is _FAST or run is _FAC_FAST:
         return _poly_fast(x, coeffs)
     own = getattr(run, "poly", None)          # a run that does POLY itself (costed)
     if own is not None:
@@ -500,3 +541,18 @@ class Rnd:
         s = seed & 0xFFFF
         self._x = bytes((self._x[0], s & 0xFF, s >> 8, self._x[3]))
         self.rnd(_ONE)
+
+
+# MBASIC's own run of the functions: its zeros keep the FAC's bytes (retro.numbers.fac);
+# LOG(1) is 0 with the bytes 0,0,128 (measured), SIN of a zero is that zero, TAN of one
+# is SIN/COS with COS's bytes.
+FAC_FUNCTIONS = {
+    "POW": lambda x, y: _evaluate_fac(_pow, x, y),
+    "SQR": lambda x: _evaluate_fac(_pow, x, _HALF),
+    "SIN": lambda x: _evaluate_fac(_sin, x),
+    "COS": lambda x: _evaluate_fac(_cos, x),
+    "TAN": lambda x: _evaluate_fac(_tan, x),
+    "ATN": lambda x: _evaluate_fac(_atn, x),
+    "EXP": lambda x: _evaluate_fac(_exp, x),
+    "LOG": lambda x: _evaluate_fac(_log, x),
+}

@@ -26,6 +26,7 @@ from .dbl import (  # noqa: F401
     s2d,
 )
 from .errors import DivisionByZero, Overflow
+from .fac import SZero, szero
 from .sng import MAX_S, s_from_float, sadd, sdiv, smul, sneg, ssub  # noqa: F401
 
 __all__ = [
@@ -167,7 +168,9 @@ def imul_wrap(a: int, b: int) -> int:
 
 def sng_to_bytes(x: float) -> bytes:
     if not x:
-        return bytes(4)
+        # a zero of MBASIC's keeps its other bytes (retro.numbers.fac)
+        low = x.low if type(x) is SZero else 0
+        return bytes((low & 0xFF, (low >> 8) & 0xFF, low >> 16, 0))
     m, e = frexp(x)
     neg = m < 0
     mant = int(abs(m) * 16777216.0)
@@ -180,7 +183,7 @@ def sng_to_bytes(x: float) -> bytes:
 def sng_from_bytes(b) -> float:
     e = b[3]
     if not e:
-        return 0.0
+        return szero(b[0] | (b[1] << 8) | (b[2] << 16))
     mant = b[0] | (b[1] << 8) | ((b[2] | 0x80) << 16)
     v = ldexp(mant, e - 152)
     return -v if b[2] & 0x80 else v

@@ -9,6 +9,7 @@ integers 16-bit little-endian, singles and doubles in MBF (``mbf``).
 from __future__ import annotations
 
 from . import mbf
+from .fac import SZero
 
 SIZE = {"int": 2, "sng": 4, "dbl": 8, "str": 3}     # bytes of a variable (a string: its
                                                      # descriptor, length and address)
@@ -17,7 +18,7 @@ SIZE = {"int": 2, "sng": 4, "dbl": 8, "str": 3}     # bytes of a variable (a str
 def to_s(x):
     """Any number -> single."""
     t = type(x)
-    if t is float:
+    if t is float or t is SZero:
         return x
     if t is int:
         return float(x)
@@ -29,7 +30,7 @@ def to_d(x):
     t = type(x)
     if t is int:
         return mbf.i2d(x)
-    if t is float:
+    if t is float or t is SZero:
         return mbf.s2d(x)
     return x
 
@@ -39,7 +40,7 @@ def to_i(x):
     t = type(x)
     if t is int:
         return x
-    if t is float:
+    if t is float or t is SZero:
         return mbf.cint_s(x)
     return mbf.cint_d(x)
 

@@ -1,0 +1,6 @@
+10 REM STRING FUNCTIONS ON EMPTY STRINGS
+20 E$=""
+30 PRINT LEN(E$);LEFT$(E$,3);"|";RIGHT$(E$,3);"|";MID$(E$,1);"|";MID$(E$,2,3);"|"
+40 PRINT INSTR(E$,"A");INSTR("A",E$);VAL(E$);E$=""
+50 PRINT "["+E$+E$+"]";STRING$(0,65);"|";SPACE$(0);"|"
+60 E$=E$+"": PRINT LEN(E$)
