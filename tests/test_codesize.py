@@ -16,11 +16,17 @@ MEASURED = REPO / "retro" / "data" / "measured"
 LAYOUT = REPO / "tests" / "data" / "bascom_layout"
 
 # The programs the model reproduces to the byte: the layout of each (data, start, the
-# main module's end, the library modules' end, the end) and every line's code.
-EXACT = ["CONTROL", "SQBODE", "fre_variable_sizes", "fre_string_garbage", "fre_clear_dummy",
-         "string_space_fill", "string_space_out", "mem_gosub_mbasic_plain",
-         "mem_for_gosub_deep", "c0", "c2", "z0", "z00", "z2", "ip", "prog_average_input",
-         "con_inp_q", "chr_high_bytes"]
+# main module's end, the library modules' end, the end) and every line's code (38 of
+# the 70 measured; the others have shapes it does not model: files, PRINT USING, /D,
+# DEF FN ...).  tv_*: TEACH with its PRINTs, INPUTs, IFs, CALLs, FORs or LETs made REMs,
+# which showed how BASCOM shares its constants (codesizeexpr.add_const).
+EXACT = ["CONTROL", "SQBODE", "TEACH", "TRIDENT2", "fre_variable_sizes", "fre_string_garbage",
+         "fre_clear_dummy", "string_space_fill", "string_space_out", "mem_gosub_mbasic_plain",
+         "mem_for_gosub_deep", "c0", "c2", "d1", "d2", "z0", "z00", "z2", "ip", "s1", "abs1",
+         "abs2", "abs_neg_int", "prog_average_input", "prog_compound_table", "con_inp_q",
+         "con_inp_hexin", "chr_high_bytes", "for_next_after_goto", "gosub_on",
+         "keyword_prefix_names", "nu_rt_err_after_blank", "tv_call", "tv_for", "tv_if",
+         "tv_input", "tv_let", "tv_print"]
 
 
 def _rows(name: str) -> list[dict]:
@@ -43,27 +49,13 @@ def test_the_layout_to_the_byte(name):
     assert got == want
 
 
-@pytest.mark.parametrize("name", ["TEACH", "TRIDENT2"])
-def test_the_two_listings_the_model_misses(name):
-    """TEACH: every line's code to the byte, 4 bytes short in its constants; TRIDENT2:
-    BASCOM reuses common subexpressions of singles (S*B, EXP(S*B) in line 180) and
-    keeps 8 temporaries of 8 bytes in its data, which the model does not: 19 bytes of
-    code over, 64 of data under.  startup.py takes their sizes from their rows."""
-    row = {r["program"]: r for r in _rows("bascom_layout.csv")}[name]
-    lay = _layout(row)
-    code = lay["end"] - lay["start"]
-    want = int(row["end"]) - int(row["start"])
-    assert (code - want, lay["data"] - int(row["data"])) == \
-        {"TEACH": (-4, -4), "TRIDENT2": (19, -64)}[name]
-
-
 def test_every_line_of_the_exact_programs():
     want: dict = {}
     for r in _rows("bascom_code_lines.csv"):
         want.setdefault(r["program"], {})[int(r["line"])] = int(r["bytes"])
     sources = {r["program"]: r for r in _rows("bascom_layout.csv")}
     checked = 0
-    for name in EXACT + ["TEACH"]:
+    for name in EXACT:
         row = sources[name]
         program = parse_program((REPO / row["source"]).read_text(encoding="latin-1"))
         sizer = cs.Sizer(frozenset(row["switches"].replace("/", "")))
@@ -72,7 +64,7 @@ def test_every_line_of_the_exact_programs():
             if line.number in want[name]:
                 assert got == want[name][line.number], (name, line.text)
                 checked += 1
-    assert checked > 550
+    assert checked > 2500
 
 
 @pytest.mark.parametrize("name", ["a1", "a2", "a3", "a4", "a5", "s1", "c0", "c2"])

@@ -35,3 +35,20 @@ def test_the_listings_start_where_the_real_ones_do(name):
 def test_programs_of_ten_ends_code_start_where_the_real_ones_do(source, name):
     row = {r["program"]: r for r in startup.measured()}[name]
     assert _first_line_of(source) == int(row["first_line_tstates"])
+
+
+def test_every_generated_program_starts_where_the_real_one_did():
+    """The 16 programs of tools/bascom_startup_probe.py (and S1-S3 of the CSV's header),
+    none of them used to make codesize.py's model: code and data from the model."""
+    import sys
+    sys.path.insert(0, str(REPO / "tools"))
+    from bascom_startup_probe import programs
+    sources = programs()
+    sources["S1"] = sources.pop("end")
+    sources["S2"] = "10 DIM A%(1000)\n20 END\n"
+    sources["S3"] = "".join(f"{10 + 10 * i} X{i % 20}=X{i % 20}+1\n" for i in range(399))
+    sources["S3"] += "4000 END\n"
+    rows = {r["program"]: r for r in startup.measured()}
+    for name, source in sources.items():
+        assert _first_line_of(source) == int(rows[name]["first_line_tstates"]), name
+    assert len(sources) == 16

@@ -28,7 +28,7 @@ TRIDENT2's set of SIN, COS, ATN, EXP and ``^`` is measured, as one).
 from __future__ import annotations
 
 from . import model as m
-from .codesizeexpr import ExprSizer, fold
+from .codesizeexpr import TEMP_BYTES, ExprSizer, fold, planned_bytes
 
 PROLOGUE = 20 + 3          # offset 0..13H: set-up and its jump; I00000: CALL $530
 EPILOGUE = 3               # the CALL $END after the last line
@@ -84,10 +84,12 @@ class Sizer(ExprSizer):
         self.switches = switches
         self.temps = 0                             # data bytes: FOR limits (nnF!)
         self.data_lines = False                    # DATA: one more byte of constants
+        self.int_temps = 0                         # integer temporaries T:nn (2 bytes)
+        self.fac_temps = 0                         # a statement's most $FT% temporaries
         self.dimmed: set = set()                   # arrays a DIM declares
         self.used_arrays: dict = {}                # name -> (type, subscripts): any use
         self.deftype = {}
-        self.consts: set = set()
+        self.consts: dict = {}                     # constant -> its pool entries' uses
         self.libs: set = set()
         self.guessed = 0
         self.loops: list = []                      # the open FORs' types
@@ -186,6 +188,9 @@ class Sizer(ExprSizer):
             if self._fmem(e, self.etype(e)):
                 self.mem_const(e, t)
                 return 7                           # CALL $FASA DW V DW src
+            planned = planned_bytes(self, e) if t == "sng" else None
+            if planned is not None:
+                return planned + 5                 # CALL $FASO DW V
             return self.fac(e) + conv + 5          # CALL $FASO DW V
         return self.fac(e) + conv + self.address(tgt) + 3
 
@@ -198,7 +203,7 @@ class Sizer(ExprSizer):
         items = [it if isinstance(it, tuple) else ("expr", it) for it in s.items]
         items = [it for it in items if it[0] in ("expr", "tab", "spc")]
         if not items:
-            self.consts.add(("str", ""))
+            self.add_const(("str", ""))
             return n + 6                           # LXI H,"" CALL $PV2D
         for it in items:
             e = it[1]
@@ -222,7 +227,7 @@ class Sizer(ExprSizer):
         return n
 
     def s_Input(self, s: m.Input) -> int:
-        self.consts.add(("str", s.prompt or ""))
+        self.add_const(("str", s.prompt or ""))
         # LXI H,prompt CALL $IN0A DB 0 CALL $IPUA DB n, a DB per type
         n = 3 + 3 + 1 + 3 + 1 + len(s.targets)
         for t in s.targets:
@@ -252,15 +257,15 @@ class Sizer(ExprSizer):
             else:
                 n += self.fac(s.end) + 5           # ... CALL $FASO DW nnF!
         else:
-            self.mem_const(s.end, t)
+            self.mem_const(s.end, t, "for")
         if s.step is not None:
             self.guessed += 1
             n += 0 if isinstance(s.step, m.Num) else 7
-            self.mem_const(s.step, t)
+            self.mem_const(s.step, t, "for")
         else:
-            self.consts.add((t, repr(1.0)))
+            self.add_const((t, repr(1.0)), "for")
         if isinstance(s.start, m.Num):
-            self.mem_const(s.start, t)
+            self.mem_const(s.start, t, "for")
             n += 5                                 # CALL $LFMA DW start
         else:
             n += self.fac(s.start)
@@ -401,8 +406,9 @@ def main_bytes(program: m.Program, switches=frozenset()) -> tuple[int, Sizer]:
         n += LINE_ENTRY * sum(1 for ln in program.lines if _has_code(ln))
     if "D" in sz.switches:
         sz.guessed += len(program.lines)   # /D's code (line numbers, checks): not modelled
-    pool = POOL_BASE + sz.data_lines + sum(STR_CONST + len(v) if k == "str" else
-                                           NUM_CONST[k] for k, v in sz.consts)
+    pool = POOL_BASE + sz.data_lines + sum(
+        (STR_CONST + len(v) if k == "str" else NUM_CONST[k]) * len(uses)
+        for (k, v), uses in sz.consts.items())
     return n + pool, sz
 
 
@@ -426,7 +432,8 @@ def layout(program: m.Program, data_bytes: int, switches=frozenset()) -> dict:
     ``end`` (L80's), ``code`` (end - start), ``strings`` (where string space begins)
     and ``guessed`` (statements of shapes not measured)."""
     n, sz = main_bytes(program, switches)
-    data = RUNTIME_DATA + data_bytes + sz.temps + auto_arrays(sz)
+    data = (RUNTIME_DATA + data_bytes + sz.temps + 2 * sz.int_temps
+            + TEMP_BYTES * sz.fac_temps + auto_arrays(sz))
     code = n + library_bytes(sz.libs) + TAIL
     start = ORIGIN + data
     end = start + code

@@ -79,18 +79,30 @@ class ExprSizer:
         (converted at compile time) or a scalar that is not an integer."""
         return isinstance(e, m.Num) or (self.is_mem(e) and t != "int")
 
+    def add_const(self, key: tuple, cls: str = "val") -> None:
+        """A constant's pool entry.  Measured (TEACH and its variants without its IFs,
+        LETs or FORs; TRIDENT2): a constant an IF compares with (``cls`` 'cmp') shares
+        an entry made by another IF's or by a FOR, not one made by a value elsewhere
+        (``IF M < 1`` after ``1-Z^2``: a second entry); a FOR's ('for') shares any."""
+        entries = self.consts.setdefault(key, [])
+        for e in entries:
+            if cls == "for" or "for" in e or cls in e:
+                e.add(cls)
+                return
+        entries.append({cls})
+
     def const(self, e) -> None:
         if isinstance(e, m.Str):
-            self.consts.add(("str", e.text))
+            self.add_const(("str", e.text))
         elif isinstance(e, m.Num) and e.kind != "int":
-            self.consts.add((e.kind, repr(e.value)))
+            self.add_const((e.kind, repr(e.value)))
 
-    def mem_const(self, e, kind: str) -> None:
+    def mem_const(self, e, kind: str, cls: str = "val") -> None:
         """A numeric leaf used as a ``kind`` memory operand: its pool entry."""
         if isinstance(e, m.Num):
             if kind == "int":
                 return
-            self.consts.add((kind, repr(float(e.value) if e.kind == "int" else e.value)))
+            self.add_const((kind, repr(float(e.value) if e.kind == "int" else e.value)), cls)
         elif isinstance(e, m.Str):
             self.const(e)
 
@@ -136,6 +148,7 @@ class ExprSizer:
                 return 3                           # LHLD T:01
             if key in self.reused:                 # used again in the line: kept in temps
                 self.cached.add(key)
+                self.int_temps = max(self.int_temps, 2)   # T:01, T:02 in the data
                 return self.address(e) + 3 + 5 + 3   # SHLD T:02, MOV E,M .. PUSH D POP H, SHLD T:01
             return self.address(e) + 4             # MOV E,M INX H MOV D,M XCHG
         if isinstance(e, m.Unary):
@@ -244,10 +257,8 @@ class ExprSizer:
         if e.op == "^":
             self.libs.add("^")
         lt, rt = self.etype(e.left), self.etype(e.right)
-        conv = 0
-        if t == "dbl":                              # a single side made double: CDPB
-            conv = 3 * ((lt == "sng" and not self.is_mem(e.left)) +
-                        (rt == "sng" and not self.is_mem(e.right)))
+        if t == "dbl":
+            return self._dbl_binary(e, lt, rt)
         lm = self._fmem(e.left, lt)
         rm = self._fmem(e.right, rt)
         if lm:
@@ -259,12 +270,31 @@ class ExprSizer:
         elif rm:
             self.mem_const(e.right, t)
         if lm and rm:
-            return 7 + conv                        # CALL $FADA DW a DW b
+            return 7                               # CALL $FADA DW a DW b
         if rm:
-            return self.fac(e.left) + 5 + conv     # CALL $FADC DW b
+            return self.fac(e.left) + 5            # CALL $FADC DW b
         if lm:
-            return self.fac(e.right) + 5 + conv    # CALL $BSUG DW a (reversed)
-        return self.fac(e.left) + 4 + self.fac(e.right) + 4 + conv   # $STMA DB t, $FADE DB t
+            return self.fac(e.right) + 5           # CALL $BSUG DW a (reversed)
+        return self.fac(e.left) + 4 + self.fac(e.right) + 4   # $STMA DB t, $FADE DB t
+
+    def _dbl_binary(self, e: m.Binary, lt: str, rt: str) -> int:
+        """A double operation (TRIDENT2's 150, 320): a constant or a double variable is
+        a DW operand; a single variable is loaded as a double (LXI H,Y! CALL $CDPA), a
+        single's value made one (CALL $CDPB), and two such sides meet through a
+        temporary ($STMB DB t, then the E form)."""
+        def side(x, xt):
+            if isinstance(fold(x), m.Num) or (self.is_mem(x) and xt == "dbl"):
+                self.mem_const(fold(x), "dbl")
+                return None
+            if self.is_mem(x) and xt == "sng":
+                return 6
+            return self.fac(x) + (3 if xt != "dbl" else 0)
+        a, b = side(e.left, lt), side(e.right, rt)
+        if a is None and b is None:
+            return 7
+        if a is None or b is None:
+            return (a if b is None else b) + 5
+        return a + 4 + b + 4
 
     # ---- strings: the descriptor's address into HL
     def str_hl(self, e) -> int:
@@ -331,17 +361,17 @@ class ExprSizer:
             kind = "dbl" if "dbl" in (lt, rt) else "sng"
             if isinstance(e.right, m.Num) and e.right.value == 0 and self.is_mem(e.left):
                 self.libs.add("JG")
-                self.mem_const(e.left, kind)
+                self.mem_const(e.left, kind, "cmp")
                 return 5 + 2                       # CALL $EQJG DW x DW L
             lm, rm = self._fmem(e.left, lt), self._fmem(e.right, rt)
             if lm and rm:
                 self.libs.add("JA")
-                self.mem_const(e.left, kind)
-                self.mem_const(e.right, kind)
+                self.mem_const(e.left, kind, "cmp")
+                self.mem_const(e.right, kind, "cmp")
                 return 7 + 2                       # CALL $LTJA DW a DW b DW L
             if rm:
                 self.libs.add("JC")
-                self.mem_const(e.right, kind)
+                self.mem_const(e.right, kind, "cmp")
                 return self.fac(e.left) + 5 + 2    # CALL $LTJC DW b DW L
             self.guessed += 1
             self.libs.add("JC")
@@ -349,6 +379,7 @@ class ExprSizer:
         if isinstance(e, m.Binary) and e.op in ("AND", "OR"):
             # left SHLD T:01; right; PUSH H LHLD T:01 XCHG POP H; MOV A,H ANA D MOV H,A
             # MOV A,L ANA E MOV L,A; MOV A,H ORA L JNZ
+            self.int_temps = max(self.int_temps, 1)       # T:01
             return self.int_hl(e.left) + 3 + self.int_hl(e.right) + 6 + 6 + 5
         t = self.etype(e)
         if t == "int":
@@ -397,3 +428,77 @@ def fold(e):
         v = e.operand.value
         return m.Num(-v if e.op == "-" else v, e.operand.kind)
     return e
+
+
+# ---- a single expression as BASCOM plans it (bascomplan.py: common subexpressions
+# kept in temporaries, products' computed factors first), in bytes
+_TREE_OPS = {"+": "add", "-": "sub", "*": "mul", "/": "div", "^": "pow"}
+_PLAN_FNS = {"SIN", "COS", "ATN", "EXP", "LOG", "SQR", "TAN"}
+_STEP = {"A": 7, "C": 5, "G": 5, "E": 4, "ST": 4, "LD": 4, "UM": 5, "NEG": 3}
+TEMP_BYTES = 8                     # each of a statement's $FT% temporaries, in the data
+
+
+def _tree(sizer, e, leaves: list):
+    """exprcost's tree of an expression of single variables, constants, + - * / ^,
+    negation, ABS and the math functions; None for anything else."""
+    e = fold(e)
+    if isinstance(e, m.Num):
+        return ("k", float(e.value)) if e.kind in ("sng", "int") else None
+    if isinstance(e, m.Var):
+        if sizer.vtype(e.name) != "sng":
+            return None
+        leaves.append(e.name.upper())
+        return ("x", len(leaves) - 1)
+    if isinstance(e, m.Unary) and e.op == "-":
+        a = _tree(sizer, e.operand, leaves)
+        return None if a is None else ("neg", a)
+    if isinstance(e, m.Binary) and e.op in _TREE_OPS:
+        a, b = _tree(sizer, e.left, leaves), _tree(sizer, e.right, leaves)
+        return None if a is None or b is None else (_TREE_OPS[e.op], a, b)
+    if isinstance(e, m.Func) and len(e.args) == 1:
+        n = e.name.upper()
+        a = _tree(sizer, e.args[0], leaves)
+        if a is None:
+            return None
+        if n == "ABS":
+            return ("abs", a)
+        if n in _PLAN_FNS:
+            return ("fn", n, a)
+    return None
+
+
+def planned_bytes(sizer, e) -> int | None:
+    """The bytes of a single expression BASCOM computes by a plan other than operation
+    by operation (bascomplan.plan; TRIDENT2's 180, 190, 330), else None.  A function
+    of the variable HL already points at is a CALL alone (HL survives the runtime's
+    calls); of the FAC, ``LXI H,$AC%`` each time."""
+    from .bascomplan import plan
+    leaves: list = []
+    tree = _tree(sizer, e, leaves)
+    if tree is None or tree[0] in ("k", "x"):
+        return None
+    steps = plan(tree, leaves)
+    if not steps or len(steps) == 1:
+        return None
+    n, hl, temps = 0, None, 0
+    for st in steps:
+        kind = st[0]
+        if kind in ("FN", "ABS"):
+            s = st[2] if kind == "FN" else None
+            want = None if s is None else (("x", leaves[s[1]]) if s[0] == "x" else s)
+            # LXI H,operand CALL; the FAC's LXI H,$AC% every time
+            n += 3 + (3 if want is None or hl != want else 0)
+            hl = want
+            if kind == "FN":
+                sizer.libs.add(st[1])
+            continue
+        if kind == "ST":
+            temps = max(temps, st[1])
+        n += _STEP[kind]
+        for o in st[2:]:
+            if isinstance(o, tuple) and o[0] == "k":
+                sizer.mem_const(m.Num(o[1], "sng"), "sng")
+            elif isinstance(o, tuple) and o[0] == "x":
+                pass
+    sizer.fac_temps = max(sizer.fac_temps, temps)
+    return n

@@ -8,18 +8,16 @@ command to the first line's code the real BRUN 5.30a takes
     + 19 T per 256 of those data bytes
 
 (``10 END`` has 366 bytes of code and 17 of data; the code is L80's program end less
-its start, the data its start less 4000H), every row to the T-state.  retro counts a
-program's data bytes (its scalars and DIMmed arrays) but not the code BASCOM makes of
-it directly: ``retro/basic/codesize.py`` models it (the main module, the library
-modules, the runtime's tail).  The model gives CONTROL and SQBODE to the byte; TEACH
-and TRIDENT2 (matched by :func:`fingerprint` of their lines) still take their code and
-data bytes from their rows, since the model is off by a few bytes there (codesize.py).
+its start, the data its start less 4000H), every row to the T-state.  Both sizes come
+from ``retro/basic/codesize.py``'s model of what BASCOM and L80 make of the program
+(the data area, the main module, the library modules, the runtime's tail), which
+gives every program here, the four listings among them, to the byte
+(tests/test_startup.py).
 """
 
 from __future__ import annotations
 
 import csv
-import hashlib
 from functools import cache
 
 from ..hardware import DATA
@@ -41,12 +39,6 @@ def first_line(code_bytes: int, data_bytes: int) -> int:
             + CLEAR_PER_PAGE * (data >> 8))
 
 
-def fingerprint(program: m.Program) -> str:
-    """A digest of the program's numbered lines as the parser read them."""
-    text = "\n".join(f"{ln.number} {ln.text}" for ln in program.lines)
-    return hashlib.sha256(text.encode()).hexdigest()[:16]
-
-
 @cache
 def measured() -> list[dict]:
     """The rows of bascom_startup.csv."""
@@ -54,16 +46,7 @@ def measured() -> list[dict]:
         return list(csv.DictReader(line for line in f if not line.startswith("#")))
 
 
-@cache
-def _sizes() -> dict[str, tuple[int, int]]:
-    return {r["fingerprint"]: (int(r["code_bytes"]), int(r["data_bytes"]))
-            for r in measured() if r["fingerprint"]}
-
-
 def bascom_startup(program: m.Program, layout: dict) -> int:
     """T-states from the program's start to its first line; ``layout``: where the
     linked program lies (:func:`retro.basic.codesize.layout`)."""
-    got = _sizes().get(fingerprint(program))
-    if got is not None:
-        return first_line(*got)
     return first_line(layout["code"], layout["data"])
