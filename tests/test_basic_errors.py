@@ -126,3 +126,14 @@ def test_chain_retro_cannot_follow_is_said_not_modelled(tmp_path, monkeypatch, c
     assert status == 5 and out.startswith("A")
     assert "CHAIN to B" in err and "line 20" in err and "Traceback" not in err
     assert "internal" not in err
+
+
+def test_mbasic_wend_with_a_for_left_open(tmp_path):
+    # the real MBASIC 5.21 (through the oracle): its WEND finds the WHILE only on top of
+    # the stack, so a FOR begun inside the loop and not closed is WEND without WHILE
+    # (the compiled BASCOM program loops for ever on this one, so it is no corpus case)
+    path = tmp_path / "wend_for.bas"
+    path.write_text('10 PRINT "S"\n20 WHILE 1: FOR I=1 TO 2: PRINT I: WEND\n30 NEXT\n')
+    status, out = run_basic(path, "mbasic")
+    assert out == "S\n 1 \nWEND without WHILE in 20\n"
+    assert status == 1

@@ -196,5 +196,5 @@ def test_a_ctrl_c_while_the_arm_is_built_waits_until_it_is_built():
 
     arm = LazyArm(build)
     with pytest.raises(KeyboardInterrupt):
-        arm.value
+        arm.value  # noqa: B018  (reading the property is what is tested)
     assert arm.built and arm.value == 42

@@ -307,8 +307,11 @@ def _while(c, s: m.While):
         exit_code = "ERR('WH')"
     else:
         exit_label = em.new_label()
-        c.while_loops[id(wend)] = {"top": top, "exit": exit_label}
+        c.while_loops[id(wend)] = {"top": top, "exit": exit_label, "k": len(c.while_loops)}
         exit_code = str(exit_label)
+        if c.dialect == "mbasic":
+            em.flush()
+            em.emit(f"WHILEAT_({c.while_loops[id(wend)]['k']})")
     em.flush()
     em.emit(f"if not {cond}: return {exit_code}")
 
@@ -321,6 +324,9 @@ def _wend(c, s: m.Wend):
         c.em.emit("ERR('WE')")
         return
     charge(c, "GOTO")
+    if c.dialect == "mbasic":
+        c.em.flush()
+        c.em.emit(f"WENDAT_({info['k']})")
     c.em.jump(info["top"])
     c.em.place(info["exit"])
 

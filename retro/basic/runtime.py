@@ -108,6 +108,7 @@ class Run:
         self.start = compiled.start_label   # where the run starts (CHAIN's line)
         self.source_text: str | None = None   # the BASIC text, for CHAIN MERGE
         self.pinned: dict[int, tuple] = {}     # VARPTR'd variables: address -> (name, type)
+        self.while_depth: dict[int, int] = {}  # MBASIC: WHILE k -> the stack's depth there
         ns: dict = {}
         self.ns = ns
         ns.update(ops.Arith(self._soft_fault, dialect).namespace())
@@ -136,6 +137,7 @@ class Run:
             CLEAR_=self._clear, NULLS_=self._nulls, SLIM=self._stack_levels(compiled),
             STACKFULL=self._stack_full, CHAIN_=partial(chain.request, self),
             F_LPOS=lambda _x=0: 1,
+            WHILEAT_=self._while_at, WENDAT_=self._wend_at,
             ONK=self._onk, FORPUSH=self._forpush, NEXTSLOW=self._nextslow, CALL=self._caller(),
             OUTP=self._out, POKE_=self._poke, RANDOMIZE_=self._randomize, RND=self.rnd.rnd,
             F_PEEK=self._peek, F_INP=self._inp, F_POS=lambda _x=0: console.pos(),
@@ -661,6 +663,15 @@ class Run:
             return
         if used + (g if more is None else more) > total:
             raise BasicError(0, line)
+
+    def _while_at(self, k: int) -> None:
+        self.while_depth[k] = len(self.ns[STACK])
+
+    def _wend_at(self, k: int) -> None:
+        """MBASIC's WEND finds its WHILE's entry only on top of the stack: a FOR left
+        open (or a GOSUB) since the WHILE is WEND without WHILE (measured: lm_nf_12)."""
+        if len(self.ns[STACK]) != self.while_depth.get(k, -1):
+            raise BasicError("WE")
 
     def _forpush(self, fs: ForState) -> None:
         stack = self.ns[STACK]
