@@ -49,8 +49,6 @@ KNOWN = {
                              "program silently; retro's BASCOM still returns",
     ("lm_fnrecur", "bascom"): "BASCOM's compiler refuses a DEF FN that uses itself (UF, "
                               "SN); retro compiles it",
-    ("lm_fre1", "bascom"): "BASCOM's string space (FRE(\"\")) is off by 2 here; not "
-                           "modelled",
     ("lm_hexneg", "bascom"): "BASCOM's HEX$ of -32768.4 and 65535.4 (Overflow); not "
                              "modelled",
     ("lm_dim2", "bascom"): "BASCOM's compiler adds SN after BS at PRINT M(1) and reports "

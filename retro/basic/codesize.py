@@ -86,6 +86,7 @@ class Sizer(ExprSizer):
         self.data_lines = False                    # DATA: one more byte of constants
         self.int_temps = 0                         # integer temporaries T:nn (2 bytes)
         self.fac_temps = 0                         # a statement's most $FT% temporaries
+        self.stmt_temps = 0                        # ... this statement's (not planned)
         self.dimmed: set = set()                   # arrays a DIM declares
         self.used_arrays: dict = {}                # name -> (type, subscripts): any use
         self.deftype = {}
@@ -180,8 +181,10 @@ class Sizer(ExprSizer):
                 n = 6                              # LXI D,A$ LXI H,src
             else:
                 n = self.str_hl(e) + 3             # LXI D,A$
-            if not self.is_mem(tgt):               # PUSH H .. XCHG POP H, CALL $SASB
-                return self.address(tgt) + 1 + (n - 3) + 2 + 3
+            if not self.is_mem(tgt):
+                if self.is_mem(e):                 # LXI D,src CALL $SASB
+                    return self.address(tgt) + 3 + 3
+                return self.address(tgt) + 1 + (n - 3) + 2 + 3   # PUSH H .. XCHG POP H
             return n + 3                           # CALL $SASA
         conv = 3 if self.etype(e) not in (t, "int") and not self.is_mem(e) else 0
         if self.is_mem(tgt):
@@ -394,7 +397,9 @@ def line_bytes(sizer: Sizer, line: m.Line) -> int:
                 subs[sub] = subs.get(sub, 0) + 1
         sizer.shared = {_sub_repr(k) for k, c in subs.items() if c > 1}
         sizer.pushed = set()
+        sizer.stmt_temps = 0
         n += sizer.stmt(s)
+        sizer.fac_temps = max(sizer.fac_temps, sizer.stmt_temps)
     return n
 
 

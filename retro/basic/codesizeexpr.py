@@ -137,7 +137,7 @@ class ExprSizer:
             if isinstance(e, m.Var):
                 self.mem_const(e, t)
                 return 6                           # LXI H,X! CALL $CINA
-            return self.fac(e) + 6                 # LXI H,$AC% CALL $CINA
+            return self.fac(e) + 3                 # CALL $CINC (lm_fre1's SPACE$(I*5))
         if isinstance(e, (m.Num, m.Var)):
             return 3                               # LXI H,n / LHLD V%
         if isinstance(e, m.Index):
@@ -275,7 +275,9 @@ class ExprSizer:
             return self.fac(e.left) + 5            # CALL $FADC DW b
         if lm:
             return self.fac(e.right) + 5           # CALL $BSUG DW a (reversed)
-        return self.fac(e.left) + 4 + self.fac(e.right) + 4   # $STMA DB t, $FADE DB t
+        n = self.fac(e.left) + 4 + self.fac(e.right) + 4      # $STMA DB t, $FADE DB t
+        self.stmt_temps += 1                              # t: a $FT% temporary
+        return n
 
     def _dbl_binary(self, e: m.Binary, lt: str, rt: str) -> int:
         """A double operation (TRIDENT2's 150, 320): a constant or a double variable is
@@ -294,6 +296,7 @@ class ExprSizer:
             return 7
         if a is None or b is None:
             return (a if b is None else b) + 5
+        self.stmt_temps += 1
         return a + 4 + b + 4
 
     # ---- strings: the descriptor's address into HL
