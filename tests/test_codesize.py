@@ -16,8 +16,8 @@ MEASURED = REPO / "retro" / "data" / "measured"
 LAYOUT = REPO / "tests" / "data" / "bascom_layout"
 
 # The programs the model reproduces to the byte: the layout of each (data, start, the
-# main module's end, the library modules' end, the end) and every line's code (39 of
-# the 71 measured; the others have shapes it does not model: files, PRINT USING, /D,
+# main module's end, the library modules' end, the end) and every line's code (41 of
+# the 71 measured; the others have shapes it does not model: files, /D,
 # DEF FN ...).  tv_*: TEACH with its PRINTs, INPUTs, IFs, CALLs, FORs or LETs made REMs,
 # which showed how BASCOM shares its constants (codesizeexpr.add_const).
 EXACT = ["CONTROL", "SQBODE", "TEACH", "TRIDENT2", "fre_variable_sizes", "fre_string_garbage",
@@ -26,7 +26,7 @@ EXACT = ["CONTROL", "SQBODE", "TEACH", "TRIDENT2", "fre_variable_sizes", "fre_st
          "abs2", "abs_neg_int", "prog_average_input", "prog_compound_table", "con_inp_q",
          "con_inp_hexin", "chr_high_bytes", "for_next_after_goto", "gosub_on",
          "keyword_prefix_names", "nu_rt_err_after_blank", "tv_call", "tv_for", "tv_if",
-         "tv_input", "tv_let", "tv_print", "lm_fre1"]
+         "tv_input", "tv_let", "tv_print", "lm_fre1", "using_more_forms", "nu_pu_dbl_more"]
 
 
 def _rows(name: str) -> list[dict]:

@@ -165,7 +165,7 @@ class Sizer(ExprSizer):
 
     def s_Let(self, s: m.Let) -> int:
         t = self.vtype(s.target.name)
-        e = s.expr
+        e = fold(s.expr)
         tgt = s.target
         if t == "int":
             n = self.int_hl(e)
@@ -198,18 +198,20 @@ class Sizer(ExprSizer):
         return self.fac(e) + conv + self.address(tgt) + 3
 
     def s_Print(self, s: m.Print) -> int:
-        if s.using is not None:
-            self.libs.add("USING")
-        if s.using is not None or s.file is not None:
-            self.guessed += 1
         n = 3                                      # CALL $PR0A
+        if s.using is not None:                    # LXI H,format CALL $PR0B (using_*)
+            self.libs.add("USING")
+            n = (3 if isinstance(s.using, m.Str) else self.str_hl(s.using)) + 3
+            self.const(s.using)
+        if s.file is not None:
+            self.guessed += 1
         items = [it if isinstance(it, tuple) else ("expr", it) for it in s.items]
         items = [it for it in items if it[0] in ("expr", "tab", "spc")]
         if not items:
             self.add_const(("str", ""))
             return n + 6                           # LXI H,"" CALL $PV2D
         for it in items:
-            e = it[1]
+            e = fold(it[1])
             if it[0] != "expr":
                 n += self.int_hl(e) + 3
                 continue

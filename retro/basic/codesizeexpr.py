@@ -425,11 +425,28 @@ def _pow2(v) -> int:
     return 0
 
 
+_FOLD = {"+": lambda a, b: a + b, "-": lambda a, b: a - b, "*": lambda a, b: a * b,
+         "/": lambda a, b: a / b}
+_ORDER = ["int", "sng", "dbl"]
+
+
 def fold(e):
-    """A constant the compiler folds: ``-1`` is the constant -1."""
-    if isinstance(e, m.Unary) and e.op in "-+" and isinstance(e.operand, m.Num):
-        v = e.operand.value
-        return m.Num(-v if e.op == "-" else v, e.operand.kind)
+    """A constant the compiler folds: ``-1`` is the constant -1, ``2#/3`` one double
+    (nu_pu_dbl_more's ``A#=2#/3`` is a single $FASB)."""
+    if isinstance(e, m.Unary) and e.op in "-+":
+        a = fold(e.operand)
+        if isinstance(a, m.Num):
+            return m.Num(-a.value if e.op == "-" else a.value, a.kind)
+    if isinstance(e, m.Binary) and e.op in _FOLD:
+        a, b = fold(e.left), fold(e.right)
+        if isinstance(a, m.Num) and isinstance(b, m.Num) and a.kind != "int" or (
+                isinstance(a, m.Num) and isinstance(b, m.Num) and e.op != "/"):
+            try:
+                value = _FOLD[e.op](float(a.value), float(b.value))
+            except (ZeroDivisionError, OverflowError, TypeError, ValueError):
+                return e
+            kind = max(a.kind, b.kind, key=_ORDER.index)
+            return m.Num(value, "sng" if e.op == "/" and kind == "int" else kind)
     return e
 
 
