@@ -166,9 +166,15 @@ class ProgramCompiler:
             self.functions[key] = fn
         return fn
 
-    def note_load_overflow(self) -> None:
-        """MBASIC: a constant out of range; it said Overflow as it loaded the line."""
+    def note_load_overflow(self, stops: bool = False) -> None:
+        """MBASIC: a constant out of range; it said Overflow as it loaded the line.
+        ``stops``: a % constant, after which MBASIC loads no more and runs nothing
+        (measured: the run prints Overflow alone); ``LOADSTOP_`` tells the run."""
+        if "LOADSTOP_" in self.constants:
+            return
         self.load_messages.append("Overflow")
+        if stops:
+            self.constants["LOADSTOP_"] = True
 
     def label_of_line(self, number: int) -> int | None:
         return self.line_labels.get(number)

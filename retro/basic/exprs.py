@@ -123,7 +123,7 @@ class ExprCompiler:
         if e.overflow:
             if self.prog.dialect == "bascom":
                 raise CompileFault("/0" if self.prog.div0_seen else "OV")
-            self.prog.note_load_overflow()
+            self.prog.note_load_overflow(stops=e.overflow == "hard")
         return self.const(e.value, e.kind)
 
     def _Str(self, e: m.Str) -> Compiled:

@@ -21,7 +21,7 @@ from __future__ import annotations
 
 from ..numbers import fin
 from ..numbers.errors import Overflow
-from .tokens import LINE_NUMBER_KEYWORDS, _end_of_data, _match_keyword
+from .tokens import _NUMBER, LINE_NUMBER_KEYWORDS, _end_of_data, _match_keyword
 
 EMPTY_FREE = 29763               # FRE(0) with no program (MBASIC's "Bytes free")
 VALUE_BYTES = {"int": 2, "sng": 4, "dbl": 8, "str": 3}
@@ -86,7 +86,11 @@ def crunched_bytes(text: str) -> int:
             try:
                 value, kind, j = fin.parse_constant(text, i)
             except Overflow as exc:
-                value, kind, j = exc.result
+                if not hasattr(exc, "result"):   # a % constant out of range: its bytes
+                    value, kind = 32767, "int"    # are never made (the load stops)
+                    j = i + _NUMBER.match(text, i).end() - i
+                else:
+                    value, kind, j = exc.result
             except ValueError:
                 n, i = n + 1, i + 1
                 continue

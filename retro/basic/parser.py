@@ -64,7 +64,8 @@ class _ToModel(Transformer):
     # -- expressions
     def number(self, tok):
         value, kind = tok.value[:2]
-        return m.Num(value, kind, len(tok.value) > 2)
+        # the third item: 'overflow' (the largest number kept), 'hard' (a % constant)
+        return m.Num(value, kind, tok.value[2] if len(tok.value) > 2 else False)
 
     def string(self, tok):
         return m.Str(tok.value)

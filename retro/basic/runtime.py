@@ -261,6 +261,9 @@ class Run:
         for message in self.compiled.load_messages:   # MBASIC's, as it loaded the lines
             self.con.write(message)
             self.con.newline()
+        if "LOADSTOP_" in self.compiled.constants:      # the load stopped: nothing runs
+            self.con.flush()
+            return Outcome("end")
         try:
             self._loop()
         except ProgramEnd:

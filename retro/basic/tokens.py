@@ -22,6 +22,8 @@ Names of keyword terminals: the word with ``$`` spelt ``_S`` and ``(`` dropped.
 
 from __future__ import annotations
 
+import re
+
 from ..numbers import fin
 from ..numbers.errors import Overflow
 from ..record import Record
@@ -209,6 +211,9 @@ def tokenize(text: str) -> list[Tok]:
     return toks
 
 
+_NUMBER = re.compile(r"&[HhOo]?[0-9A-Fa-f]*|[0-9. ]*(?:[EDed][+-]?[0-9 ]*)?[%!#]?")
+
+
 def _constant(text: str, i: int) -> Tok:
     """A numeric constant; one out of range is kept as the largest number with a third
     item in its value, ``'overflow'`` (MBASIC says Overflow when it loads the line;
@@ -217,6 +222,13 @@ def _constant(text: str, i: int) -> Tok:
         value, kind, j = fin.parse_constant(text, i)
         tok = Tok("NUMBER", (value, kind), i)
     except Overflow as exc:
+        if not hasattr(exc, "result"):
+            # a % constant out of range (or a bad &H/&O): MBASIC stops loading the
+            # program there, BASCOM refuses it (measured: PRINT 32768% is OV to both)
+            j = i + _NUMBER.match(text, i).end() - i
+            tok = Tok("NUMBER", (32767, "int", "hard"), i)
+            tok.col_end = max(j, i + 1)
+            return tok
         value, kind, j = exc.result
         tok = Tok("NUMBER", (value, kind, "overflow"), i)
     tok.col_end = j

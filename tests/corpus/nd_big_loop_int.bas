@@ -1,0 +1,5 @@
+10 S%=0
+20 FOR I%=1 TO 300
+30 S%=S%+I%
+40 NEXT
+50 PRINT S%

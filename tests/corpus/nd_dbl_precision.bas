@@ -1,0 +1,5 @@
+10 A=1/3:B#=1/3:C#=1#/3#
+20 PRINT A;B#;C#
+30 D#=A:PRINT D#
+40 E#=1.1:F#=1.1#:PRINT E#;F#
+50 PRINT CDBL(1.1);CSNG(1.1#)

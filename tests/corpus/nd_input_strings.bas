@@ -1,0 +1,4 @@
+10 INPUT "FIRST, LAST";F$,L$
+20 PRINT L$;", ";F$
+30 INPUT A$
+40 PRINT "[";A$;"]"

@@ -1,0 +1,2 @@
+10 PRINT VAL("12ABC");VAL("ABC");VAL("  -3.5");VAL("1E2");VAL("&H1F");VAL(".5.5")
+20 PRINT VAL("1D3");VAL("+7");VAL("")
