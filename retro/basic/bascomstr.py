@@ -16,7 +16,7 @@ is ``TOP - strings``, less 13 for a ``STRING$(10,"A")``, 6 for ``"XYZ"`` (a lite
 copied too), 0 after ``A$=""``; VARPTR and PEEK show the strings one after another
 from the bottom (b1.bas: 16773, 16786, 16794).  ``CLEAR`` (with or without a number)
 sets the top again from inside the runtime, we take it three calls deep (6 bytes of
-return addresses): 6 bytes less, measured at GOSUB depth 0 only.
+return addresses): 6 bytes less (measured outside any GOSUB).
 """
 
 from __future__ import annotations
@@ -74,9 +74,11 @@ class BascomStrings:
         self.used = self.live()
         return self.room - self.used
 
-    def clear(self, depth: int) -> None:
-        """CLEAR at GOSUB depth ``depth``: everything freed, the top set again."""
-        self.top = TOP - CLEAR_CALLS - 2 * depth
+    def clear(self) -> None:
+        """CLEAR: everything freed, the top set again.  CLEAR starts the stack afresh
+        (lm_clear2: a RETURN after a CLEAR in a subroutine ends the real program), so
+        the top does not depend on how deep the CLEAR was."""
+        self.top = TOP - CLEAR_CALLS
         self.used = 0
 
 

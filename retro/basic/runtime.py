@@ -485,7 +485,7 @@ class Run:
         arrays.MEMORY["used"] = 0             # the arrays' bytes are free again
         self.files.close_all()
         if self.dialect == "bascom":
-            self.strings.clear(sum(type(e) is int for e in ns[STACK]))
+            self.strings.clear()
         else:
             ns[STACK].clear()       # MBASIC's CLEAR resets the stack: a RETURN after it
             if self.strings is not None:    # has no GOSUB (measured: lm_clear2)
