@@ -1,0 +1,6 @@
+10 PI=4*ATN(1)
+20 PI#=4#*ATN(1#)
+30 PRINT PI;PI#
+40 FOR R=1 TO 3
+50 PRINT USING "R=# AREA=###.#### CIRC=##.####";R;PI*R^2;2*PI*R
+60 NEXT

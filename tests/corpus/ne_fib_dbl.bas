@@ -1,0 +1,6 @@
+10 A#=0:B#=1
+20 FOR I=1 TO 80
+30 C#=A#+B#:A#=B#:B#=C#
+40 NEXT
+50 PRINT A#
+60 PRINT B#/A#

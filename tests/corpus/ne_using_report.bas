@@ -1,0 +1,6 @@
+10 PRINT "ITEM       QTY    PRICE     TOTAL"
+20 FOR I=1 TO 3:READ N$,Q,P
+30 PRINT USING "\        \ ###  ##.##  #,###.##";N$,Q,P,Q*P
+40 T=T+Q*P:NEXT
+50 PRINT USING "TOTAL               **$#,###.##";T
+60 DATA WIDGETS,12,1.5,GADGETS,100,12.99,DOODADS,3,999.95

@@ -1,0 +1,3 @@
+10 A=5:B$="X":DIM C(3):C(1)=2
+20 CLEAR
+30 PRINT A;B$;C(1)

@@ -1,0 +1,6 @@
+10 OPEN "R",#1,"F.DAT",10
+20 FIELD #1,5 AS A$,5 AS B$
+30 LSET A$="AB":RSET B$="CD"
+40 PRINT "[";A$;"][";B$;"]"
+50 LSET A$="TOOLONGTEXT":PRINT "[";A$;"]"
+60 CLOSE

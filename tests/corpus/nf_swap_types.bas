@@ -1,0 +1,4 @@
+10 A%=1:B%=2:SWAP A%,B%:PRINT A%;B%
+20 A$="X":B$="YY":SWAP A$,B$:PRINT A$;B$
+30 A#=1.5#:B#=2.5#:SWAP A#,B#:PRINT A#;B#
+40 DIM C(2):C(1)=5:X=7:SWAP C(1),X:PRINT C(1);X
