@@ -22,9 +22,12 @@ _C: dict = {}
 
 def bind(ns: dict) -> None:
     """Take the cost constants from sngcost's namespace ``ns`` (after each refit)."""
-    global _A_PATH2, _A_SUB, _A_NORM, _A_SHIFTED, _A_ZBYTE, _ALIGN7
+    global _A_PATH2, _A_SUB, _A_NORM, _A_SHIFTED, _A_ZBYTE, _ALIGN7, _LIKE, _UNLIKE
     global _M_BYTE, _M_BYTE2, _M_BYTE3, _M_BIT, _M_NORM, _M_ROUND, _M_NEG, _M_LEFTNEG
     _A_PATH2, _A_SUB, _A_NORM = ns["_A_PATH2"], ns["_A_SUB"], ns["_A_NORM"]
+    # the path's glue by the swap, then by the result's sign (an index, not a key)
+    _LIKE = tuple((_A_PATH2[False, w, False], _A_PATH2[False, w, True]) for w in (0, 1))
+    _UNLIKE = tuple((_A_PATH2[True, w, False], _A_PATH2[True, w, True]) for w in (0, 1))
     _A_SHIFTED, _A_ZBYTE, _ALIGN7 = ns["_A_SHIFTED"], ns["_A_ZBYTE"], ns["_ALIGN7"]
     _M_BYTE, _M_BYTE2, _M_BYTE3, _M_BIT = ns["_M_BYTE"], ns["_M_BYTE2"], ns["_M_BYTE3"], \
         ns["_M_BIT"]
@@ -42,13 +45,13 @@ def _fadd(rn, re_, rm, fn, fe, fm):
     path (a cancellation, NORMAL's byte-wise finish)."""
     unlike = rn != fn
     if fe < re_:
-        swap = True
+        path = (_UNLIKE if unlike else _LIKE)[1]
         rn, re_, rm, fn, fe, fm = fn, fe, fm, rn, re_, rm
     else:
-        swap = False
+        path = (_UNLIKE if unlike else _LIKE)[0]
     n = fe - re_
     if n >= 25:
-        return fn, fe, fm, _A_PATH2[unlike, swap, fn] + 18
+        return fn, fe, fm, path[fn] + 18
     v = (rm << 8) >> n                          # c,d,e and the rounding byte b
     if not unlike:
         s = fm + (v >> 8)
@@ -106,7 +109,7 @@ def _fadd(rn, re_, rm, fn, fe, fm):
         shift = fe - e
         if shift > 0:
             t += _A_NORM * shift + _A_SHIFTED
-    return neg, e, m, t + _A_PATH2[unlike, swap, neg] + _ALIGN7[n]
+    return neg, e, m, t + path[neg] + _ALIGN7[n]
 
 
 def add(reg: float, fac: float, sub: bool = False):
@@ -197,14 +200,80 @@ def poly(x: float, coeffs: tuple):
             t += _M_NEG
         if not _LO < pe < _HI:
             return None
+        # the add, the coefficient in the registers: _fadd written out (a call and a
+        # tuple less per step)
         cn, ce, cm = tab[i]
-        got = _fadd(cn, ce, cm, an != xneg, pe, pm)
-        if got is None:
-            return None
-        an, ae, am, ta = got
+        pn = an != xneg
+        unlike = cn != pn
+        if pe < ce:
+            path = (_UNLIKE if unlike else _LIKE)[1]
+            rm, n, fn, fe, fm = pm, ce - pe, cn, ce, cm
+        else:
+            path = (_UNLIKE if unlike else _LIKE)[0]
+            rm, n, fn, fe, fm = cm, pe - ce, pn, pe, pm
+        if n >= 25:
+            t += path[fn] + 18
+            an, ae, am = fn, fe, fm
+            continue
+        v = (rm << 8) >> n
+        if not unlike:
+            s = fm + (v >> 8)
+            if s >> 24:
+                t += 95 + 140 + 135
+                b = ((s & 1) << 7) | (v & 0xFE) >> 1
+                m = s >> 1
+                e = fe + 1
+            else:
+                t += 95 + 135
+                b = v & 0xFF
+                m = s
+                e = fe
+            neg = fn
+        else:
+            w = (fm << 8) - v
+            neg = fn
+            if w < 0:
+                t += 71 + 115 + 14 + 24
+                w = -w
+                neg = not neg
+            elif w:
+                t += 71 + 11 + 14 + 24
+            else:
+                return None                     # cancellation
+            sh = 0
+            while not w >> 24:
+                t += 73
+                w = (w << 8) & 0xFFFFFFFF
+                sh -= 8
+            k = 32 - w.bit_length()
+            if k and not w & ((1 << (25 - k)) - 1):
+                return None                     # NORMAL's byte-wise finish
+            t += 76 * k + 10 + (_A_ZBYTE if sh == -8 else 0)
+            sh -= k
+            w = (w << k) & 0xFFFFFFFF
+            t += 29 + 44 + 135 if sh else 29 + 135
+            b = w & 0xFF
+            m = w >> 8
+            e = fe + sh
+        if b & 0x80:
+            if m & 0xFF != 0xFF:
+                t += 22
+            elif m & 0xFF00 != 0xFF00:
+                t += 32
+            elif m & 0xFF0000 != 0xFF0000:
+                t += 42
+            else:
+                t += 64
+            m += 1
+            if m >> 24:
+                m = 0x800000
+                e += 1
+        if unlike and fe > e:
+            t += _A_NORM * (fe - e) + _A_SHIFTED
+        t += path[neg] + _ALIGN7[n]
+        an, ae, am = neg, e, m
         if not _LO < ae < _HI:
             return None
-        t += ta
     r = ldexp(am, ae - 24)
     return (-r if an else r), t
 
