@@ -5,6 +5,7 @@ within 1 % through retro run --line-trace."""
 
 import csv
 import re
+import sys
 
 import pytest
 from conftest import REPO
@@ -45,7 +46,9 @@ def _plans(monkeypatch, statement: str) -> list:
 
     def spy(tree, leaves):
         s = orig(tree, leaves)
-        if s is not None:
+        # the plans the cost is charged by (exprcost); the code's size (codesizeexpr)
+        # asks for one too, of the tree as written, which is not what is charged
+        if s is not None and sys._getframe(1).f_globals["__name__"].endswith(".exprcost"):
             got.append(s)
         return s
     monkeypatch.setattr(bascomplan, "plan", spy)
