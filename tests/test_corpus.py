@@ -28,6 +28,10 @@ CASES = sorted(p.stem for p in CORPUS.glob("*.bas"))
 # Cases where retro still differs from the real binary, and why (strict: a case that
 # starts to pass must leave this list).
 KNOWN = {
+    ("ng_exd_combo", "mbasic"): "MBASIC finds an array element (its subscript checks) "
+                                "before it works out the value: A%(4)=40000 past DIM "
+                                "A%(3) is Subscript out of range; retro computes the "
+                                "value first and says Overflow",
     ("math_dbl_bytes", "mbasic"): "MKD$ of a zero result keeps the FAC's leftover "
                                   "mantissa bytes (LOG(1#)); not modelled",
     ("mem_gosub_mbasic_plain", "bascom"): "without /E the real GOSUB has no stack check: "

@@ -1,0 +1,2 @@
+10 WEND
+20 PRINT "X"
