@@ -106,8 +106,14 @@ def test_dialects_pick_their_routines():
     from retro.basic.ops import Arith
     bascom = Arith(lambda e: None, "bascom").namespace()
     mbasic = Arith(lambda e: None, "mbasic").namespace()
-    assert bascom["RLOG"] is mathb.slog and mbasic["RLOG"] is mathfn.slog
-    assert bascom["RPOW"] is mathb.spow and mbasic["RPOW"] is mathfn.spow
+    assert bascom["RLOG"] is mathb.slog and bascom["RPOW"] is mathb.spow
+    # MBASIC's run through the FAC (its zeros keep the FAC's other bytes, 4a4a1df):
+    # the interpreter's routines, the same values as mathfn's
+    assert mbasic["RLOG"] is mathfn.FAC_FUNCTIONS["LOG"]
+    assert mbasic["RPOW"] is mathfn.FAC_FUNCTIONS["POW"]
+    for x in (0.5, 7.5, 50.0, 1e6):
+        assert mbasic["RLOG"](x) == mathfn.slog(x) and mbasic["RPOW"](x, 2.5) == mathfn.spow(x, 2.5)
+    assert mbasic["RLOG"](50.0) != bascom["RLOG"](50.0)      # the dialects differ (issue)
 
 
 BINARIES = os.environ.get("RETRO_BINARIES")
