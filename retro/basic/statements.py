@@ -77,8 +77,10 @@ def compile_statements(c, stmts: list, line: m.Line, in_branch: bool = False) ->
         except CompileFault as f:
             c.em.indent = indent        # a fault inside nested code leaves it
             c.fault(f.code, f.detail if f.code == "UL" else line.text)
-        if not c.em.reachable:
-            # what follows a jump in the same line can never run; compile it for errors
+        if not c.em.reachable and c.dialect != "bascom":
+            # what follows a jump in the same line can never run; MBASIC never looks at
+            # it, BASCOM compiles it all the same and refuses what it refuses (measured:
+            # `100 PRINT ERL: RESUME NEXT` after END needs /X; tests/corpus/dead_resume)
             return
 
 
