@@ -55,8 +55,6 @@ KNOWN = {
                               "SN); retro compiles it",
     ("lm_hexneg", "bascom"): "BASCOM's HEX$ of -32768.4 and 65535.4 (Overflow); not "
                              "modelled",
-    ("lm_dim2", "bascom"): "BASCOM's compiler adds SN after BS at PRINT M(1) and reports "
-                           "ND for an undimensioned X(11); not modelled",
     ("lm_intdiv", "bascom"): "BASCOM's compiler stops reporting after the OV of 40000\\2 "
                              "(no /X for the RESUME NEXT); not modelled",
 }

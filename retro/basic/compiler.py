@@ -119,10 +119,12 @@ class ProgramCompiler:
 
     def array(self, key: str, ndims: int | None = None) -> str:
         if key in self.bad_dims:
-            # ND once, at the array's first use after the refused DIM (measured:
-            # tests/corpus/lm_primes, dim_expr)
+            # ND once, at the array's first use after the refused DIM, a warning like
+            # any use of an array no DIM laid out (measured: tests/corpus/lm_primes,
+            # dim_expr: the BS alone is counted fatal)
             self.bad_dims.discard(key)
-            raise CompileFault("ND")
+            self.dimmed.discard(key)
+            self.array_first_use.pop(key, None)
         if self.dialect == "bascom" and ndims is not None:
             # the compiler knows each array's number of subscripts (DIM or first use)
             if self.array_dims.setdefault(key, ndims) != ndims:
@@ -131,6 +133,11 @@ class ProgramCompiler:
         self.arrays[py] = (key, {"i": "int", "s": "sng", "d": "dbl", "t": "str"}[key[0]])
         if key not in self.array_first_use and self.line_obj is not None:
             self.array_first_use[key] = (self.current_line, self.line_obj.text)
+            if self.dialect == "bascom" and key not in self.dimmed:
+                # used before (or without) a DIM: "not dimensioned", a warning at its
+                # first use whatever the subscripts (measured: A(10)=1, A(I)=1, PRINT
+                # A(11), A$(11)="X" each list ND beside another line's fatal /0)
+                self.warn("ND", self.line_obj.text)
         return py
 
     def constant(self, value) -> str:

@@ -56,8 +56,10 @@ def _dim(c, s: m.Dim):
     charge(c, "DIM")
     for name, bounds in s.arrays:
         key, _ = c.resolve(name)
-        if c.dialect == "bascom" and key in c.dimmed:
-            raise CompileFault("DD")        # before any count of subscripts (measured)
+        if c.dialect == "bascom" and (key in c.dimmed or key in c.array_first_use):
+            # before any count of subscripts (measured); an array used before its DIM
+            # was laid out at that use (measured: A(11)=1 then DIM A(20) is ND, DD)
+            raise CompileFault("DD")
         if c.dialect == "bascom" and c.array_dims.setdefault(key, len(bounds)) != len(bounds):
             raise CompileFault("BS")
         if c.dialect == "bascom":

@@ -1,0 +1,3 @@
+10 FOR I=0 TO 10: A(I)=I*I: NEXT
+20 PRINT A(10);A(3)
+30 S$(2)="TWO": PRINT S$(2)
