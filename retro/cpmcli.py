@@ -287,6 +287,37 @@ def compare_with_interpreter(source: str, dialect: str, lines, real, switches: s
             os.chdir(here)
 
 
+def compile_codes(report: str) -> list[tuple[int | None, str]]:
+    """(line, first code) of each line a BASCOM compiler report lists, real or retro's;
+    ``(None, 'ULnnn')`` for each undefined line it names at the end.
+
+    Examples
+    --------
+    >>> compile_codes("   20 A=1/0\\n      ^ /0 Division by zero\\n00001 Fatal Error(s)")
+    [(20, '/0')]
+    """
+    import re
+
+    found: list[tuple[int | None, str]] = []
+    number = None
+    seen = set()
+    for text in report.replace("\x07", "").splitlines():
+        m = re.match(r"^\s*\^\s*(\S+)", text)
+        if m:
+            if number not in seen:
+                seen.add(number)
+                found.append((number, m.group(1)))
+            continue
+        m = re.match(r"^Line (\d+) is undefined", text)
+        if m:
+            found.append((None, f"UL{int(m.group(1))}"))
+            continue
+        real = re.match(r"^\s*[0-9A-F]{4}\s+[0-9A-F]{4}(?:\s+(\d+))?", text)
+        m = real or re.match(r"^\s*(\d+)\s", text)
+        number = int(m.group(1)) if m and m.group(1) else None
+    return found
+
+
 def _compare_here(source: str, dialect: str, lines, real, switches: str) -> str:
     from .session import RunSpec, Session, SessionError
 
@@ -296,7 +327,12 @@ def _compare_here(source: str, dialect: str, lines, real, switches: str) -> str:
                                  bascom_switches=switches,
                                  max_virtual_seconds=3600.0)).run()
     except SessionError as exc:
-        return "same (both refuse)" if real.kind == "refused" else f"refuses it: {exc}"
+        if real.kind != "refused":
+            return f"refuses it: {exc}"
+        ours, theirs = compile_codes("\n".join(exc.report)), compile_codes(real.text)
+        if ours != theirs:
+            return f"refuses it too, but lists {ours} (real: {theirs})"
+        return "same (both refuse, the same lines and codes)"
     if real.kind == "refused":
         return "runs what BASCOM refuses"
     if result.stdout != real.text and _ADDRESS.sub("", result.stdout) == _ADDRESS.sub(

@@ -13,12 +13,13 @@ lines.
 """
 
 import os
-import re
 import shutil
 from pathlib import Path
 
 import pytest
 from conftest import expected_status, normalise_address, run_basic
+
+from retro.cpmcli import compile_codes
 
 CORPUS = Path(__file__).resolve().parent / "corpus"
 CASES = sorted(p.stem for p in CORPUS.glob("*.bas"))
@@ -75,29 +76,6 @@ def _refused(case: str) -> bool:
     """BASCOM refused the program (or L80 could not link what it compiled)."""
     st = CORPUS / f"{case}.bascom.status"
     return st.exists() and st.read_text().strip() in ("refused", "not linked")
-
-
-def compile_codes(report: str) -> list[tuple[int, str]]:
-    """(line, first code) of each line a BASCOM compiler report lists, real or ours;
-    ``(None, 'ULnnn')`` for each undefined line it names at the end."""
-    found: list[tuple[int | None, str]] = []
-    number = None
-    seen = set()
-    for text in report.replace("\x07", "").splitlines():
-        m = re.match(r"^\s*\^\s*(\S+)", text)
-        if m:
-            if number not in seen:
-                seen.add(number)
-                found.append((number, m.group(1)))
-            continue
-        m = re.match(r"^Line (\d+) is undefined", text)
-        if m:
-            found.append((None, f"UL{int(m.group(1))}"))
-            continue
-        real = re.match(r"^\s*[0-9A-F]{4}\s+[0-9A-F]{4}(?:\s+(\d+))?", text)
-        m = real or re.match(r"^\s*(\d+)\s", text)
-        number = int(m.group(1)) if m and m.group(1) else None
-    return found
 
 
 def _run(case: str, dialect: str, tmp_path: Path):

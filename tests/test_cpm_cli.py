@@ -84,8 +84,14 @@ def test_oracle_compare_says_where_the_interpreter_differs():
         "same"
     verdict = compare_with_interpreter(source, "mbasic", [], RealRun(" 1 \n 3 \n", "end"))
     assert verdict.startswith("differs at output line 2")
-    refused = compare_with_interpreter("10 A=1/0\n", "bascom", [], RealRun("", "refused"))
-    assert refused == "same (both refuse)"
+    # a refusal is the same only with the same lines and codes (the real report's form)
+    report = (" 0017 0007      10 A=1/0\n                   ^ /0\n\n"
+              "00001 Fatal Error(s)\n22156 Bytes Free\n")
+    refused = compare_with_interpreter("10 A=1/0\n", "bascom", [], RealRun(report, "refused"))
+    assert refused == "same (both refuse, the same lines and codes)"
+    other = compare_with_interpreter("10 A(3)=1\n20 B=1/0\n", "bascom", [],
+                                     RealRun(report.replace("10 A", "20 A"), "refused"))
+    assert other == "refuses it too, but lists [(10, 'ND'), (20, '/0')] (real: [(20, '/0')])"
 
 
 def test_an_empty_drive_name_is_a_usage_error(tmp_path, capsys, monkeypatch):
