@@ -137,8 +137,10 @@ class ExprCompiler:
 
     def _Index(self, e: m.Index) -> Compiled:
         key, type_ = self.prog.resolve(e.name)
-        arr = self.prog.array(key, len(e.subscripts))
+        # the subscripts first: BASCOM lists their errors before the array's ND
+        # (measured: PRINT UCASE$("x") is TM, then ND)
         subs = [self.as_type(s, "int") for s in e.subscripts]
+        arr = self.prog.array(key, len(e.subscripts))
         if len(subs) == 1:
             return Compiled(f"{arr}.get1({subs[0]})", type_)
         return Compiled(f"{arr}.get(({', '.join(subs)},))", type_)

@@ -203,8 +203,8 @@ def assign(c, target, value_code_of, line: int) -> None:
         c.made(py)
         c.em.emit(f"{py} = {value_code_of(type_)}")
         return
+    subs = [c.exprs.as_type(s, "int") for s in target.subscripts]   # before ND (exprs)
     arr = c.array(key, len(target.subscripts))
-    subs = [c.exprs.as_type(s, "int") for s in target.subscripts]
     index = subs[0] if len(subs) == 1 else f"({', '.join(subs)},)"
     setter = "set1" if len(subs) == 1 else "set"
     c.em.emit(f"{arr}.{setter}({index}, {value_code_of(type_)})")
