@@ -86,7 +86,6 @@ class ProgramCompiler:
         self.line_obj: m.Line | None = None        # the line being compiled
         self.next_line: int | None = None          # the number of the line after it
         self.dimmed: set[str] = set()              # arrays a DIM has laid out (BASCOM: once)
-        self.bad_dims: set[str] = set()     # BASCOM: arrays whose DIM it refused
         self.end_errors: list = []          # BASCOM: errors it lists after the last line
         self.array_dims: dict[str, int] = {}
         self.static_bytes = 0               # BASCOM: the bytes its arrays take
@@ -118,13 +117,6 @@ class ProgramCompiler:
             self.em.emit(f"MADE_[{py!r}] = {nbytes}")
 
     def array(self, key: str, ndims: int | None = None) -> str:
-        if key in self.bad_dims:
-            # ND once, at the array's first use after the refused DIM, a warning like
-            # any use of an array no DIM laid out (measured: tests/corpus/lm_primes,
-            # dim_expr: the BS alone is counted fatal)
-            self.bad_dims.discard(key)
-            self.dimmed.discard(key)
-            self.array_first_use.pop(key, None)
         if self.dialect == "bascom" and ndims is not None:
             # the compiler knows each array's number of subscripts (DIM or first use)
             if self.array_dims.setdefault(key, ndims) != ndims:
@@ -136,7 +128,8 @@ class ProgramCompiler:
             if self.dialect == "bascom" and key not in self.dimmed:
                 # used before (or without) a DIM: "not dimensioned", a warning at its
                 # first use whatever the subscripts (measured: A(10)=1, A(I)=1, PRINT
-                # A(11), A$(11)="X" each list ND beside another line's fatal /0)
+                # A(11), A$(11)="X" each list ND beside another line's fatal /0; after
+                # a refused DIM too, whose BS alone is fatal: tests/corpus/lm_primes)
                 self.warn("ND", self.line_obj.text)
         return py
 

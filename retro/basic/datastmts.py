@@ -64,10 +64,9 @@ def _dim(c, s: m.Dim):
             raise CompileFault("BS")
         if c.dialect == "bascom":
             # the compiler lays arrays out once, with constant bounds (BS otherwise; the
-            # array is then "not dimensioned", ND, wherever it is used)
+            # array is then "not dimensioned", ND, at its first use: compiler.array)
             consts = [c.exprs.compile(b).const for b in bounds]
             if not all(type(v) is int and v >= 0 for v in consts):
-                c.bad_dims.add(key)
                 raise CompileFault("BS")
             nbytes = {"int": 2, "sng": 4, "dbl": 8, "str": 3}[_]
             for v in consts:
