@@ -118,3 +118,15 @@ class BasicArray:
             self.stray[subs] = value
         else:
             self.data[k] = value
+
+
+def held_strings(ns: dict, scalars: list[str]):
+    """Each string the run's variables hold now, as ``(name, string)``: the string
+    scalars ``scalars`` of the namespace ``ns``, then every element of its string
+    arrays (name ``None``).  What both dialects' string spaces keep at a collection."""
+    for py in scalars:
+        yield py, ns[py]
+    for v in ns.values():
+        if isinstance(v, BasicArray) and v.type == "str":
+            for e in v.data:
+                yield None, e

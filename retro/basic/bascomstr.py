@@ -21,7 +21,7 @@ return addresses): 6 bytes less (measured outside any GOSUB).
 
 from __future__ import annotations
 
-from .arrays import BasicArray
+from .arrays import held_strings
 from .errors import BasicError
 
 STACK_TOP = 0xD811             # SP at the first line: BDOS's entry (retro's CP/M)
@@ -47,16 +47,7 @@ class BascomStrings:
 
     def live(self) -> int:
         """The bytes the strings held now take (what a collection leaves)."""
-        ns = self.ns
-        n = 0
-        for py in self.scalars:
-            v = ns[py]
-            if v:
-                n += len(v) + OVERHEAD
-        for v in ns.values():
-            if isinstance(v, BasicArray) and v.type == "str":
-                n += sum(len(e) + OVERHEAD for e in v.data if e)
-        return n
+        return sum(len(v) + OVERHEAD for _, v in held_strings(self.ns, self.scalars) if v)
 
     def store(self, s: str) -> str:
         """A string being assigned: its copy is made in string space."""

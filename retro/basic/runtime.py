@@ -597,16 +597,9 @@ class Run:
         ns["MADE_"] = {}
         fields = self.files.field_keys
 
-        def live() -> int:
-            n = 0
-            for py in scalars:
-                v = ns[py]
-                if v and py not in fields and v not in literals:
-                    n += len(v)
-            for v in ns.values():
-                if isinstance(v, BasicArray) and v.type == "str":
-                    n += sum(len(e) for e in v.data if e and e not in literals)
-            return n
+        def live() -> int:        # a FIELD's string and a literal take no string space
+            return sum(len(v) for py, v in arrays.held_strings(ns, scalars)
+                       if v and py not in fields and v not in literals)
 
         def room() -> int:
             return fixed - arrays.MEMORY["used"] - strings.used
