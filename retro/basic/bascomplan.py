@@ -29,7 +29,7 @@ oracle: ``tools/probe_specs/issue19_plans.py``, ``bascom_expr_lines.csv``).  The
 
 from __future__ import annotations
 
-from ..numbers import errors, mbf
+from ..numbers import mbf
 from . import sngcost
 from .timing import load
 
@@ -315,15 +315,6 @@ def plan(tree, leaves) -> tuple | None:
 
 
 # ------------------------------------------------------------------------------ run
-def _soft(op, a, b):
-    try:
-        return op(a, b)
-    except errors.MathError as e:
-        if e.fatal:
-            raise
-        return e.value if e.value is not None else 0.0
-
-
 _VAL = {"add": mbf.sadd, "sub": mbf.ssub, "mul": mbf.smul, "div": mbf.sdiv}
 _add, _mul, _div = sngcost._add_fast, sngcost._mul_fast, sngcost._div_fast
 
@@ -337,7 +328,7 @@ def op(op, fac, reg):
         return v, t + _FN_LEAF
     if op == "div" and not reg:
         return 0.0, 0
-    r = _soft(_VAL[op], fac, reg)
+    r = sngcost.soft_result(_VAL[op], fac, reg)
     if op == "add":
         return r, _add(reg, fac, False, r) - LET
     if op == "sub":

@@ -147,20 +147,22 @@ def mul(a: float, b: float) -> int:
 
 def add(a: float, b: float) -> int:
     """``a + b`` as the profile charges it (``a`` in the FAC)."""
-    return _add_fast(b, a, False, _safe(_sadd, a, b)) - LINE2
+    return _add_fast(b, a, False, soft_result(_sadd, a, b)) - LINE2
 
 
 def sub(a: float, b: float) -> int:
     """``a - b`` as the profile charges it."""
-    return _add_fast(-b if b else 0.0, a, True, _safe(_ssub, a, b)) - LINE2
+    return _add_fast(-b if b else 0.0, a, True, soft_result(_ssub, a, b)) - LINE2
 
 
 def div(a: float, b: float) -> int:
     """``a / b`` as the profile charges it (``b`` not zero)."""
-    return _div_fast(a, b, _safe(_sdiv, a, b)) - LINE2
+    return _div_fast(a, b, soft_result(_sdiv, a, b)) - LINE2
 
 
-def _safe(op, a, b):
+def soft_result(op, a, b):
+    """``op(a, b)``, or the value a soft fault (an overflow, a /0) leaves: what the
+    runtime goes on with when it charges the operation."""
     try:
         return op(a, b)
     except errors.MathError as e:
@@ -188,7 +190,7 @@ class _Costed:
         self.whole = None
         self.fault = False
 
-    # each operation's _safe written out: a call less per operation
+    # each operation's soft_result written out: a call less per operation
     def add(self, a, b):
         self.na += 1
         got = _fast_add(a, b, False)
@@ -532,7 +534,7 @@ def fin_path(text: str, types: tuple = ("sng", "sng")) -> tuple[dict[str, int], 
         scale = e - len(frac)
         for _ in range(max(0, -scale)):
             f["down"] = f.get("down", 0) + 1
-            q = _safe(mbf.sdiv, x, 10.0)
+            q = soft_result(mbf.sdiv, x, 10.0)
             dyn += _div_fast(x, 10.0, q)
             x = q
         for _ in range(max(0, scale)):
@@ -546,9 +548,9 @@ def _mul10(x: float) -> tuple[float, int]:
     """MUL10: x times 4 (the exponent), plus x (an FADD, by value), times 2."""
     if not x:
         return 0.0, 0
-    q = _safe(mbf.smul, x, 4.0)
-    t = _safe(mbf.sadd, q, x)
-    return _safe(mbf.smul, t, 2.0), _add_fast(x, q, False, t)
+    q = soft_result(mbf.smul, x, 4.0)
+    t = soft_result(mbf.sadd, q, x)
+    return soft_result(mbf.smul, t, 2.0), _add_fast(x, q, False, t)
 
 
 _FIN = _coef("rt.FIN.")
