@@ -26,14 +26,15 @@ from __future__ import annotations
 import re
 import types
 
-from ..numbers.values import from_bytes, to_bytes
+from ..numbers.values import SIZE, from_bytes, to_bytes
 from .errors import BasicError, NotModelled
-from .names import BUDGET, CLOCK
+from .names import BUDGET, CLOCK, TAG_TYPE
 
 _VAR = re.compile(r"^[va][isdt]_")        # a scalar's or an array's global (names.py)
-_SIZE = {"i": 2, "s": 4, "d": 8, "t": 3}   # bytes in BASCOM's COMMON block; a string
-#                                          # descriptor's 3 is assumed (not 4: measured)
-_TYPE = {"i": "int", "s": "sng", "d": "dbl", "t": "str"}
+# bytes in BASCOM's COMMON block: a variable's (values.SIZE; a string descriptor's 3 is
+# assumed, not 4: measured)
+_SIZE = {tag: SIZE[t] for tag, t in TAG_TYPE.items()}
+_TYPE = TAG_TYPE
 
 
 class ChainRequest(Exception):

@@ -23,7 +23,7 @@ from .handlers import HANDLERS
 from .program import CompiledProgram, UserFunction  # noqa: F401 -- kept apart, light to unpickle
 
 SUFFIX_TYPE = {"%": "int", "!": "sng", "#": "dbl", "$": "str"}
-TYPE_TAG = {"int": "i", "sng": "s", "dbl": "d", "str": "t"}
+TYPE_TAG, TAG_TYPE = names.TYPE_TAG, names.TAG_TYPE
 
 
 # BASCOM's arrays are laid out with the program: DIM A%(10000),B%(10000) (40004 bytes)
@@ -105,7 +105,7 @@ class ProgramCompiler:
 
     def scalar(self, key: str) -> str:
         py = "v" + key
-        self.scalars[py] = {"i": "int", "s": "sng", "d": "dbl", "t": "str"}[key[0]]
+        self.scalars[py] = TAG_TYPE[key[0]]
         return py
 
     def made(self, py: str, nbytes: int | None = None) -> None:
@@ -122,7 +122,7 @@ class ProgramCompiler:
             if self.array_dims.setdefault(key, ndims) != ndims:
                 raise CompileFault("BS")
         py = "a" + key
-        self.arrays[py] = (key, {"i": "int", "s": "sng", "d": "dbl", "t": "str"}[key[0]])
+        self.arrays[py] = (key, TAG_TYPE[key[0]])
         if key not in self.array_first_use and self.line_obj is not None:
             self.array_first_use[key] = (self.current_line, self.line_obj.text)
             if self.dialect == "bascom" and key not in self.dimmed:
@@ -234,9 +234,10 @@ class ProgramCompiler:
                                    text_bytes=memory.program_bytes(program.lines),
                                    literals=_literals(program, self.data))
         if self.dialect == "bascom":        # BRUN's start-up before the first line
+            from ..numbers.values import SIZE
             from .codesize import layout
-            from .startup import SIZES, bascom_startup
-            data = self.static_bytes + sum(SIZES.get(t, 4) for t in self.scalars.values())
+            from .startup import bascom_startup
+            data = self.static_bytes + sum(SIZE[t] for t in self.scalars.values())
             # the memory the linked program takes (retro/basic/codesize.py)
             compiled.layout = layout(program, data, self.switches)
             compiled.startup = bascom_startup(program, compiled.layout)

@@ -11,7 +11,9 @@ The compiler writes Python that refers to the run's namespace by name; the runti
 * ``STACK`` (``S``): the control stack, GOSUB return labels and FOR entries together;
 * ``BLOCKS`` and ``BLOCK``: the block functions ``B0, B1, ...`` and their table, which
   the run loop steps through (``b = BLOCKS[b]()``); ``END()`` ends the program;
-* ``builtin(name)``: the global of BASIC's function ``name`` (``F_LEFT_S`` for LEFT$).
+* ``builtin(name)``: the global of BASIC's function ``name`` (``F_LEFT_S`` for LEFT$);
+* ``TYPE_TAG`` / ``TAG_TYPE``: a variable's type and the letter its global carries
+  (``vs_X`` a single scalar, ``at_A`` a string array).
 
 Every other global the compiled code calls (``INPUT``, ``CALL``, ``SADD`` ...) is put
 in the namespace by ``Run``; ``tests/test_compiler.py`` compiles programs and checks
@@ -27,6 +29,8 @@ STACK = "S"
 BLOCKS = "BLOCKS"
 BLOCK = "B"
 END = "END"
+TYPE_TAG = {"int": "i", "sng": "s", "dbl": "d", "str": "t"}
+TAG_TYPE = {tag: t for t, tag in TYPE_TAG.items()}
 
 
 def builtin(name: str) -> str:

@@ -23,7 +23,6 @@ from functools import cache
 from ..hardware import DATA
 from . import model as m
 
-SIZES = {"int": 2, "sng": 4, "dbl": 8, "str": 3}   # a scalar's bytes
 # bascom_startup.csv: S1 (`10 END`), and the slopes that give every row exactly
 BASE, BASE_CODE, BASE_DATA = 48_718, 366, 17
 CODE_PER_BYTE = 48             # lines25/100/250, str10/40, data10/40, print60, S3
