@@ -29,10 +29,6 @@ CASES = sorted(p.stem for p in CORPUS.glob("*.bas"))
 # Cases where retro still differs from the real binary, and why (strict: a case that
 # starts to pass must leave this list).
 KNOWN = {
-    ("ng_exd_combo", "mbasic"): "MBASIC finds an array element (its subscript checks) "
-                                "before it works out the value: A%(4)=40000 past DIM "
-                                "A%(3) is Subscript out of range; retro computes the "
-                                "value first and says Overflow",
     ("math_dbl_bytes", "mbasic"): "MKD$ of a zero result keeps the FAC's leftover "
                                   "mantissa bytes (LOG(1#)); not modelled",
     ("mem_gosub_mbasic_plain", "bascom"): "without /E the real GOSUB has no stack check: "
@@ -55,6 +51,11 @@ KNOWN = {
     ("lm_fnrecur", "bascom"): "BASCOM's compiler refuses a DEF FN that uses itself (UF, "
                               "SN); retro compiles it",
     ("lm_hexneg", "bascom"): "BASCOM's HEX$ of -32768.4 and 65535.4 (Overflow); not "
+                             "modelled",
+    ("m6_fre", "bascom"): "BASCOM's string space after DIM A$(100) is 10 bytes "
+                          "smaller than retro's (FRE(\"\") 32539 real, 32529 retro): "
+                          "the compiled program's size, codesize.py's estimate",
+    ("m6_hexoct", "bascom"): "BASCOM's HEX$(-32768.4) is Overflow (as lm_hexneg); not "
                              "modelled",
     ("lm_intdiv", "bascom"): "BASCOM's compiler stops reporting after the OV of 40000\\2 "
                              "(no /X for the RESUME NEXT); not modelled",

@@ -106,6 +106,17 @@ class BasicArray:
             return
         self.set((i,), value)
 
+    def slot1(self, i: int) -> int:
+        """Where element ``i`` is in ``data``, checked (MBASIC's LET finds its target
+        before it works out the value: tests/corpus/ng_exd_combo)."""
+        b = self.bounds
+        if b is not None and len(b) == 1 and self.lo <= i <= b[0]:
+            return i
+        return self._flat((i,))
+
+    def slot(self, subs: tuple[int, ...]) -> int:
+        return self._flat(subs)
+
     def get(self, subs: tuple[int, ...]):
         k = self._flat(subs)
         if k is None:

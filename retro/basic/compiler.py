@@ -13,7 +13,7 @@ from __future__ import annotations
 
 import re
 
-from ..numbers import mbf
+from ..numbers import fac, mbf
 from . import datastmts, loops, memory, names, ops, statements, timing
 from . import model as m
 from .emitter import Emitter
@@ -151,7 +151,10 @@ class ProgramCompiler:
             if self.dialect == "bascom":
                 return _checked_int(fn)
             return fn
-        table = {"SADD": mbf.sadd, "SSUB": mbf.ssub, "SMUL": mbf.smul, "SDIV": mbf.sdiv,
+        # MBASIC's single zeros keep the FAC's bytes (retro.numbers.fac): folded the
+        # same way, and such a zero is left to the run (a constant would lose them)
+        s = mbf if self.dialect == "bascom" else fac
+        table = {"SADD": s.sadd, "SSUB": s.ssub, "SMUL": s.smul, "SDIV": s.sdiv,
                  "DADD": mbf.dadd, "DSUB": mbf.dsub, "DMUL": mbf.dmul, "DDIV": mbf.ddiv,
                  "IDIV": ops._int2(mbf.idiv), "IMOD": ops._int2(mbf.imod)}
         return table.get(name)

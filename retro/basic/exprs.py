@@ -12,6 +12,7 @@ from __future__ import annotations
 
 from ..numbers import mbf
 from ..numbers.errors import DivisionByZero, MathError
+from ..numbers.fac import SZero
 from . import memory, ops
 from . import model as m
 
@@ -112,6 +113,8 @@ class ExprCompiler:
             if self.prog.dialect == "bascom":
                 raise CompileFault("OV" if type_ == "int" else self._fault_code(exc))
             return None
+        if type(value) is SZero:
+            return None         # MBASIC's zero with the FAC's bytes: made at run time
         if type_ == "int" and type(value) is not int:
             if self.prog.dialect == "bascom":
                 raise CompileFault("OV")    # measured: PRINT -32768\-1 is refused so

@@ -487,8 +487,12 @@ class Run:
         if self.dialect == "bascom":
             self.strings.clear()
         else:
-            ns[STACK].clear()       # MBASIC's CLEAR resets the stack: a RETURN after it
-            if self.strings is not None:    # has no GOSUB (measured: lm_clear2)
+            # MBASIC's CLEAR resets the stack: a RETURN after it has no GOSUB (measured:
+            # lm_clear2); and it forgets every DEF FN (m6_clearvars: UF after CLEAR)
+            ns[STACK].clear()
+            for fn in self.compiled.functions.values():
+                ns[fn.pyname] = self._undefined_fn
+            if self.strings is not None:
                 self.strings.clear()
                 self.ns["MADE_"].clear()
 

@@ -232,6 +232,18 @@ def _let(c, s: m.Let):
         if isinstance(s.target, m.Var):
             c.em.cost(_scan(c, key))
         bascomcost.charge_conversion(c, s, type_)
+    if c.dialect == "mbasic" and not isinstance(s.target, m.Var):
+        # MBASIC finds the element (its subscripts made, checked, the array DIMmed by
+        # default) before it works out the value (tests/corpus/ng_exd_combo)
+        subs = [c.exprs.as_type(e, "int") for e in s.target.subscripts]
+        arr = c.array(key, len(subs))
+        if len(subs) == 1:
+            c.em.emit(f"_ak = {arr}.slot1({subs[0]})")
+        else:
+            c.em.emit(f"_ak = {arr}.slot(({', '.join(subs)},))")
+        value = guarded(c, c.exprs.let_value(s.expr, type_))
+        c.em.emit(f"{arr}.data[_ak] = {value}")
+        return
     value = guarded(c, c.exprs.let_value(s.expr, type_))
     assign(c, s.target, lambda t: value, c.current_line)
 

@@ -1,0 +1,6 @@
+10 A=5: A$="X": DIM B(3): B(1)=4
+20 CLEAR
+30 PRINT A;"[";A$;"]";
+40 DIM B(3): PRINT B(1)
+50 DEF FNQ(X)=X+1
+60 CLEAR: PRINT FNQ(1)

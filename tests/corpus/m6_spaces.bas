@@ -1,0 +1,3 @@
+10 PRINT "A";SPC(0);"B";SPC(-1);"C"
+20 PRINT TAB(0);"D";TAB(-5);"E"
+30 PRINT SPACE$(-1)

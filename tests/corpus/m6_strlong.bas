@@ -1,0 +1,3 @@
+10 A$=STRING$(255,"A")
+20 PRINT LEN(A$)
+30 B$=A$+"B"

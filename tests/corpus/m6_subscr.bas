@@ -1,0 +1,5 @@
+10 DIM A(5)
+20 A(5)=1: PRINT A(5)
+30 I=6
+40 A(I)=2
+50 PRINT "NO"

@@ -1,0 +1,5 @@
+10 A$="HI": B=1.5: C%=-3
+20 WRITE A$,B,C%
+30 WRITE "X,Y";1E20;.001
+40 WRITE
+50 WRITE 1/3#,-0
