@@ -17,7 +17,8 @@ PRELUDE = {"issue19_compares": "DIM B%(20),C%(20),F%(20)", "issue19_exprs": ""}
 # groups whose every sample retro charges within 1 % (the rest, README: the doubles,
 # 2*W alone, ABS of a variable, A-B with A=3, B=3.5)
 WITHIN = {"lt1", "ltc", "if340", "lt15", "ltm1", "forel", "forsng", "ifand", "swap", "half",
-          "addorder", "suborder", "msub1", "absm1", "ddivw", "t180", "t330", "neg"}
+          "addorder", "suborder", "msub1", "absm1", "ddivw", "t180", "t330", "neg", "ddiv",
+          "ddivs"}
 
 
 def _rows(name):
@@ -74,6 +75,27 @@ def test_the_compares_and_teachs_shapes_to_the_t_state(tmp):
     assert len(exact) >= 90
     assert all(t == int(r["tstates"]) for r, t in exact), \
         [(r["statement"], r["setup"], t, r["tstates"]) for r, t in exact if t != int(r["tstates"])]
+
+
+def test_double_divides_to_the_t_state(tmp):
+    """C# = A#/B# by its quotient (retro/basic/dblcost.py): every sample of
+    bascom_ddiv_lines.csv and bascom_expr_lines.csv's ddiv exact, 68,787-88,269 T."""
+    from retro.cli import main
+    rows = _rows("bascom_ddiv_lines.csv")
+    assert len(rows) >= 120
+    prog = tmp / "ddiv.bas"
+    prog.write_text(_program(rows, ""))
+    out = tmp / "ddiv.csv"
+    main(["run", str(prog), "--plant", "none", "--line-trace", str(out)])
+    trace = read_lines(out)
+    after = {}
+    for (t, n), (t2, _) in zip(trace, trace[1:]):
+        after.setdefault(n, t2 - t)
+    got = [(r["setup"], after[101 + 10 * k], int(r["tstates"])) for k, r in enumerate(rows)]
+    got += [(r["setup"], t, int(r["tstates"])) for r, t in
+            _ours(tmp, "bascom_expr_lines.csv", "issue19_exprs") if r["group"] == "ddiv"]
+    assert len({m for _, _, m in got}) > 30
+    assert [g for g in got if g[1] != g[2]] == []
 
 
 def test_dim_lines_cost_what_the_real_ones_do(tmp):

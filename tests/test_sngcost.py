@@ -225,30 +225,17 @@ def _shape_lines(tmp):
     return [(int(r["source"]), int(r["tstates"]), got[101 + 10 * k]) for k, r in enumerate(rows)]
 
 
-OFF_SHAPES = {320: "(3.14159265# - ATN(ABS(F/G)))/Y: -0.05 to -2.1 % "
-              "(the double divide's value dependence, 76,427-81,401 T over 20 measured "
-              "values, not modelled)"}
-
-
 @pytest.fixture(scope="module")
 def shape_lines(tmp_path_factory):
     return _shape_lines(tmp_path_factory.mktemp("shapes"))
 
 
-@pytest.mark.parametrize("source", [117, 118, 130, 140, 150, 155, 180, 190, 330, 340, 350, 360,
-                                    390])
+@pytest.mark.parametrize("source", [117, 118, 130, 140, 150, 155, 180, 190, 320, 330, 340, 350,
+                                    360, 390])
 def test_trident2_shapes_within_one_percent(shape_lines, source):
     for s, measured, ours in shape_lines:
         if s == source:
             assert abs(ours - measured) <= 0.01 * measured, (s, ours, measured)
-
-
-@pytest.mark.parametrize("source", sorted(OFF_SHAPES))
-@pytest.mark.xfail(strict=True, reason="not yet within 1 % in every context: see OFF_SHAPES")
-def test_trident2_shapes_not_yet_within_one_percent(shape_lines, source):
-    for s, measured, ours in shape_lines:
-        if s == source:
-            assert abs(ours - measured) <= 0.01 * measured, (s, OFF_SHAPES[s], ours, measured)
 
 
 def test_a_costed_function_leaves_the_raw_functions_value():

@@ -15,7 +15,7 @@ from ..machine.errors import MachineFault
 from ..numbers import fin, mathb, mathfn, mbf, using
 from ..numbers.errors import DivisionByZero, IllegalFunctionCall, MathError, Overflow
 from ..record import Record
-from . import arrays, chain, loopcost, memory, ops, sngcost
+from . import arrays, chain, dblcost, loopcost, memory, ops, sngcost
 from .arrays import BasicArray
 from .console import Console, UserBreak
 from .errors import (
@@ -170,6 +170,10 @@ class Run:
             from ..numbers import dmathb
             # BASLIB's double math: it shares the run's doubles (their extension byte)
             doubles = ns["RDDIV"].__self__
+            # each divide's cost by its quotient (dblcost.py); the math functions'
+            # own divides stay in their profile costs
+            ns["RDDIV"] = dblcost.timed(doubles.ddiv, ns)
+            ns["DDIV"] = ops.Arith(self._soft_fault, dialect).soft2(ns["RDDIV"])
             ns.update({"D" + k: partial(fn, doubles) for k, fn in dmathb.FUNCTIONS.items()})
             ns["DPOW"] = partial(dmathb.dpow, doubles)
             ns.update(ops.bascom_double_effects(doubles))

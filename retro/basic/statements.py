@@ -190,7 +190,13 @@ def guarded(c, code: str, temp: str = "_v") -> str:
             or "F_INP(" in code or "FN_" in code):
         return code
     raw = _SOFT_OPS.sub(r"R\1(", code)
-    if not exprsite.one_pass(c, raw, code, temp):
+    if c.dialect == "bascom" and "DDIV(" in code:
+        # BASCOM's double divide adds its cost as it runs (dblcost.py): a redo after a
+        # fault starts again from the clock before the first try
+        c.em.site = None
+        c.em.emit(f"_t0 = {CLOCK}\ntry:\n    {temp} = {raw}\nexcept MathError:\n"
+                  f"    {CLOCK} = _t0\n    {temp} = {code}")
+    elif not exprsite.one_pass(c, raw, code, temp):
         c.em.emit(f"try:\n    {temp} = {raw}\nexcept MathError:\n    {temp} = {code}")
     return temp
 
