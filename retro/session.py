@@ -26,6 +26,7 @@ result and the machine's building are in ``retro/runspec.py``.
 
 from __future__ import annotations
 
+import _signal  # signal's C module (see _sigint_deferred)
 import io
 from collections import deque
 from collections.abc import Iterable
@@ -325,28 +326,29 @@ def _terminal(console, stdout) -> None:
 
 
 class _sigint_deferred:
-    """While the run's records are written, ^C waits; it is raised after them."""
+    """While the run's records are written, ^C waits; it is raised after them.
+
+    Through ``_signal``, the C module under ``signal``: importing ``signal`` makes its
+    three enums (3.4 M instructions, a tenth of a bare ``10 END`` run's own share)."""
 
     def __enter__(self):
-        import signal
-        import threading
         self.caught = False
         self.old = None
-        if threading.current_thread() is threading.main_thread():
-            def hold(_signum, _frame):
-                self.caught = True
-            self.old = signal.signal(signal.SIGINT, hold)
+
+        def hold(_signum, _frame):
+            self.caught = True
+        try:
+            self.old = _signal.signal(_signal.SIGINT, hold)
+        except ValueError:                   # not the main thread: nothing to hold
+            pass
         return self
 
     def __exit__(self, *exc):
-        import signal
         if self.old is not None:
-            signal.signal(signal.SIGINT, self.old)
+            _signal.signal(_signal.SIGINT, self.old)
         if self.caught and exc[0] is None:
             raise KeyboardInterrupt
         return False
-
-
 
 
 def _compile_listing(program, exc: basic.CompileError) -> list[str]:

@@ -27,27 +27,14 @@ import re
 import types
 
 from ..numbers.values import SIZE, from_bytes, to_bytes
-from .errors import BasicError, NotModelled
+from .errors import BasicError, ChainRequest, CommonMismatch, NotModelled  # noqa: F401
 from .names import BUDGET, CLOCK, TAG_TYPE
 
-_VAR = re.compile(r"^[va][isdt]_")        # a scalar's or an array's global (names.py)
+_VAR = r"^[va][isdt]_"        # a scalar's or an array's global (names.py)
 # bytes in BASCOM's COMMON block: a variable's (values.SIZE; a string descriptor's 3 is
 # assumed, not 4: measured)
 _SIZE = {tag: SIZE[t] for tag, t in TAG_TYPE.items()}
 _TYPE = TAG_TYPE
-
-
-class ChainRequest(Exception):
-    """Raised by CHAIN; the run loop catches it and goes on in the new program."""
-
-    def __init__(self, text: str, name: str, line, all_: bool, merge: bool, delete):
-        super().__init__(name)
-        self.text, self.name, self.line = text, name, line
-        self.all, self.merge, self.delete = all_, merge, delete
-
-
-class CommonMismatch(Exception):
-    """BASCOM: the two programs' COMMON blocks differ in size."""
 
 
 def request(run, name: str, line, all_: bool, merge: bool, delete) -> None:
@@ -100,7 +87,7 @@ def carried(run, req: ChainRequest) -> dict:
     """MBASIC: the globals that go on, by name."""
     ns = run.ns
     if req.all:
-        return {k: v for k, v in ns.items() if _VAR.match(k)}
+        return {k: v for k, v in ns.items() if re.match(_VAR, k)}
     keep = {("a" if is_array else "v") + key for key, is_array in ns.get("COMMON_", ())}
     return {k: ns[k] for k in keep if k in ns}
 

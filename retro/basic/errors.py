@@ -161,3 +161,17 @@ class BudgetExceeded(Exception):
     def __init__(self, line: int):
         super().__init__(line)
         self.line = line
+
+
+class ChainRequest(Exception):
+    """Raised by CHAIN (retro/basic/chain.py); the run loop catches it and goes on in
+    the new program.  Here, not in chain.py, so a run without CHAIN never imports it."""
+
+    def __init__(self, text: str, name: str, line, all_: bool, merge: bool, delete):
+        super().__init__(name)
+        self.text, self.name, self.line = text, name, line
+        self.all, self.merge, self.delete = all_, merge, delete
+
+
+class CommonMismatch(Exception):
+    """BASCOM: the two programs' COMMON blocks differ in size."""

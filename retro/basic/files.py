@@ -24,7 +24,8 @@ MAX_FILES = {"mbasic": 3, "bascom": 254}
 EMPTY = 0xE5                  # what CP/M's freshly formatted sectors hold
 _CH = r"[A-Z0-9$&#%'()\-@^{}~!_]"
 # CP/M keeps the first 8 characters of the name and 3 of the type
-_NAME = re.compile(rf"^(?:[A-P]:)?({_CH}{{1,8}}){_CH}*(?:\.({_CH}{{0,3}}){_CH}*)?$")
+# (a pattern, compiled by re at its first use: not at every start-up)
+_NAME = rf"^(?:[A-P]:)?({_CH}{{1,8}}){_CH}*(?:\.({_CH}{{0,3}}){_CH}*)?$"
 
 
 class _Sink(io.StringIO):
@@ -145,7 +146,7 @@ class Files:
     # -- names
     def path(self, name: str) -> Path:
         up = name.strip().upper()
-        m = _NAME.match(up)
+        m = re.match(_NAME, up)
         if not m:
             raise BasicError("NM")
         base = m.group(1) + ("." + m.group(2) if m.group(2) else "")

@@ -21,7 +21,6 @@ from __future__ import annotations
 
 from ..numbers import fin
 from ..numbers.errors import Overflow
-from .tokens import _NUMBER, LINE_NUMBER_KEYWORDS, _end_of_data, _match_keyword
 
 EMPTY_FREE = 29763               # FRE(0) with no program (MBASIC's "Bytes free")
 VALUE_BYTES = {"int": 2, "sng": 4, "dbl": 8, "str": 3}
@@ -39,6 +38,8 @@ def _number_bytes(value, kind: str) -> int:
 
 def crunched_bytes(text: str) -> int:
     """Bytes of one line's statement text once crunched (without link, number, end)."""
+    # the cruncher's tables only where a program is compiled (a cached one is not)
+    from .tokens import _NUMBER, LINE_NUMBER_KEYWORDS, _end_of_data, _match_keyword
     n = 0
     i, end = 0, len(text)
     line_numbers = False

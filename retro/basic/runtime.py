@@ -12,16 +12,18 @@ from fractions import Fraction
 from functools import partial
 
 from ..machine.errors import MachineFault
-from ..numbers import fin, mathb, mathfn, mbf, using
+from ..numbers import fin, mathb, mathfn, mbf
 from ..numbers.errors import DivisionByZero, IllegalFunctionCall, MathError, Overflow
 from ..record import Record
-from . import arrays, chain, dblcost, loopcost, memory, ops, sngcost
+from . import arrays, dblcost, loopcost, memory, ops, sngcost
 from .arrays import BasicArray
 from .console import Console, UserBreak
 from .errors import (
     BY_NUMBER,
     BasicError,
     BudgetExceeded,
+    ChainRequest,
+    CommonMismatch,
     InputExhausted,
     NotModelled,
     ProgramEnd,
@@ -135,7 +137,7 @@ class Run:
             OPTBASE_=self._option_base, TRACE_=self._trace, TRON_=False, WAIT_=self._wait,
             WIDTH_=self._width, VARPTR_=self._varptr, F_USR=self._usr,
             CLEAR_=self._clear, NULLS_=self._nulls, SLIM=self._stack_levels(compiled),
-            STACKFULL=self._stack_full, CHAIN_=partial(chain.request, self),
+            STACKFULL=self._stack_full, CHAIN_=self._chain,
             F_LPOS=lambda _x=0: 1,
             WHILEAT_=self._while_at, WENDAT_=self._wend_at,
             ONK=self._onk, FORPUSH=self._forpush, NEXTSLOW=self._nextslow, CALL=self._caller(),
@@ -244,7 +246,8 @@ class Run:
         while True:
             try:
                 return self._run_once()
-            except chain.ChainRequest as req:
+            except ChainRequest as req:
+                from . import chain
                 try:
                     chain.go_on(self, req)
                     continue
@@ -254,7 +257,7 @@ class Run:
                 except NotModelled as nm:
                     self.con.flush()
                     return Outcome("unmodelled", None, str(nm))
-                except chain.CommonMismatch:
+                except CommonMismatch:
                     self.files.close_all()
                     self.con.write("COMMON mismatch")   # measured: and the run ends
                     self.con.newline()
@@ -298,7 +301,7 @@ class Run:
             line = err.line if err.line is not None else self._line_of(err)
             self._report(err, line)
             return Outcome("error", line, self._error_text(err, line))
-        except chain.ChainRequest:
+        except ChainRequest:
             raise
         except NotModelled as nm:           # e.g. CHAIN to a tokenized program
             self.con.flush()
@@ -453,8 +456,14 @@ class Run:
     def _err(self, code: str, line: int | None = None):
         raise BasicError(code, line)
 
+    def _chain(self, name: str, line, all_: bool, merge: bool, delete) -> None:
+        """CHAIN (chain.py, imported only by a program that chains)."""
+        from . import chain
+        chain.request(self, name, line, all_, merge, delete)
+
     def _using(self, fmt: str, values: tuple, newline: bool, dest=None) -> None:
         """PRINT USING: the text, or what came out before its error, then the error."""
+        from ..numbers import using  # only a program with PRINT USING
         con = dest if dest is not None else self.con
         try:
             text = using.print_using(fmt, values, self.dialect == "bascom")

@@ -149,7 +149,7 @@ def _expo_parts(kind: _Kind, x, b: int, c: int, trail: bool):
 
 
 # ---------------------------------------------------------------- one number
-_ZERO_DOT = re.compile(r"[-+$]*0.\d")
+_ZERO_DOT = r"[-+$]*0.\d"          # compiled by re at its first use
 
 
 def format_number(v, flags: int, b: int, c: int) -> str:
@@ -196,7 +196,7 @@ def format_number(v, flags: int, b: int, c: int) -> str:
     if len(before) <= b:
         return fill * (b - len(before)) + before + after
     # too long: a "0" right before the point may go ("-0.5" in "#.#" is "-.5")
-    m = _ZERO_DOT.match(before + after)
+    m = re.match(_ZERO_DOT, before + after)
     if m and m.end() - 3 < len(before):
         zero = m.end() - 3
         before = before[:zero] + before[zero + 1:]
