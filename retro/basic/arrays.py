@@ -8,6 +8,8 @@ letting them alias other variables (documented difference).
 
 from __future__ import annotations
 
+from math import prod
+
 from . import memory
 from .errors import BasicError
 
@@ -43,22 +45,27 @@ class BasicArray:
             raise BasicError("DD")
         if any(b < 0 for b in bounds):
             raise BasicError("FC")
-        size = 1
-        strides = []
-        for b in reversed(bounds):
-            strides.append(size)
-            size *= b + 1
         if self.checked:
             # MBASIC's array in memory: a size over 64K is a subscript out of range, one
             # over what is left, Out of memory (MEMORY: the bytes all arrays hold)
             nbytes = memory.array_bytes(self.name, self.type, bounds)
-            if size * ELEMENT_BYTES[self.type] > 0xFFFF:
+            if prod(b + 1 for b in bounds) * ELEMENT_BYTES[self.type] > 0xFFFF:
                 raise BasicError("BS")
             room = MEMORY.get("room")      # MBASIC's run: string space counts too
             if not (room(nbytes) if room else MEMORY["used"] + nbytes <= MEMORY["free"]):
                 raise BasicError("OM")
             MEMORY["used"] += nbytes
             self.nbytes = nbytes
+        self.lay_out(bounds)
+
+    def lay_out(self, bounds: tuple[int, ...]) -> None:
+        """The array's elements for ``bounds``, all zero (BASCOM's compiler does this for
+        each DIM; the checks are the compiler's)."""
+        size = 1
+        strides = []
+        for b in reversed(bounds):
+            strides.append(size)
+            size *= b + 1
         self.bounds = bounds
         self.strides = tuple(reversed(strides))
         self.data = [self.zero] * size

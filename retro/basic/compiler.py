@@ -89,6 +89,7 @@ class ProgramCompiler:
         self.end_errors: list = []          # BASCOM: errors it lists after the last line
         self.array_dims: dict[str, int] = {}
         self.static_bytes = 0               # BASCOM: the bytes its arrays take
+        self.static_dims: dict = {}          # BASCOM: key -> the bounds its DIM gives
         self.load_messages: list[str] = []  # MBASIC: printed as the program is loaded
         self.cina_line: list = [None, set()]  # BASCOM: a line's indexes converted (exprcost)
         self.site_trees: dict = {}          # BASCOM: a by-value cost term's tree (exprcost)
@@ -244,6 +245,7 @@ class ProgramCompiler:
             # the memory the linked program takes (retro/basic/codesize.py)
             compiled.layout = layout(program, data, self.switches)
             compiled.startup = bascom_startup(program, compiled.layout)
+            compiled.static_dims = self.static_dims
         return compiled
 
     def warn(self, code: str, detail: str = "") -> None:

@@ -79,6 +79,11 @@ def _dim(c, s: m.Dim):
             if key in dimmed:
                 raise CompileFault("DD")
             dimmed.add(key)
+            # laid out by the compiler: the line makes no code, so running it again
+            # keeps the elements (measured: a DIM in a loop or a subroutine)
+            c.array(key)
+            c.static_dims[key] = tuple(consts)
+            continue
         arr = c.array(key)
         codes = [c.exprs.as_type(b, "int") for b in bounds]
         c.em.emit(f"{arr}.dim(({', '.join(codes)},))")

@@ -25,7 +25,7 @@ class CompiledProgram(Record):
     _fields = ("source", "pylines", "scalars", "arrays", "constants", "for_loops", "data",
                "calls", "start_label", "line_labels", "functions", "lines", "stmt_entries",
                "owners", "switches", "load_messages", "text_bytes", "literals", "code",
-               "startup", "layout")
+               "startup", "layout", "static_dims")
 
     def __init__(self, source: str, pylines: list[int], scalars: dict[str, str],
                  arrays: dict[str, tuple[str, str]], constants: dict[str, object],
@@ -37,7 +37,8 @@ class CompiledProgram(Record):
                  owners: dict[int, int | None] | None = None,
                  switches: frozenset = frozenset(), load_messages: list[str] | None = None,
                  text_bytes: int = 0, literals: frozenset = frozenset(), code: object = None,
-                 startup: int = 0, layout: dict | None = None):
+                 startup: int = 0, layout: dict | None = None,
+                 static_dims: dict | None = None):
         self.source = source
         self.pylines = pylines            # BASIC line of each line of ``source``
         self.scalars = scalars            # python name -> type
@@ -61,6 +62,9 @@ class CompiledProgram(Record):
         self.code = code                  # the compiled ``source`` (a code object), once made
         self.startup = startup            # T-states before the first line (BASCOM: BRUN's)
         self.layout = layout              # BASCOM: the linked program's memory (codesize.py)
+        # BASCOM: each DIMmed array's bounds; its compiler lays them out, the DIM line
+        # makes no code (a DIM run again keeps the elements: tests/corpus/l6_dim_again)
+        self.static_dims = {} if static_dims is None else static_dims
 
     def __getstate__(self) -> dict:
         state = dict(self.__dict__)

@@ -205,6 +205,8 @@ class Run:
         arrays.MEMORY["used"] = 0
         for py, (key, type_) in compiled.arrays.items():
             ns[py] = BasicArray(key, type_, ZERO[type_], checked)
+        for key, bounds in compiled.static_dims.items():   # BASCOM's, made at compile time
+            ns["a" + key].lay_out(bounds)
         for entry in compiled.for_loops.values():
             if "key" in entry:
                 ns[entry["id"]] = ForState(entry["key"], entry["var"], entry["lim"],
