@@ -1,0 +1,75 @@
+"""BASCOM's evaluation order (retro.basic.bascomorder) against the real compiler's code.
+
+``retro/data/measured/bascom_order_calls.csv`` holds the code the real BASCOM 5.30a
+emitted for 600 random expressions (its listing; ``tools/bascom_order_probe.py --seed
+6``), the data the rules were derived from; ``bascom_order_heldout.csv`` 400 more drawn
+with another seed (``--seed 7``), not looked at while deriving them.  Each line's code is
+read as the tree it computes and compared with :func:`bascomorder.order` of the
+expression, up to the order of the operands of each add and multiply (commutative in
+MBF).  The counts are floors: what the rules reach today, so a change that loses a case
+fails.
+"""
+
+import doctest
+import sys
+
+from conftest import REPO
+
+from retro.basic import bascomorder
+from retro.basic.parser import parse_statements
+
+sys.path.insert(0, str(REPO / "tools"))
+import bascom_order_probe as probe  # noqa: E402
+
+MEASURED = REPO / "retro" / "data" / "measured"
+
+
+def _order(text):
+    return bascomorder.unparse(bascomorder.order(parse_statements("X=" + text)[0].expr))
+
+
+def test_derivation_set_call_sequences():
+    ok, bad = probe.compare(probe.read_rows(MEASURED / "bascom_order_calls.csv"))
+    assert ok + len(bad) == 600
+    assert ok >= 593, bad
+
+
+def test_held_out_call_sequences():
+    ok, bad = probe.compare(probe.read_rows(MEASURED / "bascom_order_heldout.csv"))
+    assert ok + len(bad) == 400
+    assert ok >= HELD_OUT_FLOOR, bad
+
+
+HELD_OUT_FLOOR = 382
+
+
+def test_the_lead_s_listings():
+    # the shapes the listings showed (the brief of 17 Dec 2026, ord_probe)
+    assert _order("20*A/B") == "(A/B)*20.0"
+    assert _order("A/B*C") == "(A*C)/B"
+    assert _order("A/B/C") == "A/(B*C)"
+    assert _order("A*B*C/D/A") == "((A/(D*A))*B)*C"
+    assert _order("A*(B*C*D)") == "((A*D)*C)*B"
+    assert _order("A/(B*C)") == "A/(C*B)"
+    assert _order("A/B*SQR(C)") == "(SQR(C)*A)/B"
+    assert _order("SIN(A)*B/COS(C)") == "(SIN(A)/COS(C))*B"
+    assert _order("A+B-C") == "(A-C)+B"
+    assert _order("A+(B+C)") == "(A+C)+B"
+    assert _order("A-(B-C-D)") == "((A+D)+C)-B"
+    assert _order("A+1+B") == "(A+B)+1.0"
+    assert _order("2+A+3") == "A+5.0"
+    assert _order("A+B*C+D") == "((B*C)+A)+D"
+
+
+def test_conversions_and_folds():
+    # an integer operand is converted on its own; a multiply by 1 is left out
+    assert _order("A%*B") == "CSNG(A%)*B"
+    assert _order("B*1") == "B"
+    assert _order("1-D-A%") == "(1-CSNG(A%))-D"
+    # a constant multiplier goes into a sum that ends with a constant
+    assert _order("(B+10)/A*3") == "((B*3.0)+30.0)/A"
+    assert _order("(I-24)/5") == "(I*0.20000000298023224)+-4.800000190734863"
+
+
+def test_doctest():
+    assert doctest.testmod(bascomorder).failed == 0
