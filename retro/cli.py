@@ -155,7 +155,8 @@ def main(argv=None) -> int:
     argv = sys.argv[1:] if argv is None else list(argv)
     # `retro run` does not need the assembler and the CP/M runner: skip their import
     command = argv[0] if argv and not argv[0].startswith("-") else None
-    args = _parser(with_machine_tools=argv[:1] != ["run"], only=command).parse_args(argv)
+    with cliargs.english():
+        args = _parser(with_machine_tools=argv[:1] != ["run"], only=command).parse_args(argv)
     if args.command == "run":
         cliargs.recording_bound(args)
     try:

@@ -29,6 +29,32 @@ WN_RAD_S = (0.5, 1e4)            # shape --wn: a 12.6 s period .. 1.6 kHz (the l
                                  # grows with the period: 2 s at 0.1 rad/s, 27 s at 0.01)
 
 
+def _same(message: str) -> str:
+    return message
+
+
+def _plural(singular: str, plural: str, n: int) -> str:
+    return singular if n == 1 else plural
+
+
+class english:
+    """With this, argparse's own words (``usage:``, ``options``, ``error:``...) are used
+    as written, not looked up in gettext.  argparse asks gettext for three of them per
+    parser made, and each lookup searches the locale folders for a ``messages``
+    catalogue (importing ``locale`` first): 5.8 M instructions of a 10 END run's start,
+    for catalogues Python does not ship, so the words were English anyway, as retro's
+    own messages are."""
+
+    def __enter__(self):
+        self.saved = argparse._, argparse.ngettext
+        argparse._, argparse.ngettext = _same, _plural
+        return self
+
+    def __exit__(self, *exc):
+        argparse._, argparse.ngettext = self.saved
+        return False
+
+
 class Parser(argparse.ArgumentParser):
     """argparse, but a usage error is one line starting ``retro:`` and exit status 2."""
 
