@@ -19,9 +19,31 @@ def uncommented(lines):
 
 
 def data_rows(name: str) -> list[dict]:
-    """The rows of ``retro/data/NAME`` (a CSV with a header and ``#`` comments)."""
+    """The rows of ``retro/data/NAME`` (a CSV with a header and ``#`` comments), as
+    ``csv.DictReader`` gives them (a short row's missing fields None, a long row's extra
+    ones a list under None), through the C reader: the timing table is read at every
+    start-up, and DictReader's Python loop cost more than the reading."""
     with open(DATA / name, newline="", encoding="utf-8") as f:
-        return list(csv.DictReader(uncommented(f)))
+        rows = csv.reader(uncommented(f))
+        header = next(rows, None)
+        if header is None:
+            return []
+        n = len(header)
+        out = []
+        for row in rows:
+            if not row:
+                continue
+            if len(row) == n:
+                out.append(dict(zip(header, row)))
+                continue
+            d = dict(zip(header, row))
+            if len(row) > n:
+                d[None] = row[n:]
+            else:
+                for key in header[len(row):]:
+                    d[key] = None
+            out.append(d)
+        return out
 
 
 def machine_constant(name: str) -> float:

@@ -1,9 +1,10 @@
 """Where retro keeps what it derives once and reads back on later runs.
 
 ``$RETRO_CACHE_DIR``, else ``$XDG_CACHE_HOME/retro``, else ``~/.cache/retro``; never
-inside the package.  ``RETRO_CACHE_DIR=off`` (or ``0``, ``none``) turns it off.  Two
-things live there: compiled programs (``retro/basic/cache.py``) and the T-states of the
-instructions the Python AXES/ADC08 name (``retro/machine/axes_hle.py``).  Each entry
+inside the package.  ``RETRO_CACHE_DIR=off`` (or ``0``, ``none``) turns it off.  Three
+things live there: compiled programs (``retro/basic/cache.py``), the T-states of the
+instructions the Python AXES/ADC08 name (``retro/machine/axes_hle.py``) and the 8080
+core's generated handlers (``retro/machine/i8080_template.py``).  Each entry
 holds a key made from the sizes and times of the files it was derived from
 (``stamp``), so an edited retro never reads a stale one.
 """
@@ -25,10 +26,12 @@ def directory() -> Path | None:
 
 
 def stamp(sub: str, keep) -> list[str]:
-    """``name:size:mtime`` of each file of ``retro/sub`` for which ``keep(path)`` holds."""
+    """``sub/name:size:mtime`` of each file of ``retro/sub`` whose name ``keep(name)``
+    accepts, by name (os.scandir: no Path per file, every start-up stamps ~100)."""
     parts = []
-    for p in sorted((ROOT / sub).iterdir()):
-        if keep(p):
-            st = p.stat()
-            parts.append(f"{sub}/{p.name}:{st.st_size}:{st.st_mtime_ns}")
+    with os.scandir(ROOT / sub) as it:
+        entries = sorted((e.name, e) for e in it if keep(e.name))
+    for name, e in entries:
+        st = e.stat()
+        parts.append(f"{sub}/{name}:{st.st_size}:{st.st_mtime_ns}")
     return parts

@@ -80,3 +80,26 @@ def test_a_compiled_program_pickles_after_it_ran():
     assert compiled.code is not None
     again = pickle.loads(pickle.dumps(compiled))
     assert again.code is None and again.source == compiled.source
+
+
+def test_the_8080_handlers_are_kept_in_the_user_cache_not_the_package(tmp_path, monkeypatch):
+    """An installed wheel's package folder may not be writable (or shared): the core's
+    generated handlers go to RETRO_CACHE_DIR, and nowhere when it is off."""
+    import retro.machine as machine
+    from retro.machine import i8080  # noqa: F401  (declares every opcode)
+    from retro.machine.i8080_room import ROOM
+    from retro.machine.i8080_template import handlers_code
+
+    package = REPO / "retro" / "machine"
+    before = sorted(p.name for p in package.rglob("*.marshal"))
+    entries = ROOM.entries
+    monkeypatch.setenv("RETRO_CACHE_DIR", str(tmp_path / "c"))
+    first = handlers_code(entries)
+    kept = list((tmp_path / "c").glob("i8080-handlers-*.marshal"))
+    assert len(kept) == 1
+    assert handlers_code(entries) == first                 # read back: the same code
+    monkeypatch.setenv("RETRO_CACHE_DIR", "off")
+    assert handlers_code(entries) == first                 # compiled afresh, kept nowhere
+    assert list((tmp_path / "c").iterdir()) == kept
+    assert sorted(p.name for p in package.rglob("*.marshal")) == before
+    assert machine.__file__.startswith(str(REPO))

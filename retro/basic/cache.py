@@ -35,7 +35,7 @@ FORMAT = b"retro-compiled-2"
 def _fingerprint() -> str:
     parts = [FORMAT.decode()]
     for sub in ("basic", "numbers", "data"):
-        parts += stamp(sub, lambda p: p.suffix in (".py", ".lark", ".csv"))
+        parts += stamp(sub, lambda name: name.endswith((".py", ".lark", ".csv")))
     return ";".join(parts)
 
 

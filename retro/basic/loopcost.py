@@ -350,7 +350,8 @@ def for_setup_cost(dialect: str, type_: str, start, limit, step=1) -> int:
 # STEP 1 with integer-valued singles (delay loops): the FADD path depends only on the
 # shift count n = exponent(index) - 81H and on the carry into a new exponent, the
 # compare only on which byte first differs and the sign.  Both parts are tabulated at
-# import from the exact path functions above; next_cost checks them in the tests.
+# the first such NEXT (not at import: start-up) from the exact path functions above;
+# next_cost checks them in the tests.
 _TWO23 = 1 << 23
 
 
@@ -384,14 +385,17 @@ def _where(new: int, lim: int) -> int:
     return 1 if x >> 16 else 2 if x >> 8 else 3 if x else 4
 
 
-_FAST = {d: _tables(d) for d in ("mbasic", "bascom")}
+_FAST: dict = {}       # dialect -> _tables(dialect), made at the first STEP 1 NEXT
 
 
 def _step1(dialect: str, before: float, limit: float) -> int:
     if not (1.0 <= before < _TWO23 and before.is_integer()
             and 1.0 <= limit < 16777216.0 and limit.is_integer()):
         return next_cost(dialect, "sng", before, 1.0, limit)
-    add, cmp_ = _FAST[dialect]
+    fast = _FAST.get(dialect)
+    if fast is None:
+        fast = _FAST[dialect] = _tables(dialect)
+    add, cmp_ = fast
     b, lim = int(before), int(limit)
     new = b + 1
     res = (new > lim) - (new < lim)

@@ -46,9 +46,24 @@ LINE2 = _P["LET.sng"] + 2 * _P["load.sng"]   # C=A op B less the operation
 LINE1 = _P["LET.sng"] + _P["load.sng"]       # C=F(A) less the function
 
 
+def _groups() -> dict[str, dict[str, int]]:
+    """The ``rt.NAME.`` rows by prefix, in one pass over the profile (not one per table
+    at import)."""
+    out: dict[str, dict[str, int]] = {}
+    for k, v in _P.costs.items():
+        if k.startswith("rt."):
+            dot = k.find(".", 3)
+            if dot > 0:
+                out.setdefault(k[:dot + 1], {})[k[dot + 1:]] = v
+    return out
+
+
+_GROUPS = _groups()
+
+
 def _coef(prefix: str) -> dict[str, int]:
-    n = len(prefix)
-    return {k[n:]: v for k, v in _P.costs.items() if k.startswith(prefix)}
+    """The ``prefix`` rows (``rt.NAME.``) of the profile, the prefix taken off."""
+    return dict(_GROUPS.get(prefix, {}))
 
 
 def _mant(b) -> int:

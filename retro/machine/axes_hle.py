@@ -39,8 +39,8 @@ def _known_path():
     d = directory()
     if d is None:
         return None, None
-    key = ";".join(["hle-cycles-1"] + stamp("machine", lambda p: p.suffix == ".py" and (
-        p.name.startswith("i8080") or p.name.startswith("asm80"))))
+    key = ";".join(["hle-cycles-1"] + stamp("machine", lambda name: name.endswith(".py") and (
+        name.startswith("i8080") or name.startswith("asm80"))))
     return d / f"hle-cycles-{zlib.crc32(key.encode()):08x}.marshal", key
 
 

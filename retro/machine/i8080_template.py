@@ -115,23 +115,28 @@ def handler_source(name, template, length, n, t):
 
 def handlers_code(entries):
     """The code object defining every opcode's handler (``op_XX``), compiled once per
-    version of the templates and this generator and kept beside the package's bytecode
-    (as Python keeps a module's: not when ``sys.dont_write_bytecode``); compiling the
-    256 handlers is most of the core's import time."""
+    version of the templates and this generator and kept in the user's cache
+    (``retro/usercache.py``; never inside the package, which an installed wheel may
+    not own: ``RETRO_CACHE_DIR=off``, compiled each time); compiling the 256 handlers
+    is most of the core's import time."""
+    from ..usercache import directory
+
     text = open(__file__, "rb").read() + repr([
         (e.opcode, e.template.lines, e.length, e.cycles, e.taken) for e in entries]).encode()
     key = "%08x%08x" % (zlib.crc32(text), zlib.adler32(text))
-    path = os.path.join(os.path.dirname(__file__), "__pycache__", "i8080_handlers.%s.%s.marshal"
-                        % (sys.implementation.cache_tag, key))
-    try:
-        with open(path, "rb") as f:
-            return marshal.load(f)
-    except (OSError, EOFError, ValueError, TypeError):
-        pass
+    where = directory()
+    path = None if where is None else os.path.join(
+        where, "i8080-handlers-%s-%s.marshal" % (sys.implementation.cache_tag, key))
+    if path is not None:
+        try:
+            with open(path, "rb") as f:
+                return marshal.load(f)
+        except (OSError, EOFError, ValueError, TypeError):
+            pass
     source = "".join(handler_source("op_%02X" % e.opcode, e.template, e.length,
                                     e.cycles, e.taken) for e in entries)
     code = compile(source, "<i8080 handlers>", "exec")
-    if not sys.dont_write_bytecode:
+    if path is not None:
         try:
             os.makedirs(os.path.dirname(path), exist_ok=True)
             part = "%s.%d" % (path, os.getpid())
