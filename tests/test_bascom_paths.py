@@ -18,7 +18,7 @@ PRELUDE = {"issue19_compares": "DIM B%(20),C%(20),F%(20)", "issue19_exprs": ""}
 # 2*W alone, ABS of a variable, A-B with A=3, B=3.5)
 WITHIN = {"lt1", "ltc", "if340", "lt15", "ltm1", "forel", "forsng", "ifand", "swap", "half",
           "addorder", "suborder", "msub1", "absm1", "ddivw", "t180", "t330", "neg", "ddiv",
-          "ddivs"}
+          "ddivs", "dsub", "dsubd", "dsubdiv", "dsubdd"}
 
 
 def _rows(name):
@@ -96,6 +96,27 @@ def test_double_divides_to_the_t_state(tmp):
             _ours(tmp, "bascom_expr_lines.csv", "issue19_exprs") if r["group"] == "ddiv"]
     assert len({m for _, _, m in got}) > 30
     assert [g for g in got if g[1] != g[2]] == []
+
+
+def test_double_adds_by_their_path(tmp):
+    """C# = A# + B#, C# = A# - B# and D# = 3.14159265# - Q by the add's path
+    (dblcost.add_features: the shift, the swap, the carry or the normalising, the
+    rounding): every sample of bascom_dadd_lines.csv within 36 T of the real line."""
+    from retro.cli import main
+    rows = _rows("bascom_dadd_lines.csv")
+    assert len(rows) >= 120
+    prog = tmp / "dadd.bas"
+    prog.write_text(_program(rows, ""))
+    out = tmp / "dadd.csv"
+    main(["run", str(prog), "--plant", "none", "--line-trace", str(out)])
+    trace = read_lines(out)
+    after = {}
+    for (t, n), (t2, _) in zip(trace, trace[1:]):
+        after.setdefault(n, t2 - t)
+    got = [(r["setup"], r["statement"], after[101 + 10 * k], int(r["tstates"]))
+           for k, r in enumerate(rows)]
+    assert len({m for *_, m in got}) > 80
+    assert [g for g in got if abs(g[2] - g[3]) > 36] == []
 
 
 def test_dim_lines_cost_what_the_real_ones_do(tmp):

@@ -183,13 +183,17 @@ def test_the_fast_forms_are_the_feature_forms():
             assert sc.div(a, b) == sc.div_line(a, b) - sc.LINE2
 
 
+def _string_rows(name):
+    with open(MEASURED.parent / name, newline="") as f:
+        return list(csv.DictReader(line for line in f if not line.startswith("#")))
+
+
 def test_string_and_integer_input_and_string_compare_by_their_text(tmp_path):
     """INPUT R$, INPUT T% and IF R$ = "YES" THEN n for every measured typed line
-    (bascom_string_lines.csv): INPUT T% exact, INPUT R$ within 7 % (the string space's
-    state moves the real one), the compare within 2.5 %."""
-    with open(MEASURED.parent / "bascom_string_lines.csv", newline="") as f:
-        rows = [(r["statement"], r["typed"], int(r["tstates"])) for r in
-                csv.DictReader(line for line in f if not line.startswith("#"))]
+    (bascom_string_lines.csv): INPUT T% and the compares exact, INPUT R$ within 1.7 %
+    (the string space's state moves the real one by up to 124 T)."""
+    rows = [(r["statement"], r["typed"], int(r["tstates"]))
+            for r in _string_rows("bascom_string_lines.csv")]
     lines, typed, n = [], [], 100
     for statement, text, _ in rows:
         if statement.startswith("INPUT"):
@@ -202,9 +206,31 @@ def test_string_and_integer_input_and_string_compare_by_their_text(tmp_path):
                      "".join(t + "\n" for t in typed))
     for k, (statement, text, measured) in enumerate(rows):
         ours = got[100 + 10 * k]
-        bound = 0 if "T%" in statement else 0.07 if "R$" in statement and \
-            statement.startswith("INPUT") else 0.025
+        bound = 0.017 if statement.startswith("INPUT R$") else 0
         assert abs(ours - measured) <= bound * measured, (statement, text, ours, measured)
+
+
+def test_string_input_by_the_old_string_and_compares_by_how_they_end(tmp_path):
+    """bascom_string2_lines.csv: INPUT X$ by the typed text and the variable's old
+    string (an empty one releases nothing), 73 of its 82 lines exact and all within
+    1.3 %; IF X$ = "YES" THEN n by the characters found equal and how the compare ends,
+    all 82 exact."""
+    rows = _string_rows("bascom_string2_lines.csv")
+    lines = []
+    for r in rows:
+        ln = int(r["line"])
+        lines.append(f"{ln} {r['statement'].replace('THEN n', f'THEN {ln + 9}')}")
+    typed = [r["typed"] for r in rows if r["statement"].startswith("INPUT")]
+    end = int(rows[-1]["line"]) + 9
+    got = _run_lines(tmp_path, "\n".join(lines + [f"{end} END"]) + "\n",
+                     "".join(t + "\n" for t in typed))
+    exact = 0
+    for r in rows:
+        ours, measured = got[int(r["line"])], int(r["tstates"])
+        bound = 0.013 if r["statement"].startswith("INPUT") else 0
+        assert abs(ours - measured) <= bound * measured, (r, ours)
+        exact += ours == measured
+    assert exact >= 155, exact
 
 
 SHAPES = REPO / "retro" / "data" / "measured" / "TRIDENT2.shapes.bascom.csv"

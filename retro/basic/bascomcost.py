@@ -277,25 +277,28 @@ def charge_let(c, s: m.Let, type_: str) -> bool:
 
 
 DBL_FROM_SNG, DBL_TO_SNG = _P["rt.DBL.fromsng"], _P["rt.DBL.tosng"]
+DBL_FROM_SNG_HELD = _P["rt.DBL.fromsng.held"]
 
 
-def _double_parts(c, e) -> tuple[int, int]:
-    """(single operands of double operations, double constants) in ``e``."""
+def _double_parts(c, e) -> tuple[int, int, int]:
+    """(single operands of double operations, double constants, single right operands
+    converted while a computed left one is held) in ``e``."""
     from .exprcost import _type
     if isinstance(e, m.Num):
-        return 0, int(e.kind == "dbl")
+        return 0, int(e.kind == "dbl"), 0
     if isinstance(e, m.Unary):
         return _double_parts(c, e.operand)
     if isinstance(e, m.Func):
         got = [_double_parts(c, a) for a in e.args]
-        return sum(x for x, _ in got), sum(y for _, y in got)
+        return tuple(sum(x) for x in zip(*got)) if got else (0, 0, 0)
     if not isinstance(e, m.Binary):
-        return 0, 0
+        return 0, 0, 0
     a, b = _double_parts(c, e.left), _double_parts(c, e.right)
-    conv = 0
+    conv = held = 0
     if e.op in ("+", "-", "*", "/") and _type(c, e) == "dbl":
         conv = sum(_type(c, x) == "sng" for x in (e.left, e.right))
-    return a[0] + b[0] + conv, a[1] + b[1]
+        held = int(_type(c, e.right) == "sng" and not isinstance(e.left, (m.Var, m.Num)))
+    return a[0] + b[0] + conv, a[1] + b[1], a[2] + b[2] + held
 
 
 def _charge_doubles(c, s: m.Let, type_: str) -> None:
@@ -305,8 +308,9 @@ def _charge_doubles(c, s: m.Let, type_: str) -> None:
     from .exprcost import _type
     if _type(c, s.expr) != "dbl" and type_ != "dbl":
         return
-    conv, consts = _double_parts(c, s.expr)
-    t = conv * DBL_FROM_SNG + consts * (_P["load.dbl"] - _P["load.const"])
+    conv, consts, held = _double_parts(c, s.expr)
+    t = conv * DBL_FROM_SNG + consts * (_P["load.dbl"] - _P["load.const"]) + \
+        held * DBL_FROM_SNG_HELD
     if type_ == "sng" and _type(c, s.expr) == "dbl":
         t += DBL_TO_SNG
     if t:

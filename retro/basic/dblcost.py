@@ -1,4 +1,4 @@
-"""BASCOM 5.30a's double-precision divide to the T-state, by value.
+"""BASCOM 5.30a's double-precision divide, add and subtract to the T-state, by value.
 
 BASLIB divides doubles as MBASIC's DDIV does (the reconstructed 5.21 source's ``ddiv``
 loop, read for the algorithm): a restoring division, one quotient bit per step.  Each
@@ -18,6 +18,20 @@ measured negatives are negative dividends over positive divisors).  The constant
 ``rt.DDIV.*`` in ``retro/data/timing.csv``; ``op.dbl.div`` is the divide with no zero
 bit, and :func:`extra` is the rest, which the run adds as each divide happens
 (:func:`timed`).
+
+The add follows MBASIC's DADD (read for the algorithm too): the operand with the smaller
+exponent goes to the argument (the two swapped when it was the FAC's), is shifted right
+by the exponents' difference a byte at a time and then a bit at a time, and the
+mantissas are added (like signs; a carry shifts the sum right once more) or subtracted
+(unlike signs; a negative difference is negated, then normalised, a byte and then a bit
+at a time); the result rounds up when its extension byte's top bit is set.  A
+difference of 57 bits or more returns at once.  Measured with the oracle
+(``retro/data/measured/bascom_dadd_lines.csv``: 120 lines ``C# = A# op B#`` and
+``D# = 3.14159265# - Q``, and ``bascom_expr_lines.csv``'s dsubdd and dsubd), the line's
+cost is the profile's loads and store plus a constant per path and per shift
+(``rt.DADD.*``, fitted by least squares, integers): every one of the 134 samples within
+36 T (0.82 %), 100 within 5 T.  :func:`add_extra` is what goes beyond ``op.dbl.add``
+(the path with no shift).
 """
 
 from __future__ import annotations
@@ -30,6 +44,7 @@ from .timing import load
 
 _P = load("bascom")
 _ZERO, _FIRST, _NEG = _P["rt.DDIV.zero"], _P["rt.DDIV.first"], _P["rt.DDIV.neg"]
+_ADD = {k[len("rt.DADD."):]: v for k, v in _P.costs.items() if k.startswith("rt.DADD.")}
 
 
 def features(a: Fraction, b: Fraction) -> tuple[int, int, int]:
@@ -61,3 +76,66 @@ def timed(ddiv, ns: dict):
         return r
     DDIV.__name__ = "DDIV"
     return DDIV
+
+
+def add_features(a: Fraction, b: Fraction, sub: bool) -> dict[str, int]:
+    """The path of the double ``a + b`` (``b`` already negated for a subtract; ``sub``:
+    the operation was a subtract), as counts of ``rt.DADD.*``; {} for a zero operand
+    (the runtime's early exits, not measured)."""
+    if not a or not b:
+        return {}
+    f = {"op-": int(sub)}
+    na, ea, ma = _ddec(a)
+    nb, eb, mb = _ddec(b)
+    swap = ea < eb
+    if swap:
+        na, ea, ma, nb, eb, mb = nb, eb, mb, na, ea, ma
+    s = ea - eb
+    if s >= 57:
+        f["out.swap" if swap else "out"] = 1
+        return f
+    f.update(base=1, swap=int(swap), byte=s >> 3, bit=s & 7)
+    shifted = (mb << 8) >> s
+    if na == nb:
+        x = (ma << 8) + shifted
+        if x >> 64:
+            f["carry"] = 1
+            x >>= 1
+    else:
+        f.update(unlike=1, **{"unlike.op-": int(sub), "swap.unlike": int(swap)})
+        x = ((ma - (shifted >> 8)) << 8) | (shifted & 0xFF)
+        if x < 0:
+            f["neg"] = 1
+            x = -x
+        if not x:
+            f["cancel"] = 1
+            return f
+        k = 64 - x.bit_length()
+        if k:
+            f.update(norm=1, nbyte=k >> 3, nbit=k & 7)
+            x <<= k
+    if x & 0x80:
+        f["round"] = 1
+        f["round.unlike"] = f.get("unlike", 0)
+    return f
+
+
+def add_extra(a: Fraction, b: Fraction, sub: bool = False) -> int:
+    """T-states of the double ``a + b`` beyond the profile's ``op.dbl.add`` (``b``
+    already negated for a subtract)."""
+    f = add_features(a, b, sub)
+    if not f:
+        return 0
+    return sum(_ADD[k] * v for k, v in f.items() if v) - _ADD["base"]
+
+
+def timed_add(dadd, ns: dict, sub: bool = False):
+    """``dadd`` (or ``dsub``, ``sub``) that also adds each operation's
+    :func:`add_extra` to the run's clock; one that faults adds nothing."""
+    def DADD(a, b):
+        r = dadd(a, b)
+        if a and b:
+            ns[CLOCK] += add_extra(a, -b if sub else b, sub)
+        return r
+    DADD.__name__ = "DSUB" if sub else "DADD"
+    return DADD

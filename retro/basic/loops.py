@@ -244,7 +244,7 @@ def _next(c, s: m.Next):
             raise CompileFault("OV")
         if entry is not None and entry.get("body") is not None:
             var = entry["var"]
-            add = {"int": "IADD", "sng": "SADD", "dbl": "DADD"}[type_]
+            add = {"int": "IADD", "sng": "SADD", "dbl": "DADDN"}[type_]
             step = entry["step"]
             em.emit(f"if {STACK} and {STACK}[-1] is {entry['id']}:")
             em.emit(f"    {CLOCK} += {_next_cost_code(c, entry, type_, var)}")

@@ -114,6 +114,7 @@ class Run:
         ns: dict = {}
         self.ns = ns
         ns.update(ops.Arith(self._soft_fault, dialect).namespace())
+        ns["DADDN"] = ns["DADD"]    # a double FOR's step: loopcost charges its NEXT whole
         for name, fn in ops.FUNCTIONS.items():
             ns[builtin(name)] = fn
         if dialect == "mbasic":
@@ -175,7 +176,10 @@ class Run:
             # each divide's cost by its quotient (dblcost.py); the math functions'
             # own divides stay in their profile costs
             ns["RDDIV"] = dblcost.timed(doubles.ddiv, ns)
-            ns["DDIV"] = ops.Arith(self._soft_fault, dialect).soft2(ns["RDDIV"])
+            ns["RDADD"] = dblcost.timed_add(doubles.dadd, ns)
+            ns["RDSUB"] = dblcost.timed_add(doubles.dsub, ns, sub=True)
+            soft = ops.Arith(self._soft_fault, dialect).soft2
+            ns.update(DDIV=soft(ns["RDDIV"]), DADD=soft(ns["RDADD"]), DSUB=soft(ns["RDSUB"]))
             ns.update({"D" + k: partial(fn, doubles) for k, fn in dmathb.FUNCTIONS.items()})
             ns["DPOW"] = partial(dmathb.dpow, doubles)
             ns.update(ops.bascom_double_effects(doubles))
@@ -729,7 +733,7 @@ class Run:
         if fs.type == "dbl":
             ns[CLOCK] += loopcost.next_cost(self.dialect, "sng", ops.to_s(v), ops.to_s(step),
                                           ops.to_s(ns[fs.lim]))
-            v = ns["DADD"](v, step)
+            v = ns["DADDN"](v, step)
         else:
             ns[CLOCK] += loopcost.next_cost(self.dialect, fs.type, v, step, ns[fs.lim])
         if fs.type == "dbl":

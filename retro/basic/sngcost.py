@@ -580,7 +580,10 @@ def input_line(text: str, types: tuple = ("sng", "sng")) -> int:
     typed line ``text`` and the targets' ``types``: one string or one integer as
     measured (bascom_string_lines.csv), numbers by the reading's path (rt.FIN.*)."""
     if types == ("str",):
-        return _INSTR["base"] + _INSTR["char"] * len(text)
+        # the variable's old string, released or not, is the compiled code's
+        # (statements._input: rt.INSTR.oldempty)
+        n = len(text)
+        return _INSTR["base"] + (_INSTR["first"] + _INSTR["char"] * (n - 1) if n else 0)
     body = text.strip()
     if types == ("int",) and body.lstrip("-").isdigit():
         digits = len(body.lstrip("-"))
@@ -591,14 +594,19 @@ def input_line(text: str, types: tuple = ("sng", "sng")) -> int:
 
 
 def string_compare(a: str, b: str) -> int:
-    """``IF a$ = b$ THEN n`` (the whole line): the characters compared, and one string
-    ending inside the other (or both)."""
+    """``IF a$ = b$ THEN n`` (the whole line, ``b$`` the literal): the characters found
+    equal, then how the compare ends: a character of ``a$`` below or above the literal's,
+    ``a$`` ending first, both together, or the literal first; an empty ``a$`` at once."""
+    if not a:
+        return _STRCMP["empty"]
     k, m = 0, min(len(a), len(b))
     while k < m and a[k] == b[k]:
         k += 1
     if k < m:
-        return _STRCMP["base"] + _STRCMP["char"] * (k + 1)
-    return _STRCMP["base"] + _STRCMP["char"] * m + (_STRCMP["end"] if m else 0)
+        end = "less" if a[k] < b[k] else "greater"
+    else:
+        end = "short" if len(a) < len(b) else "equal" if len(a) == len(b) else "long"
+    return _STRCMP[end] + _STRCMP["char"] * k
 
 
 # --------------------------------------------------------------------------- fast forms

@@ -175,6 +175,7 @@ def charge(c, key: str, *exprs) -> None:
 
 
 # ---------------------------------------------------------------- helpers
+_TIMED_DBL = re.compile(r"D(ADD|SUB|DIV)\(")
 _SOFT_OPS = re.compile(r"\b(SADD|SSUB|SMUL|SDIV|DADD|DSUB|DMUL|DDIV|POW|SQR|SIN|COS|TAN|ATN"
                        r"|EXP|LOG|IADD|ISUB|IMUL)\(")
 
@@ -190,9 +191,9 @@ def guarded(c, code: str, temp: str = "_v") -> str:
             or "F_INP(" in code or "FN_" in code):
         return code
     raw = _SOFT_OPS.sub(r"R\1(", code)
-    if c.dialect == "bascom" and "DDIV(" in code:
-        # BASCOM's double divide adds its cost as it runs (dblcost.py): a redo after a
-        # fault starts again from the clock before the first try
+    if c.dialect == "bascom" and _TIMED_DBL.search(code):
+        # BASCOM's double + - / add their costs as they run (dblcost.py): a redo after
+        # a fault starts again from the clock before the first try
         c.em.site = None
         c.em.emit(f"_t0 = {CLOCK}\ntry:\n    {temp} = {raw}\nexcept MathError:\n"
                   f"    {CLOCK} = _t0\n    {temp} = {code}")
@@ -342,6 +343,12 @@ def _input(c, s: m.Input):
     else:
         c.em.emit(f"_in = INPUT({s.prompt!r}, {s.question!r}, {tuple(types)!r}, "
                   f"{c.current_line}, {s.line_input!r}, {s.keep_line!r})")
+        if (c.dialect == "bascom" and types == ["str"] and not s.line_input
+                and isinstance(s.targets[0], m.Var)):
+            # BASCOM releases the variable's old string; an empty one costs less
+            # (rt.INSTR.oldempty; the typed line's part is sngcost.input_line's)
+            old = c.exprs.compile(s.targets[0]).code
+            c.em.emit(f"if not {old}: {CLOCK} += {c.profile['rt.INSTR.oldempty']}")
     # MBASIC copies a string typed (or read from a file's buffer) into string space
     copy = "SST" if c.dialect == "mbasic" else ""
     for i, t in enumerate(s.targets):
