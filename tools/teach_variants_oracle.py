@@ -28,6 +28,11 @@ VARIANTS = {
     "seed1": (1, "YES\nNO\n1\n", None, None),
     "stiff_removed": (2, "YES\nYES\n1\n", 0.3, 12.4),
     "floppy": (3, "YES\nNO\n1\n", 0.08, 5.5),
+    # more settings (17 Dec 2026): the routine run twice, a stiff arm with the control
+    # kept, a floppy one with it removed
+    "t6_twice": (5, "YES\nNO\n2\n", None, None),
+    "t6_stiff": (9, "YES\nNO\n1\n", 0.3, 12.4),
+    "t6_floppy_removed": (11, "YES\nYES\n1\n", 0.08, 5.5),
 }
 
 
