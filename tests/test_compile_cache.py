@@ -27,7 +27,8 @@ def test_the_second_run_comes_from_the_cache(tmp_path):
     assert second.endswith("\nNOLARK NOMODEL 0\n")
     assert first.replace("LARK MODEL", "") == second.replace("NOLARK NOMODEL", "")
     assert " 2  4  6 OK\n" in second
-    assert len(list((tmp_path / "cache").iterdir())) == 1
+    # one compiled program (16 hex digits); the timing costs are kept beside it
+    assert len(list((tmp_path / "cache").glob("?" * 16 + ".marshal"))) == 1
 
 
 def test_a_changed_program_or_dialect_is_compiled_afresh(tmp_path, monkeypatch):
@@ -56,7 +57,7 @@ def test_compile_errors_are_never_cached(tmp_path):
     out1, err1 = _run(prog, tmp_path / "c")
     out2, err2 = _run(prog, tmp_path / "c")
     assert err1 == err2 and "Fatal Error" in err1
-    assert not (tmp_path / "c").exists() or not list((tmp_path / "c").iterdir())
+    assert not list((tmp_path / "c").glob("?" * 16 + ".marshal"))   # no program kept
 
 
 def test_a_checksum_collision_is_only_a_miss(tmp_path, monkeypatch):
@@ -103,3 +104,38 @@ def test_the_8080_handlers_are_kept_in_the_user_cache_not_the_package(tmp_path, 
     assert list((tmp_path / "c").iterdir()) == kept
     assert sorted(p.name for p in package.rglob("*.marshal")) == before
     assert machine.__file__.startswith(str(REPO))
+
+
+def test_the_timing_costs_are_kept_in_the_user_cache_and_match_the_csv(tmp_path, monkeypatch):
+    """timing.load reads retro/data/timing.csv once, then the user cache's copy (keyed by
+    the CSV's size and mtime); either way every profile's costs are the CSV's, in order."""
+    from retro.basic import timing
+    from retro.hardware import data_rows
+
+    want: dict = {}
+    for row in data_rows("timing.csv"):
+        want.setdefault(row["profile"], {})[row["construct"]] = int(row["tstates"])
+
+    def fresh():
+        timing._table.cache_clear()
+        timing.load.cache_clear()
+        return {p: timing.load(p).costs for p in want}
+
+    try:
+        monkeypatch.setenv("RETRO_CACHE_DIR", str(tmp_path / "c"))
+        first = fresh()
+        kept = list((tmp_path / "c").glob("timing-*.marshal"))
+        assert len(kept) == 1
+        again = fresh()                                  # read back from the cache
+        kept[0].write_bytes(b"not marshal")              # a corrupt entry is a miss
+        third = fresh()
+        monkeypatch.setenv("RETRO_CACHE_DIR", "off")
+        off = fresh()
+        for got in (first, again, third, off):
+            assert got == want and all(list(got[p]) == list(want[p]) for p in want)
+        src = {r["construct"]: r["source"] for r in data_rows("timing.csv")
+               if r["profile"] == "bascom-5.30a"}
+        assert timing.load("bascom").sources == src
+    finally:
+        timing._table.cache_clear()
+        timing.load.cache_clear()
