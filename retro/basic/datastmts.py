@@ -28,9 +28,13 @@ def collect_data(program: m.Program, dialect: str = "mbasic") -> list[tuple[int,
     return items
 
 
-def split_data(text: str) -> list[tuple[str, bool]]:
-    """DATA items: quoted strings keep their commas and spaces; others are trimmed."""
-    items: list[tuple[str, bool]] = []
+def split_data(text: str) -> list[tuple[str, bool | None]]:
+    """DATA items: quoted strings keep their commas and spaces; others are trimmed.
+
+    A quoted string with more than spaces after its closing quote (``"a""b"``: BASIC-80
+    has no doubled quote) is marked ``None``: reading it is a Syntax error in both
+    (measured: tests/corpus/x6_checkbook)."""
+    items: list[tuple[str, bool | None]] = []
     i, n = 0, len(text)
     while True:
         while i < n and text[i] == " ":
@@ -38,8 +42,10 @@ def split_data(text: str) -> list[tuple[str, bool]]:
         if i < n and text[i] == '"':
             j = text.find('"', i + 1)
             j = n if j < 0 else j
-            items.append((text[i + 1:j], True))
-            i = text.find(",", j)
+            k = text.find(",", j)
+            junk = text[j + 1:k if k >= 0 else n].strip(" ")
+            items.append((text[i + 1:j], None if junk else True))
+            i = k
             if i < 0:
                 return items
             i += 1

@@ -168,10 +168,11 @@ class Files:
     def get(self, n, modes: str):
         f = self.open_files.get(n)
         if f is None:
-            if self.dialect == "bascom" and 1 <= n <= 255 and n not in self.known:
-                # what the real runtime answers for a number never opened or closed (it
-                # makes a file's block at its first OPEN or CLOSE; after that: Bad
-                # File Mode, measured with CLOSE #3: PRINT #3)
+            if self.dialect == "bascom" and 1 <= n <= 255 and not self.known:
+                # what the real runtime answers before any OPEN or CLOSE #n (it makes
+                # its table of files then; after that: Bad File Mode, measured with
+                # CLOSE #3: PRINT #3 and CLOSE #1: PRINT #7; a bare CLOSE makes none:
+                # tests/corpus/x6_fn_*)
                 raise BasicError("OM")
             self._number(n)
             raise BasicError("BM")

@@ -265,6 +265,7 @@ class Null(Stmt):
 @dataclass(slots=True)
 class Width(Stmt):
     width: Expr
+    printer: bool = False   # WIDTH LPRINT: the printer's width, not the console's
 
 
 @dataclass(slots=True)

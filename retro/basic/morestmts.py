@@ -87,7 +87,7 @@ def _width(c, s: m.Width):
     k = c.exprs.compile(s.width).const
     if c.dialect == "bascom" and type(k) in (int, float) and not 0 <= k <= 255:
         raise CompileFault("OV")        # measured: WIDTH 300 is refused, a byte
-    c.em.emit(f"WIDTH_({c.exprs.as_type(s.width, 'int')})")
+    c.em.emit(f"WIDTH_({c.exprs.as_type(s.width, 'int')}, {s.printer})")
 
 
 # The statements this module compiles (retro/basic/handlers.py gathers the tables).

@@ -401,8 +401,8 @@ class _ToModel(Transformer):
     def null_stmt(self, _n, count):
         return m.Null(count)
 
-    def width_stmt(self, _w, width):
-        return m.Width(width)
+    def width_stmt(self, _w, *items):
+        return m.Width(items[-1], printer=items[0] is not None)
 
 
 def _line_range(items) -> tuple[int, int]:
@@ -504,9 +504,42 @@ def _salvage_tokens(toks: list[Tok]) -> list:
             good += _TRANSFORMER.transform(_lark().parse(chunk))
             code = "SN"
         except (LarkError, ValueError, ArithmeticError):
+            good += _print_items_before(chunk)
             break
         start = i + 1
     return good + [m.Bad(code, "")]
+
+
+def _print_items_before(chunk: list[Tok]) -> list:
+    """The PRINT of the items before a bad one, which MBASIC prints before its SN.
+
+    MBASIC's PRINT prints each item as it evaluates it, so ``PRINT "A";LOF(#1)``
+    shows ``A`` and then ``Syntax error`` (measured: tests/corpus/x6_sn_print_*).  The
+    longest prefix that ends at a separator between items and parses is kept (it
+    prints no line end).  A file's PRINT # and a USING with no item yet are left out.
+    """
+    if not chunk or chunk[0].type != "PRINT" or (len(chunk) > 1 and chunk[1].type == "HASH"):
+        return []
+    depth, cuts, first_item = 0, [], 1
+    for j, t in enumerate(chunk):
+        if t.type == "LPAR":
+            depth += 1
+        elif t.type == "RPAR":
+            depth -= 1
+        elif t.type == "USING":
+            cuts.clear()
+            first_item = None
+        elif depth == 0 and t.type in ("SEMI", "COMMA"):
+            if first_item is None:          # the SEMI after USING's format
+                first_item = j + 1
+            elif j > first_item:
+                cuts.append(j)
+    for j in reversed(cuts):
+        try:
+            return _TRANSFORMER.transform(_lark().parse(chunk[:j + 1]))
+        except (LarkError, ValueError, ArithmeticError):
+            continue
+    return []
 
 
 def parse_program(source: str, name: str = "<program>") -> m.Program:

@@ -523,11 +523,12 @@ class Run:
     def _trace(self, on: bool) -> None:
         self.ns["TRON_"] = on
 
-    def _width(self, n: int) -> None:
+    def _width(self, n: int, printer: bool = False) -> None:
         # MBASIC takes any byte (WIDTH 0 too: measured), the BASCOM runtime 15 up
         if not (15 if self.dialect == "bascom" else 0) <= n <= 255:
             raise BasicError("FC")
-        self.con.set_width(n)
+        if not printer:             # WIDTH LPRINT sets the printer's, which we lack
+            self.con.set_width(n)
 
     def _wait(self, port: int, mask: int, xor: int, line: int) -> None:
         """WAIT: read the port until a bit comes up; a port nothing drives never does."""
@@ -809,14 +810,25 @@ class Run:
             raise BasicError("SN" if not data and self.dialect == "bascom" else "OD")
         line, text, quoted = data[self.data_ptr]
         self.data_ptr += 1
-        if type_ == "str":
+        if type_ == "str" and quoted is not None:
             return text
         try:
-            if quoted:
+            if quoted or quoted is None:
                 raise ValueError(text)
             return (fin.input_value(text, type_, self.dialect == "bascom") if text.strip()
                     else ZERO[type_])
-        except (ValueError, Overflow):
+        except Overflow as exc:
+            if exc.fatal or self.dialect == "bascom":
+                # an integer out of range, or in BASCOM any number: Overflow at the
+                # READ, the pointer left on the item (measured: tests/corpus/
+                # x6_data_int_overflow, x6_data_fin_overflow, x6_data_ov_resume)
+                self.data_ptr -= 1
+                raise BasicError("OV") from None
+            # MBASIC: too big for its type is a warning and the largest value
+            self._print_soft(exc)
+            v = exc.value
+            return fin.convert(v, "dbl" if isinstance(v, Fraction) else "sng", type_)
+        except ValueError:
             self.data_ptr -= 1          # the pointer stays on the bad item (measured)
             # ERL: the DATA's line in MBASIC, the READ's in BASCOM (tests/corpus/lm_data*)
             raise BasicError("SN", line if self.dialect == "mbasic" else None)

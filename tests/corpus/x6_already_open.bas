@@ -1,0 +1,4 @@
+10 OPEN "O",#1,"ONE.TXT"
+20 OPEN "O",#2,"TWO.TXT"
+30 PRINT "two open"
+40 OPEN "I",#2,"ONE.TXT"

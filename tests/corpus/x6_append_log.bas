@@ -1,0 +1,15 @@
+10 OPEN "O",#1,"LOG.TXT"
+20 PRINT #1,"first line"
+30 PRINT #1,"second";" line";42
+40 CLOSE #1
+50 OPEN "A",#1,"LOG.TXT"
+60 PRINT #1,"appended, with comma"
+70 PRINT #1,3.5,-2
+80 CLOSE
+90 OPEN "I",#2,"LOG.TXT"
+100 N=0
+110 WHILE NOT EOF(2)
+120 LINE INPUT #2,L$
+130 N=N+1: PRINT N;"[";L$;"]";LEN(L$)
+140 WEND
+150 CLOSE #2

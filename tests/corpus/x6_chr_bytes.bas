@@ -1,0 +1,9 @@
+10 FOR I=128 TO 255
+20 PRINT CHR$(I);
+30 IF I MOD 32=31 THEN PRINT
+40 NEXT
+50 PRINT "nul[";CHR$(0);"] tab[";CHR$(9);"] bel[";CHR$(7);"]"
+60 A$="": FOR I=0 TO 255: A$=A$+CHR$(I): NEXT
+70 S=0: FOR I=1 TO 256: S=S+ASC(MID$(A$,I,1)): NEXT
+80 PRINT LEN(A$);S
+90 PRINT "cr";CHR$(13);"CR"

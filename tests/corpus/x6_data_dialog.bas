@@ -1,0 +1,10 @@
+10 REM quiz from DATA with INPUT answers
+20 SC=0
+30 FOR Q=1 TO 3
+40 READ Q$,A
+50 PRINT Q$;
+60 INPUT R
+70 IF R=A THEN PRINT "Right!": SC=SC+1 ELSE PRINT "No, it is";A
+80 NEXT
+90 PRINT USING "Score: # of 3 (###%)";SC;SC/3*100
+100 DATA "2+2",4,"7*6",42,"10/4",2.5

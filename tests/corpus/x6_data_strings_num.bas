@@ -1,0 +1,4 @@
+10 FOR I=1 TO 6: READ A$: PRINT "<";A$;">";LEN(A$): NEXT
+20 READ X#,Y!,Z%: PRINT X#;Y!;Z%
+30 DATA 12,  3.50  ,"",   "  x  " ,'rem?,a:b
+40 DATA 1.234567890123,1.234567890123,-2.7

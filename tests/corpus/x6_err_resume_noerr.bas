@@ -1,0 +1,2 @@
+10 PRINT "hi"
+20 RESUME

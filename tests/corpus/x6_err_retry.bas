@@ -1,0 +1,8 @@
+10 ON ERROR GOTO 200
+20 D=0: T=0
+30 X=10/D
+40 PRINT "X=";X;"after";T;"tries"
+50 END
+200 T=T+1: D=D+2
+210 PRINT "retry";T
+220 RESUME

@@ -1,0 +1,2 @@
+10 PRINT "start"
+20 ERROR 73

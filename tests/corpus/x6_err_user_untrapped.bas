@@ -1,0 +1,2 @@
+10 PRINT "going"
+20 ERROR 210

@@ -1,0 +1,17 @@
+10 ON ERROR GOTO 500
+20 PRINT "missing": OPEN "I",#1,"NOSUCH.DAT"
+30 CLOSE
+40 PRINT "bad number": PRINT #7,"x"
+50 PRINT "already open": OPEN "O",#1,"A.TXT": OPEN "O",#1,"B.TXT"
+60 CLOSE
+70 PRINT "past end": OPEN "O",#1,"A.TXT": PRINT #1,"1": CLOSE: OPEN "I",#1,"A.TXT"
+80 INPUT #1,X: PRINT X: INPUT #1,X
+90 CLOSE
+100 PRINT "record 0": OPEN "R",#1,"R.DAT",16: GET #1,0
+110 PRINT "field": FIELD #1,10 AS A$,10 AS B$
+120 PRINT "mode": CLOSE: OPEN "I",#1,"A.TXT": PRINT #1,"no"
+130 CLOSE: PRINT "bad mode": OPEN "Z",#1,"A.TXT"
+140 PRINT "end"
+150 END
+500 PRINT "  ERR=";ERR;" ERL=";ERL
+510 RESUME NEXT

@@ -1,0 +1,6 @@
+10 OPEN "O",#1,"S.TXT"
+20 PRINT #1,"abc"
+30 CLOSE
+40 OPEN "I",#1,"S.TXT"
+50 GET #1,1
+60 PRINT "no"

@@ -1,0 +1,18 @@
+10 REM phone list in a random file
+20 OPEN "R",#1,"PHONE.DAT",40
+30 FIELD #1,20 AS N$,14 AS P$,2 AS A$,4 AS S$
+40 FOR I=1 TO 4
+50 READ NM$,PH$,AG%,SAL
+60 LSET N$=NM$: LSET P$=PH$: LSET A$=MKI$(AG%): LSET S$=MKS$(SAL)
+70 PUT #1,I
+80 NEXT I
+90 PRINT "Records:";LOF(1)
+100 FOR I=4 TO 1 STEP -1
+110 GET #1,I
+120 PRINT I;N$;"|";P$;"|";CVI(A$);CVS(S$);LOC(1)
+130 NEXT I
+140 CLOSE #1
+150 DATA "Smith, John","555-1234",34,1234.5
+160 DATA Jones,"555-9876",41,99.95
+170 DATA "O'Brien","555-0000",19,0
+180 DATA "A very long name that overflows","1",7,-3.25

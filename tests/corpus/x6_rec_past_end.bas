@@ -1,0 +1,12 @@
+10 OPEN "R",#1,"SHORT.DAT",16
+20 FIELD #1,16 AS R$
+30 LSET R$="record one"
+40 PUT #1,1
+50 LSET R$="record three"
+60 PUT #1,3
+70 FOR I=1 TO 5
+80 GET #1,I
+90 PRINT I;"[";R$;"]";LOC(1)
+100 NEXT
+110 PRINT "LOF";LOF(1)
+120 CLOSE

@@ -1,0 +1,11 @@
+10 PRINT "X";TAB(10);"Y";TAB(5);"Z"
+20 PRINT SPC(5);"five";SPC(0);"zero"
+30 PRINT TAB(100);"hundred"
+40 PRINT SPC(100);"spc hundred"
+50 PRINT "A";SPC(-3);"B";TAB(0);"C"
+60 PRINT TAB(75);"123456789"
+70 PRINT TAB(79);"ab";TAB(3);"c"
+80 A$=STRING$(70,"-"): PRINT A$;"1234567890"
+90 PRINT A$,"zone"
+100 PRINT 1,2,3,4,5,6
+110 PRINT "abcdefghijklmn","x"

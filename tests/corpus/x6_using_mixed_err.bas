@@ -1,0 +1,2 @@
+10 PRINT USING "###.##";"abc"
+20 PRINT "after"
