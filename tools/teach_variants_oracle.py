@@ -5,10 +5,10 @@ motion loop's passes it takes, for tests/test_teach_variants.py.
     RETRO_BINARIES=... PYTHONPATH=. python tools/teach_variants_oracle.py OUT.csv [NAME...]
 
 Each variant (VARIANTS: the seed, the typed answers, the arm's fully extended zeta and
-wn) runs the saved routine once; the output has, for each of the lines 2510, 2070 and
-3100 (a pass of the motion loop, of the close-coupled stop's wait, of subroutine 3100),
-the T-states from each start of the line to the next, run-length coded
-(variant,line,tstates,count).
+wn, and optionally its pose at the start) runs the saved routine once; the output has,
+for each of the lines 2510, 2070 and 3100 (a pass of the motion loop, of the
+close-coupled stop's wait, of subroutine 3100), the T-states from each start of the
+line to the next, run-length coded (variant,line,tstates,count).
 """
 
 from __future__ import annotations
@@ -33,6 +33,9 @@ VARIANTS = {
     "t6_twice": (5, "YES\nNO\n2\n", None, None),
     "t6_stiff": (9, "YES\nNO\n1\n", 0.3, 12.4),
     "t6_floppy_removed": (11, "YES\nYES\n1\n", 0.08, 5.5),
+    # the arm started (--pose) with its pots near 0 V, A/D bytes near 0 and 255: the
+    # first move reads them across TEACH's A%(I) - 255
+    "t6_zero_start": (17, "YES\nNO\n1\n", None, None, "axis1=77,axis2=70,axis3=66"),
 }
 
 
@@ -53,14 +56,14 @@ def passes(engine: str, name: str, tmp: Path, seconds: float | None = None):
     (its first ``seconds`` of virtual time only, if given)."""
     from retro.cli import main
     from retro.linetrace import read_lines
-    seed, typed, zeta, wn = VARIANTS[name]
+    seed, typed, zeta, wn, *start = VARIANTS[name]
     (tmp / "in.txt").write_text(typed)
     lines = tmp / f"{name}.{engine}.lines.csv"
     out = io.StringIO()
     with contextlib.redirect_stdout(out), contextlib.redirect_stderr(io.StringIO()):
         main(["run", "--engine", engine, str(REPO / "basic_src" / "TEACH.BAS"), "--input",
               str(tmp / "in.txt"), "--seed", str(seed), "--line-trace", str(lines),
-              *plant_config(tmp, zeta, wn),
+              *plant_config(tmp, zeta, wn), *(["--pose", start[0]] if start else []),
               *(["--max-virtual-seconds", str(seconds)] if seconds else [])])
     trace = read_lines(lines)
     got = {}
