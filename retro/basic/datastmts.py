@@ -58,6 +58,25 @@ def split_data(text: str) -> list[tuple[str, bool | None]]:
         i = j + 1
 
 
+def _data_wrap(c) -> None:
+    """BASCOM's data counter is 16 bits: DIMs that together pass 64 KB wrap it, and the
+    compiler says OM.  Measured (tests/corpus/b6_om*, b6_dimom): at the DIM's own line
+    when code came before it, else at the next line with code (DIM A(9000),B(9000) as
+    line 10 is OM at line 20; DIM A#(5000) then DIM B#(5000) at line 30)."""
+    from ..numbers.values import SIZE
+    if c.data_wrapped:
+        return
+    if DATA_ORIGIN + c.static_bytes + sum(SIZE[t] for t in c.scalars.values()) > 0xFFFF:
+        c.data_wrapped = True
+        if c.code_seen:
+            raise CompileFault("OM")
+        c.om_pending = True
+
+
+# the listing's data offset of a program's first variable
+DATA_ORIGIN = 7
+
+
 def _dim(c, s: m.Dim):
     charge(c, "DIM")
     for name, bounds in s.arrays:
@@ -80,6 +99,7 @@ def _dim(c, s: m.Dim):
             if nbytes > 0xFFFF:
                 raise CompileFault("OM")      # more than the address space
             c.static_bytes += nbytes
+            _data_wrap(c)
             # a second DIM is a Duplicate Definition
             dimmed = c.dimmed
             if key in dimmed:
@@ -150,6 +170,10 @@ def _def_fn(c, s: m.DefFn):
         params[pkey] = f"p{pkey}"
         param_types.append(ptype)
     fn = c.functions.get(key)
+    # BASCOM knows a function only after its DEF: a body that uses it is UF (measured:
+    # DEF FNF(N)=N*FNF(N-1) is UF, SN, and so is each later use, tests/corpus/lm_fnrecur)
+    body = (ExprCompiler(c, params).as_type(s.expr, type_)
+            if c.dialect == "bascom" and fn is None else None)
     if fn is None:
         from .program import UserFunction
         fn = UserFunction(f"FN_{key}", f"FNIMPL_{key}", type_, param_types)
@@ -163,7 +187,8 @@ def _def_fn(c, s: m.DefFn):
     c.made(f"FN{key}", memory.scalar_bytes(key, type_))
     for pkey, ptype in zip(params, param_types):
         c.made("v" + pkey, memory.scalar_bytes(pkey, ptype))
-    body = ExprCompiler(c, params).as_type(s.expr, type_)
+    if body is None:
+        body = ExprCompiler(c, params).as_type(s.expr, type_)
     sources = c.fn_sources
     conv = {"int": "TO_I", "sng": "TO_S", "dbl": "TO_D", "str": ""}
     head = "".join(f"    {p} = {conv[t]}({p})\n" for p, t in zip(params.values(), param_types)

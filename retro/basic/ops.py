@@ -420,16 +420,15 @@ def _word(x, wrap: bool) -> int:
     """HEX$/OCT$'s argument: -32768..65535 as 16 bits; past that Overflow (MBASIC).
     BASCOM takes 32768 and above less 65536, then truncates to an integer, Overflow
     outside -32768..32767 (measured: HEX$(1.6) 1, HEX$(-1.5) FFFF, HEX$(65535.4) 0,
-    HEX$(65536) 0, HEX$(-32769) Overflow)."""
+    HEX$(65536) 0, HEX$(-32769) and HEX$(-32768.4) Overflow)."""
     if wrap:
         from fractions import Fraction
         q = Fraction(x)
         if q >= 32768:
             q -= 65536
-        v = int(q)
-        if not -32768 <= v <= 32767:
+        if not -32768 <= q < 32768:     # before truncating: HEX$(-32768.4) is Overflow
             raise Overflow(None)
-        return v & 0xFFFF
+        return int(q) & 0xFFFF
     # MBASIC's FRQINT: a positive value of 32768 up to 65536 (exponent byte 90H) less
     # 65536 as a single, then rounded as CINT rounds (measured: HEX$(65535.4) FFFF,
     # HEX$(65535.6) 0); any other value is rounded with CINT's range check
