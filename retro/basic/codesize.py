@@ -342,7 +342,7 @@ MATH_LIBS = {
 }
 
 
-def _has_code(line: m.Line) -> bool:
+def has_code(line: m.Line) -> bool:
     return any(not isinstance(s, (m.Rem, m.Data, m.Dim, m.DefType)) for s in line.statements)
 
 
@@ -410,7 +410,7 @@ def main_bytes(program: m.Program, switches=frozenset()) -> tuple[int, Sizer]:
     sz = Sizer(switches)
     n = PROLOGUE + sum(line_bytes(sz, ln) for ln in program.lines) + EPILOGUE
     if "E" in sz.switches:                 # /E: a line number and address per line
-        n += LINE_ENTRY * sum(1 for ln in program.lines if _has_code(ln))
+        n += LINE_ENTRY * sum(1 for ln in program.lines if has_code(ln))
     if "D" in sz.switches:
         sz.guessed += len(program.lines)   # /D's code (line numbers, checks): not modelled
     pool = POOL_BASE + sz.data_lines + sum(

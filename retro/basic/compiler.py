@@ -90,6 +90,8 @@ class ProgramCompiler:
         self.array_dims: dict[str, int] = {}
         self.static_bytes = 0               # BASCOM: the bytes its arrays take
         self.static_dims: dict = {}          # BASCOM: key -> the bounds its DIM gives
+        self.code_seen = False              # BASCOM: a line before made code
+        self.data_wrapped = self.om_pending = False     # its DIMs passed 64 KB
         self.load_messages: list[str] = []  # MBASIC: printed as the program is loaded
         self.cina_line: list = [None, set()]  # BASCOM: a line's indexes converted (exprcost)
         self.site_trees: dict = {}          # BASCOM: a by-value cost term's tree (exprcost)
@@ -194,6 +196,7 @@ class ProgramCompiler:
                 self.line_labels[ln.number] = self.em.new_label()
         start = self.em.new_label()
         self.em.place(start)
+        from .codesize import has_code
         for i, ln in enumerate(program.lines):
             self.current_line = ln.number
             self.line_obj = ln
@@ -204,6 +207,11 @@ class ProgramCompiler:
             if self.line_trace:             # the clock as the line starts: its pending too
                 self.em.emit(f"LT_({ln.number}, {names.CLOCK} + {self.em.pending})")
             self.next_line = program.lines[i + 1].number if i + 1 < len(program.lines) else None
+            if self.dialect == "bascom" and has_code(ln):
+                if self.om_pending:          # the DIMs before wrapped the data (_dim)
+                    self.om_pending = False
+                    self.fault("OM", ln.text)
+                self.code_seen = True
             statements.compile_line(self, ln)
         self.em.basic_line = program.lines[-1].number if program.lines else 0
         self.em.flush()
