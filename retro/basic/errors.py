@@ -82,6 +82,8 @@ def error_number(code) -> int:
 # The BASCOM compiler's own names for the errors it finds at compile time.
 BASCOM_COMPILE = {
     "SN": "Syntax error",
+    "OM": "Out of memory",
+    "UC": "Unrecognizable statement",
     "TM": "Type mismatch",
     "OV": "Overflow",
     "/0": "Division by zero",
@@ -130,7 +132,12 @@ class LinkError(Exception):
 
 
 class ProgramEnd(Exception):
-    """END, or falling off the last line."""
+    """END, or falling off the last line; ``quiet``: BASCOM's RET to CP/M's CCP, which
+    skips the runtime's final CRLF (a RETURN after CLEAR, tests/corpus/lm_clear2)."""
+
+    def __init__(self, quiet: bool = False):
+        super().__init__()
+        self.quiet = quiet
 
 
 class ProgramStop(Exception):

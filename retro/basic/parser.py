@@ -505,6 +505,8 @@ def _salvage_tokens(toks: list[Tok]) -> list:
             code = "SN"
         except (LarkError, ValueError, ArithmeticError):
             good += _print_items_before(chunk)
+            if len(chunk) > 1 and chunk[0].type == "LET" and chunk[1].type == "EQ":
+                code = "UC"      # BASCOM: LET with no variable (measured: b6_comp4)
             break
         start = i + 1
     return good + [m.Bad(code, "")]

@@ -60,6 +60,11 @@ EXIT = {"end": 0, "input": 0, "error": 1, "usage": 2, "budget": 3, "warmboot": 4
         "unmodelled": 5, "break": 130, "internal": 70}   # 130: ^C (SIGINT), as shells count it
 
 
+
+# BASCOM: the stack's bottom after CLEAR, the start-up's return into CP/M (an entry
+# as a GOSUB's, no block's label)
+_CP_M_RETURN = -1
+
 class ForState(Record):
     _fields = ("key", "var", "lim", "step", "sgn", "body", "type")
 
@@ -279,8 +284,8 @@ class Run:
             return Outcome("end")
         try:
             self._loop()
-        except ProgramEnd:
-            self._finish()
+        except ProgramEnd as end:
+            self._finish(quiet=end.quiet)
             return Outcome("end")
         except ProgramStop as stop:
             self._stopped(stop.line)
@@ -341,9 +346,11 @@ class Run:
     def _break_text(self, line: int | None) -> str:
         return f"^C: Break in {line}" if line is not None else "^C: Break"
 
-    def _finish(self) -> None:
+    def _finish(self, quiet: bool = False) -> None:
         self.files.close_all()
-        if self.dialect == "bascom":
+        if quiet:
+            pass
+        elif self.dialect == "bascom":
             self.con.newline()        # the runtime's CRLF when the program ends
         else:
             self.con.newline_if_needed()   # MBASIC's CRLF before "Ok"
@@ -505,6 +512,10 @@ class Run:
         self.files.close_all()
         if self.dialect == "bascom":
             self.strings.clear()
+            # BASCOM's CLEAR sets the stack afresh: what a RETURN then pops is the
+            # start-up's return to CP/M, and the program ends without its final CRLF
+            # (measured: CLEAR in a subroutine, tests/corpus/lm_clear2)
+            ns[STACK][:] = [_CP_M_RETURN]
         else:
             # MBASIC's CLEAR resets the stack: a RETURN after it has no GOSUB (measured:
             # lm_clear2); and it forgets every DEF FN (m6_clearvars: UF after CLEAR)
@@ -577,6 +588,8 @@ class Run:
             stack.pop()                 # loops begun in the subroutine end with it
         if not stack:
             raise BasicError("RG")
+        if stack[-1] == _CP_M_RETURN:
+            raise ProgramEnd(quiet=True)
         return stack.pop()
 
     def _onk(self, k: int, n: int) -> int:

@@ -515,7 +515,10 @@ def _data(c, s: m.Data):
 
 def _bad(c, s: m.Bad):
     # BASCOM's compiler calls a missing operand a syntax error too
-    raise CompileFault("SN" if s.code == "MO" and c.dialect == "bascom" else s.code)
+    # (and UC is BASCOM's alone: MBASIC calls LET = 5 a syntax error)
+    if c.dialect == "bascom":
+        raise CompileFault("SN" if s.code == "MO" else s.code)
+    raise CompileFault("SN" if s.code == "UC" else s.code)
 
 
 # The statements this module compiles (retro/basic/handlers.py gathers the tables).
