@@ -203,9 +203,12 @@ class ExprCompiler:
             quotient = self._times_reciprocal(e, a, b)
             if quotient is not None:
                 return quotient
-        if (t == "sng" and self.prog.dialect == "bascom" and a.type == "sng"
-                and b.const is not NOCONST and a.const is NOCONST):
-            linear = self._linear(op, a, ops.to_s(b.const))
+        if (t == "sng" and self.prog.dialect == "bascom" and b.const is not NOCONST
+                and a.const is NOCONST and (a.type == "sng" or (a.type == "int"
+                                                                and op == "/"))):
+            # an integer over a constant too: E#=A%/3 is A%*(1/3) (measured: 7 gives
+            # 2.333333492279053, the 1/3 rounded up times 7; tests/corpus/b6_mixed)
+            linear = self._linear(op, self.convert(a, "sng"), ops.to_s(b.const))
             if linear is not None:
                 return linear
         if (t == "dbl" and op == "/" and self.prog.dialect == "bascom"

@@ -147,7 +147,7 @@ def _for(c, s: m.For):
     c.made(var)
     em.emit(f"{var} = {c.exprs.as_type(s.start, type_)}")
     em.emit(f"{names['lim']} = {c.exprs.as_type(s.end, type_)}")
-    one = "1" if type_ == "int" else "1.0"
+    one = {"int": "1", "sng": "1.0", "dbl": "TO_D(1)"}[type_]
     step = c.exprs.convert(c.exprs.compile(s.step), type_) if s.step is not None else None
     step_code = step.code if step is not None else one
     em.emit(f"{names['step']} = {step_code}")
@@ -253,6 +253,16 @@ def _next(c, s: m.Next):
             em.emit(f"        if {CLOCK} > {BUDGET}: {BREAK}({c.current_line})")
             em.emit(f"        return {entry['body']}")
             em.emit(f"    {STACK}.pop()")
+            if c.dialect == "bascom":
+                # BASCOM's NEXT is the index's add and a compare with the FOR's limit,
+                # whether or not that FOR ran (measured: a GOTO to the NEXT of a loop
+                # not begun leaves it with the index past the limit, lm_nf_8; a GOTO
+                # back into a finished loop runs it again, goto_into_loop hangs)
+                em.emit(f"elif not any(_e is {entry['id']} for _e in {STACK}):")
+                em.emit(f"    {var} = {_int_store(c, type_, f'{add}({var}, {step})')}")
+                em.emit(f"    if not ({_done(entry, var)}):")
+                em.emit(f"        if {CLOCK} > {BUDGET}: {BREAK}({c.current_line})")
+                em.emit(f"        return {entry['body']}")
             em.emit("else:")
             em.emit(f"    _r = NEXTSLOW({key!r}, {c.current_line}, {mine})")
             em.emit("    if _r is not None: return _r")

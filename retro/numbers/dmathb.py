@@ -13,7 +13,7 @@ from math import floor
 
 from .dbl import MAX_D, _ddec, _denc, dbl_from_bytes
 from .dblb import Doubles
-from .errors import DivisionByZero, IllegalFunctionCall, Overflow
+from .errors import DivisionByZero, IllegalFunctionCall
 
 
 def _k(hexbytes: str) -> Fraction:
@@ -64,7 +64,10 @@ def dexp(d: Doubles, x: Fraction) -> Fraction:
     z = d.dmul(x, _LOG2E)
     n = floor(z)
     if n > 126:
-        raise Overflow(MAX_D)
+        # the power of two past the exponent's range: Illegal function call, not
+        # Overflow (measured: EXP(88.5#) to EXP(250#) are ERR 5, EXP(88#) ERR 6 as its
+        # last multiply overflows; tests/corpus/b6_dexp_range)
+        raise IllegalFunctionCall()
     if n < -130:
         return Fraction(0)
     w = d.dadd(-Fraction(n), z)
