@@ -46,17 +46,14 @@ KNOWN = {
                                       "zero integer made single; not modelled",
     ("lm_zero_bytes_more", "bascom"): "zeros' leftover bytes of BASCOM's constant "
                                       "folding (1.5-1.5 keeps 0,0,192); not modelled",
-    ("lm_clear2", "bascom"): "CLEAR in a subroutine: the real RETURN then ends the "
-                             "program silently; retro's BASCOM still returns",
-    ("lm_fnrecur", "bascom"): "BASCOM's compiler refuses a DEF FN that uses itself (UF, "
-                              "SN); retro compiles it",
-    ("lm_hexneg", "bascom"): "BASCOM's HEX$ of -32768.4 and 65535.4 (Overflow); not "
-                             "modelled",
     ("m6_fre", "bascom"): "BASCOM's string space after DIM A$(100) is 10 bytes "
                           "smaller than retro's (FRE(\"\") 32539 real, 32529 retro): "
                           "the compiled program's size, codesize.py's estimate",
     ("m6_hexoct", "bascom"): "BASCOM's HEX$(-32768.4) is Overflow (as lm_hexneg); not "
                              "modelled",
+    ("b6_comp4", "mbasic"): "MBASIC's INPUT A B prints its '? ' and reads the typed "
+                            "line before it finds the syntax error in its list (the "
+                            "input ran out there); retro says Syntax error at once",
     ("lm_intdiv", "bascom"): "BASCOM's compiler stops reporting after the OV of 40000\\2 "
                              "(no /X for the RESUME NEXT); not modelled",
 }

@@ -1,0 +1,2 @@
+10 DIM A(20000): PRINT "X"
+20 PRINT "Y"
