@@ -49,8 +49,6 @@ KNOWN = {
     ("m6_fre", "bascom"): "BASCOM's string space after DIM A$(100) is 10 bytes "
                           "smaller than retro's (FRE(\"\") 32539 real, 32529 retro): "
                           "the compiled program's size, codesize.py's estimate",
-    ("m6_hexoct", "bascom"): "BASCOM's HEX$(-32768.4) is Overflow (as lm_hexneg); not "
-                             "modelled",
     ("b6_comp4", "mbasic"): "MBASIC's INPUT A B prints its '? ' and reads the typed "
                             "line before it finds the syntax error in its list (the "
                             "input ran out there); retro says Syntax error at once",
