@@ -287,6 +287,23 @@ def compare_with_interpreter(source: str, dialect: str, lines, real, switches: s
             os.chdir(here)
 
 
+def address_verdict(ours: str, theirs: str) -> str:
+    """Two outputs that differ only in the runtime errors' addresses: by how much.
+
+    Examples
+    --------
+    >>> address_verdict("Overflow at address 4039", "Overflow at address 403C")
+    'differs only in the runtime error's address: 4039 (real: 403C, 3 bytes before)'
+    """
+    a = [int(x, 16) for x in _ADDRESS.findall(ours)]
+    b = [int(x, 16) for x in _ADDRESS.findall(theirs)]
+    off = [(x, y) for x, y in zip(a, b) if x != y]
+    x, y = off[0]
+    where = f"{y - x} bytes before" if x < y else f"{x - y} bytes after"
+    return (f"differs only in the runtime error's address: {x:04X} (real: {y:04X}, "
+            f"{where})")
+
+
 def compile_codes(report: str) -> list[tuple[int | None, str]]:
     """(line, first code) of each line a BASCOM compiler report lists, real or retro's;
     ``(None, 'ULnnn')`` for each undefined line it names at the end.
@@ -337,7 +354,7 @@ def _compare_here(source: str, dialect: str, lines, real, switches: str) -> str:
         return "runs what BASCOM refuses"
     if result.stdout != real.text and _ADDRESS.sub("", result.stdout) == _ADDRESS.sub(
             "", real.text):
-        return "same, but for the runtime error's address (ours is our own layout)"
+        return address_verdict(result.stdout, real.text)
     ours = result.stdout.splitlines(keepends=True)
     theirs = real.text.splitlines(keepends=True)
     for n, (a, b) in enumerate(zip(ours, theirs), 1):

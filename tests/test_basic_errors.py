@@ -8,28 +8,30 @@ from conftest import run_basic
 CASES = [
     # (name, program, MBASIC stdout, BASCOM: stdout or compile-time code).  The BASCOM
     # runtime's texts and layout (a CR LF before, one after and the end's) are what the
-    # real runtime prints: tests/corpus (err_*, onerr_*) holds its outputs.
+    # real runtime prints: tests/corpus (err_*, onerr_*) holds its outputs.  The
+    # addresses are the real runtime's (retro oracle), but RETURN's: the real program
+    # does not stop there (README), 4032 is the model's (retro/basic/erraddr.py).
     ("syntax", '10 PRINT "A"\n20 X = = 3\n30 PRINT "B"\n',
      "A\nSyntax error in 20\n", ("SN", 20)),
     ("syntax_char", '10 PRINT "A"\n20 PRINT @\n', "A\nSyntax error in 20\n", ("SN", 20)),
     ("div_zero_int", "10 A% = 0\n20 PRINT 5 \\ A%\n", "Division by zero in 20\n",
-     "\nDivision By Zero at address 4010\n\n"),
+     "\nDivision By Zero at address 403A\n\n"),
     ("subscript", "10 DIM A(3)\n20 A(4) = 1\n30 PRINT \"AFTER\"\n",
      "Subscript out of range in 20\n", "AFTER\n\n"),
     ("undefined_line", '10 PRINT "A"\n20 GOTO 100\n', "A\nUndefined line number in 20\n",
      ("UL", 100)),
     ("return_without_gosub", '10 PRINT "A"\n20 RETURN\n', "A\nRETURN without GOSUB in 20\n",
-     "A\n\nRETURN without GOSUB at address 4010\n\n"),
+     "A\n\nRETURN without GOSUB at address 4032\n\n"),
     ("next_without_for", '10 PRINT "A"\n20 NEXT I\n', "A\nNEXT without FOR in 20\n",
      ("FN", 20)),
     ("type_mismatch", '10 PRINT "A"\n20 A$ = 5\n', "A\nType mismatch in 20\n", ("TM", 20)),
     ("out_of_data", "10 READ A\n20 PRINT A\n30 READ B\n40 DATA 5\n",
-     " 5 \nOut of DATA in 30\n", " 5 \n\nOut of Data at address 4020\n\n"),
+     " 5 \nOut of DATA in 30\n", " 5 \n\nOut of Data at address 4045\n\n"),
     ("illegal_function", '10 PRINT LOG(0)\n', "Illegal function call in 10\n",
-     "\nIllegal Function Call at address 4000\n\n"),
+     "\nIllegal Function Call at address 4031\n\n"),
     ("undefined_fn", '10 PRINT FNA(1)\n', "Undefined user function in 10\n", ("UF", 10)),
     ("string_too_long", '10 A$ = STRING$(200, "X")\n20 A$ = A$ + A$\n',
-     "String too long in 20\n", "\nIllegal Function Call at address 4010\n\n"),
+     "String too long in 20\n", "\nIllegal Function Call at address 4043\n\n"),
 ]
 
 

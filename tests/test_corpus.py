@@ -4,7 +4,8 @@ Each ``NAME.bas`` was run by the real MBASIC 5.21 and the real BASCOM 5.30a + L8
 (``tools/corpus_oracle.py``, under the cpm80 CP/M emulator, as ../shared/conformance was
 made); their console output is stored in ``NAME.mbasic.out`` and ``NAME.bascom.out``.
 Nothing there was written by hand.  retro must print the same bytes, with the same exit
-status; lines of BASCOM runtime errors are compared up to the address (ours is our own).
+status; BASCOM runtime errors' ``at address`` too (retro/basic/erraddr.py), but for the
+cases ADDRESS_OFF lists, compared up to the address.
 ``NAME.disk/`` holds more files of the disk (the programs a CHAIN loads; made with
 ``retro oracle``, which compiles each ``.BAS`` there for BASCOM).
 When BASCOM refused the program (``NAME.bascom.status`` says so), ``NAME.bascom.out``
@@ -54,6 +55,78 @@ KNOWN = {
                             "input ran out there); retro says Syntax error at once",
     ("lm_intdiv", "bascom"): "BASCOM's compiler stops reporting after the OV of 40000\\2 "
                              "(no /X for the RESUME NEXT); not modelled",
+}
+
+
+# BASCOM's "at address" lines are compared exactly (retro/basic/erraddr.py) but for
+# these cases, where the model's address is off (by the bytes noted) and why; strict:
+# a case whose address comes out right must leave the list.
+ADDRESS_WHY = {
+    "deffn": "DEF FN's code is not sized (codesize.py)",
+    "chain": "a CHAINed program's own layout is not modelled",
+    "file": "a file statement's code or which of its calls stops (codesizefiles.py)",
+    "pow": "^'s code (folded constants, $BEXA/$BEXG forms) is not sized exactly",
+    "conv": "a conversion's code, or which of the line's conversions stops, guessed",
+    "usr": "USR's code is not sized",
+    "line": "which call of the line stops, or a size codesize guesses (an HL reused)",
+}
+ADDRESS_OFF = {
+    "chain_files_closed": "chain",  # ours +6 bytes
+    "err_fc_sqr_neg_print": "line",  # ours +3 bytes
+    "err_in_def_fn": "deffn",  # ours +42 bytes
+    "err_tm_runtime": "deffn",  # ours -12 bytes
+    "exp_log_print": "pow",  # ours +3 bytes
+    "file_append": "file",  # ours +7 bytes
+    "file_append_mode": "file",  # ours +7 bytes
+    "file_bad_number": "file",  # ours +6 bytes
+    "file_close_twice": "file",  # ours +2 bytes
+    "file_eof_err": "file",  # ours +1 bytes
+    "file_eof_output": "file",  # ours +3 bytes
+    "file_input_past_end": "file",  # ours +1 bytes
+    "file_kill_name": "file",  # ours +2 bytes
+    "file_name_exists": "file",  # ours +4 bytes
+    "file_rand2": "file",  # ours -34 bytes
+    "fn_input_s_file": "file",  # ours +8 bytes
+    "hex_neg": "conv",  # ours -30 bytes
+    "lm_fileapp": "file",  # ours +8 bytes
+    "lm_fileerr2": "file",  # ours +1 bytes
+    "lm_omstr": "line",  # ours +5 bytes
+    "lm_valodd": "conv",  # ours -33 bytes
+    "lm_valstr": "conv",  # ours +16 bytes
+    "loop_doubling": "line",  # ours -4 bytes
+    "m6_ascchr": "line",  # ours +48 bytes
+    "m6_convmix": "pow",  # ours +95 bytes
+    "m6_deffn": "deffn",  # ours +149 bytes
+    "m6_fre": "line",  # ours -4 bytes
+    "m6_powers": "pow",  # ours +2 bytes
+    "m6_readdata": "line",  # ours -2 bytes
+    "m6_spaces": "line",  # ours -24 bytes
+    "m6_valodd": "conv",  # ours -33 bytes
+    "mid_assign2": "line",  # ours -16 bytes
+    "mks_cvs_roundtrip": "conv",  # ours +39 bytes
+    "nb_pow_neg": "pow",  # ours +54 bytes
+    "nb_runtime_tm": "conv",  # ours -3 bytes
+    "nc_file_append_count": "file",  # ours -8 bytes
+    "nc_input_past_end": "file",  # ours +1 bytes
+    "nc_sng_bits_ops": "deffn",  # ours -35 bytes
+    "nd_file_name_kill": "file",  # ours +2 bytes
+    "nf_exp_log": "line",  # ours +3 bytes
+    "nu_chain": "chain",  # ours +6 bytes
+    "nu_err_int_div0": "line",  # ours +2 bytes
+    "nu_file_input_past": "file",  # ours +2 bytes
+    "nu_pow_neg_whole": "pow",  # ours +23 bytes
+    "nu_pow_table": "pow",  # ours +16 bytes
+    "nu_rt_tm_fn": "deffn",  # ours -4 bytes
+    "num_exp_big": "line",  # ours -12 bytes
+    "pow_cases": "pow",  # ours +26 bytes
+    "pow_corner": "pow",  # ours +29 bytes
+    "pow_negative": "pow",  # ours +46 bytes
+    "pow_negative_more": "pow",  # ours +2 bytes
+    "pow_precedence": "pow",  # ours +37 bytes
+    "string_space_out": "line",  # ours -25 bytes
+    "usr_call": "usr",  # ours -19 bytes
+    "val_overflow_print": "conv",  # ours +6 bytes
+    "val_str_edge": "conv",  # ours +6 bytes
 }
 
 
@@ -108,6 +181,11 @@ def test_case(case, dialect, tmp_path, capsys, request):
         assert compile_codes(err) == compile_codes(expected), err
         return
     assert normalise_address(out) == normalise_address(expected)
+    if dialect == "bascom" and case in ADDRESS_OFF:
+        assert out != expected, (f"the address is right now ({ADDRESS_WHY[ADDRESS_OFF[case]]}"
+                                 f"): {case} leaves ADDRESS_OFF")
+    elif dialect == "bascom":
+        assert out == expected      # the runtime error's address too
     assert status == (4 if case in WARM_BOOTS else expected_status(expected, dialect)), err
 
 

@@ -199,7 +199,7 @@ def test_the_machine_owns_the_clock_and_a_run_counts_on_it():
         Clock(0)
 
 
-@pytest.mark.parametrize("dialect, out", [("bascom", "\nType Mismatch at address 4010\n\n"),
+@pytest.mark.parametrize("dialect, out", [("bascom", "\nType Mismatch at address 403F\n\n"),
                                           ("mbasic", "Type mismatch in 20\n")])
 def test_a_string_passed_to_a_routine_is_the_dialects_type_mismatch(tmp_path, dialect, out):
     """The machine refuses a string argument (MachineFault TM); the run reports it as the

@@ -29,6 +29,7 @@ from __future__ import annotations
 
 from . import model as m
 from .codesizeexpr import TEMP_BYTES, ExprSizer, fold, planned_bytes
+from .codesizefiles import FileSizer
 
 PROLOGUE = 20 + 3          # offset 0..13H: set-up and its jump; I00000: CALL $530
 EPILOGUE = 3               # the CALL $END after the last line
@@ -77,7 +78,7 @@ LIBRARY = {
     "READ": 300,    # $REAA..$READ, $RSTA, $RSTB (d1.bas: READ X)
 }
 
-class Sizer(ExprSizer):
+class Sizer(FileSizer, ExprSizer):
     """Walks a program as BASCOM compiles it and counts its bytes."""
 
     def __init__(self, switches=frozenset()):
@@ -203,8 +204,8 @@ class Sizer(ExprSizer):
             self.libs.add("USING")
             n = (3 if isinstance(s.using, m.Str) else self.str_hl(s.using)) + 3
             self.const(s.using)
-        if s.file is not None:
-            self.guessed += 1
+        if s.file is not None:                     # LXI H,f CALL $PR0C (codesizefiles)
+            n += self._reg(s.file)
         items = [it if isinstance(it, tuple) else ("expr", it) for it in s.items]
         items = [it for it in items if it[0] in ("expr", "tab", "spc")]
         if not items:
@@ -232,6 +233,13 @@ class Sizer(ExprSizer):
         return n
 
     def s_Input(self, s: m.Input) -> int:
+        if s.file is not None:                     # LXI H,f CALL $IN0B (codesizefiles)
+            n = self._reg(s.file) + 3
+            if s.line_input:                       # LXI H,v CALL $LIPA
+                return n + sum((3 if self.is_mem(t) else self.address(t)) + 3
+                               for t in s.targets)
+            n += 3 + 1 + len(s.targets)            # CALL $IPUA DB n, a DB per type
+            return n + sum((3 if self.is_mem(t) else self.address(t)) + 3 for t in s.targets)
         self.add_const(("str", s.prompt or ""))
         # LXI H,prompt CALL $IN0A DB 0 CALL $IPUA DB n, a DB per type
         n = 3 + 3 + 1 + 3 + 1 + len(s.targets)
@@ -255,6 +263,21 @@ class Sizer(ExprSizer):
             return self.int_hl(s.start) + 3 + (0 if isinstance(s.end, m.Num) else
                                                self.int_hl(s.end) + 3) + 3
         n = 0
+        if s.step is not None:
+            # a STEP: the limit and the step kept in nnF! (CALL $FASA DW nnF! DW c each,
+            # a probe's FOR X=2 TO -2 STEP -2); NEXT tests the step's sign
+            for x in (fold(s.end), fold(s.step)):
+                self.temps += NUM_CONST[t]
+                if self.is_mem(x) and (self.etype(x) != "int" or isinstance(x, m.Num)):
+                    self.mem_const(x, t, "for")
+                    n += 7
+                else:
+                    self.guessed += 1
+                    n += self.fac(x) + 5
+            n += self._for_start(s, t)
+            self.libs.add("JA")
+            self.loops.append((t, True))
+            return n + 3
         if not isinstance(fold(s.end), m.Num):     # the limit kept in nnF!
             self.temps += NUM_CONST[t]
             if self.is_mem(s.end) and self.etype(s.end) != "int":
@@ -263,27 +286,26 @@ class Sizer(ExprSizer):
                 n += self.fac(s.end) + 5           # ... CALL $FASO DW nnF!
         else:
             self.mem_const(s.end, t, "for")
-        if s.step is not None:
-            self.guessed += 1
-            n += 0 if isinstance(s.step, m.Num) else 7
-            self.mem_const(s.step, t, "for")
-        else:
-            self.add_const((t, repr(1.0)), "for")
+        self.add_const((t, repr(1.0)), "for")
+        n += self._for_start(s, t)
+        self.libs.add("JA")
+        self.loops.append((t, False))
+        return n + 3                               # JMP to the test in NEXT's code
+
+    def _for_start(self, s: m.For, t: str) -> int:
         if isinstance(s.start, m.Num):
             self.mem_const(s.start, t, "for")
-            n += 5                                 # CALL $LFMA DW start
-        else:
-            n += self.fac(s.start)
-        self.libs.add("JA")
-        self.loops.append(t)
-        return n + 3                               # JMP to the test in NEXT's code
+            return 5                               # CALL $LFMA DW start
+        return self.fac(s.start)
 
     def s_Next(self, s: m.Next) -> int:
         n = 0
         for _ in s.vars or [None]:
-            t = self.loops.pop() if self.loops else "sng"
+            t, step = self.loops.pop() if self.loops else ("sng", False)
             # CALL $FADA DW I DW step, CALL $FASO DW I, CALL $LEJA DW I DW lim DW loop
             n += 21 if t != "int" else 14
+            if step and t != "int":    # CALL $GEJG DW step DW down, CALL $GEJA DW I DW
+                n += 19                # lim DW loop, JMP on; down: the LEJA (a probe's)
         return n
 
     def s_Call(self, s: m.Call) -> int:
@@ -381,7 +403,9 @@ def auto_arrays(sizer: Sizer) -> int:
                if name not in sizer.dimmed)
 
 
-def line_bytes(sizer: Sizer, line: m.Line) -> int:
+def line_bytes(sizer: Sizer, line: m.Line, after=None) -> int:
+    """The line's bytes; ``after(statement, its offset in the line, its bytes)`` is
+    called after each statement (erraddr.py's walk)."""
     n = 0
     for s in line.statements:
         if not isinstance(s, m.Dim):
@@ -400,8 +424,11 @@ def line_bytes(sizer: Sizer, line: m.Line) -> int:
         sizer.shared = {_sub_repr(k) for k, c in subs.items() if c > 1}
         sizer.pushed = set()
         sizer.stmt_temps = 0
-        n += sizer.stmt(s)
+        k = sizer.stmt(s)
         sizer.fac_temps = max(sizer.fac_temps, sizer.stmt_temps)
+        if after is not None:
+            after(s, n, k)
+        n += k
     return n
 
 

@@ -168,6 +168,8 @@ class ExprSizer:
                 return self.compare_value(e)
             if e.op in ("*", "\\", "MOD") and isinstance(fold(e.right), m.Num):
                 return self.int_hl(e.left) + 5     # CALL $MODA DB n,n
+            if e.op == "\\" and isinstance(fold(e.left), m.Num):
+                return self.int_hl(e.right) + 5    # LHLD B% CALL $IDVD DB n,n (err_div_int)
             self.guessed += 1
             return self.int_hl(e.left) + 1 + self.int_hl(e.right) + 3       # XCHG, CALL
         if isinstance(e, m.Func):
@@ -180,6 +182,12 @@ class ExprSizer:
                 return self.str_hl(e.args[0]) + 3
             if n == "ABS":
                 return self.int_hl(e.args[0]) + 3  # CALL $ABI
+            if n == "CINT" and len(e.args) == 1:   # LXI H,X! CALL $CINA (the probe's)
+                return self.int_hl(e.args[0])
+            if n == "CVI" and len(e.args) == 1:    # LXI H,A$ CALL $CVI
+                return self.str_hl(e.args[0]) + 3
+            if n == "INSTR":                       # LXI B,n LXI D,A$ LXI H,B$ CALL $IST
+                return sum(self.str_or_int(a) for a in e.args) + 3
             if n == "ERR":
                 self.libs.add("ERN")
                 return 3                           # CALL $ERN
@@ -232,7 +240,7 @@ class ExprSizer:
                 self.libs.add("RND")
                 return 3 + (sum(self.fac(a) for a in e.args) if e.args and not
                             self.is_mem(e.args[0]) else 3 * bool(e.args))
-            if n == "VAL" and e.args:
+            if n in ("VAL", "CVS", "CVD") and e.args:
                 return self.str_hl(e.args[0]) + 3
             if len(e.args) == 1:
                 a = fold(e.args[0])
@@ -261,9 +269,12 @@ class ExprSizer:
             return self._dbl_binary(e, lt, rt)
         lm = self._fmem(e.left, lt)
         rm = self._fmem(e.right, rt)
+        right = fold(e.right)
+        if e.op == "*" and isinstance(right, m.Num) and _pow2(right.value) and lt == "sng" \
+                and float(right.value).is_integer() and isinstance(fold(e.left), m.Var):
+            return 6                               # CALL $FSLA DW X DB k: X*2^k (a probe's)
         if lm:
             self.mem_const(e.left, t)
-        right = fold(e.right)
         if rm and e.op == "/" and isinstance(right, m.Num) and right.value:
             # a divide by a constant is a multiply by its inverse, made at compile time
             self.mem_const(m.Num(1 / float(right.value), t), t)
@@ -346,6 +357,10 @@ class ExprSizer:
         return self.str_hl(e) if self.etype(e) == "str" else self.int_hl(e)
 
     def fac_or_hl(self, e) -> int:
+        e = fold(e)
+        if isinstance(e, m.Num):                   # LXI H,<const> CALL $HXF (a probe's)
+            self.mem_const(e, e.kind)
+            return 3
         if isinstance(e, m.Var):
             self.const(e)
             return 3                               # LXI H,X!

@@ -252,6 +252,10 @@ class ProgramCompiler:
             data = self.static_bytes + sum(SIZE[t] for t in self.scalars.values())
             # the memory the linked program takes (retro/basic/codesize.py)
             compiled.layout = layout(program, data, self.switches)
+            # where the runtime's error messages say each line's errors happen
+            from .erraddr import error_table
+            compiled.layout["lines"], compiled.layout["errors"] = error_table(
+                program, compiled.layout["start"], self.switches)
             compiled.startup = bascom_startup(program, compiled.layout)
             compiled.static_dims = self.static_dims
         return compiled

@@ -338,7 +338,7 @@ class Run:
             self.con.newline()
         else:
             self.con.newline()
-            self.con.write(f"STOP at address {self.address_of(line):04X}")
+            self.con.write(f"STOP at address {self.address_of(line, 'STOP'):04X}")
             self.con.newline()
             self.con.newline()
         self.con.flush()
@@ -370,13 +370,18 @@ class Run:
             tb = tb.tb_next
         return line
 
-    def address_of(self, line: int | None) -> int:
-        """Our own code address of a line, for BASCOM's ``at address`` messages.
-
-        The real address depends on the compiled code's layout, which we do not
-        reproduce; ours is 4000H plus 10H for each program line before this one, so it
-        names the line unambiguously and grows through the program as the real one does.
-        """
+    def address_of(self, line: int | None, code: str = "") -> int:
+        """The address BASCOM's runtime prints for an error ``code`` (or ``STOP``) in
+        ``line``: the return address of the runtime call that stopped, from the model
+        of the linked program's code (retro/basic/erraddr.py; exact where codesize's
+        sizes are and the line's first node that can raise the error is the one that
+        did).  Without that table (an older cached program), 4000H plus 10H a line."""
+        lay = self.compiled.layout or {}
+        table = lay.get("errors", {}).get(line)
+        if table:
+            return table.get(code, table.get(""))
+        if line in lay.get("lines", {}):
+            return lay["lines"][line]
         lines = self.compiled.lines
         index = lines.index(line) if line in lines else 0
         return 0x4000 + 0x10 * index
@@ -387,7 +392,8 @@ class Run:
             return f"{msg} in {line}" if line is not None else msg
         if self.compiled.switches & {"D", "E", "X"} and line is not None:
             return f"{msg} at line {line}"     # /D, /E, /X keep the line numbers in the code
-        return f"{msg} at address {self.address_of(line):04X}"
+        code = BY_NUMBER.get(err.code, err.code) if isinstance(err.code, int) else err.code
+        return f"{msg} at address {self.address_of(line, code):04X}"
 
     def _report(self, err: BasicError, line: int | None) -> None:
         if self.dialect == "bascom":

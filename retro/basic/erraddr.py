@@ -1,0 +1,223 @@
+"""Where BASCOM 5.30a's runtime says an error happened: ``... at address HHHH``.
+
+Without /D, /E or /X the runtime names the failing place by the return address of the
+runtime CALL that stopped: L80's start of the main module, plus that CALL's offset in
+BASCOM's listing, plus 3 (measured: ``PRINT A%\\B%`` is ``CALL $IDVB`` at 002DH of a
+program L80 put at 4015H, and the real runtime printed ``Division By Zero at address
+4045``).  This module walks the program as :mod:`codesize` does, and records, for each
+line, where its code starts and where each call that can raise an error returns to:
+
+- each expression node's code ends where the walk's running count says (its operands'
+  code before it, in the order the sizes are counted); a CALL's DW or DB operands after
+  it are taken off (``CALL $FDVA DW a DW b``: 4 bytes);
+- the statement's own glue is counted where the listings show it (``CALL $PR0A`` first
+  in a PRINT, each item's print call after its value); other glue between operands
+  (an ``XCHG``, a ``PUSH``) is not placed, so a node after it is a few bytes early;
+- an error of a statement itself (READ's Out of Data, STOP, a file statement's) is at
+  the statement's end, where its runtime call returns.
+
+Which node failed is not known here: the table keeps, for each error code, the first
+node in the line that can raise it.  ``lines`` is each line's start, for the errors no
+node of the line explains.  All addresses are as exact as the sizes codesize models.
+"""
+
+from __future__ import annotations
+
+from . import model as m
+from .codesize import PROLOGUE, Sizer, line_bytes
+from .codesizeexpr import fold
+
+# which nodes can raise which runtime error (the two-letter codes of errors.py)
+_FC_FUNCS = {"SQR", "LOG", "ASC", "MID$", "LEFT$", "RIGHT$", "CHR$", "SPACE$", "STRING$",
+             "INSTR", "SPC", "TAB", "PEEK", "INP", "MKI$", "CVI", "CVS", "CVD", "VAL",
+             "HEX$", "OCT$", "CINT", "EOF", "LOC", "LOF", "FRE", "RND", "INT", "FIX"}
+_OV_FUNCS = {"CINT", "ABS", "EXP", "INT", "FIX", "SGN", "HEX$", "OCT$", "CSNG"}
+
+
+def _can_raise(sizer: Sizer, e, code: str) -> bool:
+    if isinstance(e, m.Binary):
+        if code == "/0":
+            return e.op in ("/", "\\", "MOD")
+        if code == "OV":
+            return e.op in ("+", "-", "*", "/", "^", "\\", "MOD")
+        if code == "FC":            # ^ of a negative; + of strings too long (BASCOM's FC)
+            return e.op == "^" or (e.op == "+" and sizer.etype(e) == "str")
+        if code == "TM":
+            return True
+        if code == "LS":
+            return e.op == "+" and sizer.etype(e) == "str"
+        return False
+    if isinstance(e, m.Func):
+        n = e.name.upper()
+        if code == "FC":
+            return n in _FC_FUNCS
+        if code == "OV":
+            return n in _OV_FUNCS
+        if code == "/0":
+            return n in ("LOG", "EXP") or n == "^"
+        if code == "LS":
+            return n.endswith("$")
+        return code in ("TM",)
+    return False
+
+
+def _const(e):
+    e = fold(e)
+    if isinstance(e, m.Num) and not isinstance(e.value, str):
+        return float(e.value)
+    if isinstance(e, m.Str):
+        return e.text
+    return None
+
+
+def _cannot_fail(e, code: str) -> bool:
+    """A node of constants that the runtime computes without this error."""
+    if isinstance(e, m.Binary):
+        a, b = _const(e.left), _const(e.right)
+        if code == "/0" and e.op in ("/", "\\", "MOD"):
+            return isinstance(b, float) and b != 0
+        if code == "FC" and e.op == "^":
+            return isinstance(a, float) and isinstance(b, float) and (a >= 0 or b == int(b))
+        return False
+    if not isinstance(e, m.Func) or not e.args:
+        return False
+    args = [_const(a) for a in e.args]
+    if any(a is None for a in args):
+        return False
+    n, x = e.name.upper(), args[0]
+    if code != "FC":
+        return False
+    rules = {"LOG": lambda: x > 0, "SQR": lambda: x >= 0, "ASC": lambda: x != "",
+             "CHR$": lambda: 0 <= x <= 255, "SPACE$": lambda: 0 <= x <= 255,
+             "CVI": lambda: len(x) >= 2, "CVS": lambda: len(x) >= 4,
+             "CVD": lambda: len(x) >= 8, "VAL": lambda: True}
+    try:
+        return n in rules and bool(rules[n]())
+    except TypeError:
+        return False
+
+
+def _tail(sizer: Sizer, e) -> int:
+    """The bytes of a node's code after its last CALL (DW and DB operands)."""
+    if isinstance(e, m.Binary):
+        t = sizer.etype(e)
+        if t in ("sng", "dbl"):
+            lm = sizer._fmem(e.left, sizer.etype(e.left))
+            rm = sizer._fmem(e.right, sizer.etype(e.right))
+            return 4 if lm and rm else 2 if lm or rm else 1
+        left_num = e.op == "\\" and isinstance(fold(e.left), m.Num)
+        if t == "int" and e.op in ("*", "\\", "MOD") and (
+                isinstance(fold(e.right), m.Num) or left_num):
+            # CALL $MODA DB n,n; CALL $IDVD DB n,n, whose /0 the runtime reports one
+            # byte on (err_div_int: 5\A% at 403AH, its CALL returning to 4039H)
+            return 1 if left_num else 2
+    return 0
+
+
+class _Recorder(Sizer):
+    """A Sizer that notes where each sized node's code ends in its statement."""
+
+    def __init__(self, switches=frozenset()):
+        super().__init__(switches)
+        self.frames: list = [[0, 0]]               # [start, bytes counted so far]
+        self.ends: list = []                       # (node, end offset) in the statement
+
+    def _at(self, n: int) -> None:
+        """The statement's code so far is ``n`` bytes (its own glue placed)."""
+        self.frames[-1][1] = n - self.frames[-1][0]
+
+    def s_Print(self, s: m.Print) -> int:
+        plain = s.using is None and s.file is None
+        items = [it if isinstance(it, tuple) else ("expr", it) for it in s.items]
+        if not plain or not any(it[0] in ("expr", "tab", "spc") for it in items):
+            return super().s_Print(s)
+        entry = self.frames[-1][0] + self.frames[-1][1]
+        n = entry + 3                              # CALL $PR0A
+        total = 0
+        for it in items:
+            if it[0] not in ("expr", "tab", "spc"):
+                continue
+            self._at(n)
+            one = super().s_Print(m.Print([it]))   # CALL $PR0A, the item, its print call
+            n += one - 3
+            total += one - 3
+        self._at(entry + total + 3)
+        return total + 3
+
+
+def _wrap(name: str):
+    base = getattr(Sizer, name)
+
+    def sized(self, e, *args):
+        frame = self.frames[-1]
+        start = frame[0] + frame[1]
+        self.frames.append([start, 0])
+        try:
+            n = base(self, e, *args)
+        finally:
+            self.frames.pop()
+        frame[1] += n
+        self.ends.append((e, start + n))
+        return n
+    sized.__name__ = name
+    return sized
+
+
+for _name in ("fac", "int_hl", "str_hl", "int_de", "condition", "fac_or_hl", "str_or_int"):
+    setattr(_Recorder, _name, _wrap(_name))
+
+# the errors a statement's own runtime call raises (at the statement's end)
+_STMT_CODES = {
+    m.Read: ("OD", "SN"), m.Return: ("RG",), m.StopStmt: ("STOP",),
+}
+
+
+def _file_sites(s) -> dict:
+    """A PRINT #'s or INPUT #'s errors of the file: at its first call (``LXI H,f
+    CALL $PR0C`` / ``$IN0B``); INPUT #'s end of the file at ``CALL $IPUA``'s return."""
+    f = getattr(s, "file", None)
+    if f is None or not isinstance(s, (m.Print, m.Input)):
+        return {}
+    first = 6
+    sites = {"BM": first, "BN": first}
+    if isinstance(s, m.Input) and not s.line_input:
+        sites["EF"] = first + 3
+    return sites
+
+
+def _statement_sites(rec: _Recorder, base: int, out: dict) -> None:
+    """Note in ``out`` (code -> address offset) the first site of each code."""
+    for e, end in rec.ends:
+        e = fold(e)
+        for code in ("/0", "OV", "FC", "TM", "LS"):
+            if code not in out and _can_raise(rec, e, code) and not _cannot_fail(e, code):
+                out[code] = base + end - _tail(rec, e)
+
+
+def error_table(program: m.Program, start: int, switches=frozenset()) -> tuple[dict, dict]:
+    """``(lines, errors)``: each line's code address, and for each line a dict of
+    error code -> the address the real runtime would print for it (see the module's
+    docstring).  ``start`` is the main module's address (``layout()['start']``)."""
+    rec = _Recorder(switches)
+    pos = PROLOGUE
+    lines: dict = {}
+    errors: dict = {}
+    for ln in program.lines:
+        lines[ln.number] = start + pos
+        table: dict = {}
+
+        def after(s, at, n, table=table):
+            _statement_sites(rec, at, table)
+            for code in _STMT_CODES.get(type(s), ()):
+                table.setdefault(code, at + n)
+            for code, off in _file_sites(s).items():
+                table.setdefault(code, at + off)
+            table.setdefault("", at + n)           # any other: the first statement's end
+            rec.frames = [[0, 0]]
+            rec.ends = []
+        rec.frames = [[0, 0]]
+        rec.ends = []
+        n = line_bytes(rec, ln, after)
+        errors[ln.number] = {k: start + pos + v for k, v in table.items()}
+        pos += n
+    return lines, errors
