@@ -71,6 +71,12 @@ ADDRESS_WHY = {
     "line": "which call of the line stops, or a size codesize guesses (an HL reused)",
 }
 ADDRESS_OFF = {
+    "b6_dblbits": "line",  # ours +12 bytes (DEFDBL: a double's code)
+    "b6_logtab": "line",  # ours +44 bytes (a FOR STEP, LOG's doubles)
+    "b6_mathbits": "line",  # ours -10 bytes
+    "b6_powneg": "pow",  # ours +55 bytes
+    "lm_hexneg": "conv",  # ours +44 bytes
+    "m6_hexoct": "conv",  # ours +3 bytes
     "chain_files_closed": "chain",  # ours +6 bytes
     "err_fc_sqr_neg_print": "line",  # ours +3 bytes
     "err_in_def_fn": "deffn",  # ours +42 bytes
