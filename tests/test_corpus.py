@@ -191,7 +191,9 @@ def test_case(case, dialect, tmp_path, capsys, request):
         assert out != expected, (f"the address is right now ({ADDRESS_WHY[ADDRESS_OFF[case]]}"
                                  f"): {case} leaves ADDRESS_OFF")
     elif dialect == "bascom":
-        assert out == expected      # the runtime error's address too
+        # the runtime error's address too: a new case whose address the model gets
+        # wrong goes into ADDRESS_OFF, with why
+        assert out == expected, "the 'at address' differs (see ADDRESS_OFF)"
     assert status == (4 if case in WARM_BOOTS else expected_status(expected, dialect)), err
 
 
