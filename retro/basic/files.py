@@ -165,7 +165,11 @@ class Files:
             raise BasicError("BN")
         return n
 
-    def get(self, n, modes: str):
+    def get(self, n, modes: str, unopened: str = "BM"):
+        """The open file ``n`` in one of ``modes``; ``unopened``: the error for a
+        number not open (measured, both: EOF, LOC, LOF and FIELD say Bad file
+        number, GET and PRINT # Bad file mode; INPUT # is BASCOM's Bad File Number,
+        MBASIC's Bad file mode: tests/corpus/x6_fn_*)."""
         f = self.open_files.get(n)
         if f is None:
             if self.dialect == "bascom" and 1 <= n <= 255 and not self.known:
@@ -175,7 +179,7 @@ class Files:
                 # tests/corpus/x6_fn_*)
                 raise BasicError("OM")
             self._number(n)
-            raise BasicError("BM")
+            raise BasicError(unopened)
         if f.mode not in modes:
             raise BasicError("BM")
         return f
@@ -241,7 +245,7 @@ class Files:
         return self.get(n, "O").con
 
     def input(self, n, types: tuple, line_input: bool) -> tuple:
-        f = self.get(n, "I")
+        f = self.get(n, "I", "BN" if self.dialect == "bascom" else "BM")
         if line_input:
             return (f.line(),)
         values = []
@@ -270,7 +274,7 @@ class Files:
         return text
 
     def eof(self, n) -> int:
-        f = self.get(n, "IOR")
+        f = self.get(n, "IOR", "BN")
         if f.mode == "I":
             return -1 if f.eof() else 0
         if f.mode == "R":
@@ -278,13 +282,13 @@ class Files:
         raise BasicError("BM")
 
     def lof(self, n) -> int:
-        f = self.get(n, "IOR")
+        f = self.get(n, "IOR", "BN")
         size = (f.size if f.mode == "I" else len(f.data) if f.mode == "R"
                 else len(f.data()))
         return -(-size // RECORD)
 
     def loc(self, n) -> int:
-        f = self.get(n, "IOR")
+        f = self.get(n, "IOR", "BN")
         if f.mode == "R":
             return f.loc
         if f.mode == "I":
@@ -296,7 +300,7 @@ class Files:
 
     # -- random
     def field(self, n, fields: list) -> None:
-        f = self.get(n, "R")
+        f = self.get(n, "R", "BN")
         offset = 0
         for width, key, setter in fields:
             if not 0 <= width <= 255:

@@ -515,30 +515,36 @@ def _salvage_tokens(toks: list[Tok]) -> list:
 def _print_items_before(chunk: list[Tok]) -> list:
     """The PRINT of the items before a bad one, which MBASIC prints before its SN.
 
-    MBASIC's PRINT prints each item as it evaluates it, so ``PRINT "A";LOF(#1)``
-    shows ``A`` and then ``Syntax error`` (measured: tests/corpus/x6_sn_print_*).  The
-    longest prefix that ends at a separator between items and parses is kept (it
-    prints no line end).  A file's PRINT # and a USING with no item yet are left out.
+    MBASIC's PRINT prints each item as it evaluates it, and an item needs no separator
+    before the next, so ``PRINT "A";LOF(#1)`` shows ``A`` and ``PRINT 5 TO 6`` shows
+    ``5`` before ``Syntax error`` (measured: tests/corpus/x6_sn_print_*).  The longest
+    prefix that ends after a whole item, or at a separator, and parses is kept, as a
+    PRINT with no line end.  A file's PRINT # and a USING with no item yet are left out.
     """
     if not chunk or chunk[0].type != "PRINT" or (len(chunk) > 1 and chunk[1].type == "HASH"):
         return []
+    semi = Tok("SEMI", ";", -1)
     depth, cuts, first_item = 0, [], 1
-    for j, t in enumerate(chunk):
+    for j, t in enumerate(chunk[:-1]):
         if t.type == "LPAR":
             depth += 1
         elif t.type == "RPAR":
             depth -= 1
-        elif t.type == "USING":
+        if t.type == "USING":
             cuts.clear()
             first_item = None
         elif depth == 0 and t.type in ("SEMI", "COMMA"):
             if first_item is None:          # the SEMI after USING's format
                 first_item = j + 1
             elif j > first_item:
-                cuts.append(j)
-    for j in reversed(cuts):
+                cuts.append(chunk[:j + 1])
+        elif (depth == 0 and first_item is not None and j >= first_item
+              and t.type not in _OPERATORS
+              and chunk[j + 1].type not in _OPERATORS | {"LPAR", "SEMI", "COMMA"}):
+            cuts.append(chunk[:j + 1] + [semi])     # the item ends where the next fails
+    for head in reversed(cuts):
         try:
-            return _TRANSFORMER.transform(_lark().parse(chunk[:j + 1]))
+            return _TRANSFORMER.transform(_lark().parse(head))
         except (LarkError, ValueError, ArithmeticError):
             continue
     return []

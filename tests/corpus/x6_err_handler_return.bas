@@ -1,0 +1,10 @@
+10 ON ERROR GOTO 100
+20 GOSUB 50
+30 PRINT "main again"
+40 END
+50 PRINT "in sub"
+60 X=1/0
+70 PRINT "sub continues"
+80 RETURN
+100 PRINT "handler";ERR;ERL
+110 RESUME NEXT

@@ -1,0 +1,7 @@
+10 ON ERROR GOTO 200
+20 INPUT "Number to take the root of";X
+30 PRINT "SQR =";SQR(X)
+40 PRINT "LOG =";LOG(X)
+50 GOTO 20
+200 IF ERR=5 THEN PRINT "Must be positive!": RESUME 20
+210 PRINT "Error";ERR;"at";ERL: RESUME 20

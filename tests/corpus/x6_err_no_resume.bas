@@ -1,0 +1,5 @@
+10 ON ERROR GOTO 100
+20 PRINT 1/0
+30 PRINT "x"
+40 END
+100 PRINT "handler ends without RESUME"

@@ -1,0 +1,3 @@
+10 CLOSE #3
+20 PRINT "ok"
+30 LINE INPUT #3,A$

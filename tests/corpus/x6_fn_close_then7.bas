@@ -1,0 +1,2 @@
+10 CLOSE
+20 PRINT #7,"x"

@@ -1,0 +1,3 @@
+10 OPEN "O",#2,"A.TXT"
+20 CLOSE
+30 PRINT #2,"x"

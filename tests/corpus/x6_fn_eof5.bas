@@ -1,0 +1,2 @@
+10 OPEN "O",#1,"A.TXT"
+20 PRINT EOF(5)

@@ -1,0 +1,5 @@
+10 OPEN "R",#1,"B.DAT",8
+20 FIELD #1,8 AS A$
+30 LSET A$="x": PUT #1,1
+40 PRINT "ok"
+50 PUT #1,32768

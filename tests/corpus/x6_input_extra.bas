@@ -1,0 +1,6 @@
+10 INPUT "X,Y";X,Y
+20 PRINT X;Y
+30 INPUT "Name";N$
+40 PRINT N$
+50 INPUT "Numbers";A,B
+60 PRINT A*B

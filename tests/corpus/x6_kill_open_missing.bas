@@ -1,0 +1,4 @@
+10 OPEN "O",#1,"K.TXT": PRINT #1,"x": CLOSE
+20 KILL "K.TXT"
+30 PRINT "killed"
+40 KILL "K.TXT"

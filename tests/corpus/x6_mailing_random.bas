@@ -1,0 +1,21 @@
+10 REM mailing list: add, look up, update
+20 OPEN "R",#1,"MAIL.DAT",48
+30 FIELD #1,24 AS NA$,20 AS CI$,4 AS ZP$
+40 FOR R=1 TO 3
+50 READ N$,C$,Z!
+60 LSET NA$=N$: LSET CI$=C$: LSET ZP$=MKS$(Z!)
+70 PUT #1,R
+80 NEXT
+90 GET #1,2
+100 LSET CI$="Annapolis, MD"
+110 PUT #1,2
+120 CLOSE #1
+130 OPEN "R",#1,"MAIL.DAT",48
+140 FIELD #1,24 AS NA$,20 AS CI$,4 AS ZP$
+150 N=LOF(1)*128/48
+160 PRINT "about";INT(N);"records"
+170 FOR R=1 TO 3: GET #1,R: PRINT R;NA$;"!";CI$;CVS(ZP$)
+180 NEXT
+190 CLOSE
+200 DATA "Looke, T. D.","Annapolis",21402
+210 DATA "Smith","Baltimore",21201,"Jones","Dover",19901

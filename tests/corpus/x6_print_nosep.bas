@@ -1,0 +1,3 @@
+10 PRINT "A" "B";"C"
+20 PRINT 1 2
+30 PRINT "X" A$ "Y"

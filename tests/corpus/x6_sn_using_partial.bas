@@ -1,0 +1,1 @@
+10 PRINT USING "##.#";1.5;2.5;THEN
