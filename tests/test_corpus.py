@@ -53,8 +53,9 @@ KNOWN = {
     ("b6_comp4", "mbasic"): "MBASIC's INPUT A B prints its '? ' and reads the typed "
                             "line before it finds the syntax error in its list (the "
                             "input ran out there); retro says Syntax error at once",
-    ("lm_intdiv", "bascom"): "BASCOM's compiler stops reporting after the OV of 40000\\2 "
-                             "(no /X for the RESUME NEXT); not modelled",
+    ("b6_p_kwtype2", "mbasic"): "MBASIC's INPUT$=\"I\" is an INPUT statement: it "
+                                "prints '? ' and reads the line before its syntax error "
+                                "(as b6_comp4); retro says Syntax error at once",
 }
 
 

@@ -21,6 +21,7 @@ from .errors import CompileError, LinkError
 from .exprs import CompileFault, ExprCompiler
 from .handlers import HANDLERS
 from .program import CompiledProgram, UserFunction  # noqa: F401 -- kept apart, light to unpickle
+from .tokens import keyword_dollar
 
 SUFFIX_TYPE = {"%": "int", "!": "sng", "#": "dbl", "$": "str"}
 TYPE_TAG, TAG_TYPE = names.TYPE_TAG, names.TAG_TYPE
@@ -91,6 +92,7 @@ class ProgramCompiler:
         self.static_bytes = 0               # BASCOM: the bytes its arrays take
         self.static_dims: dict = {}          # BASCOM: key -> the bounds its DIM gives
         self.code_seen = False              # BASCOM: a line before made code
+        self.stopped = False                # BASCOM: its compile ended (exprs.STOPS)
         self.data_wrapped = self.om_pending = False     # its DIMs passed 64 KB
         self.load_messages: list[str] = []  # MBASIC: printed as the program is loaded
         self.cina_line: list = [None, set()]  # BASCOM: a line's indexes converted (exprcost)
@@ -101,6 +103,8 @@ class ProgramCompiler:
     def resolve(self, name: str) -> tuple[str, str]:
         """(key, type) of a variable name as written: 'A%' -> ('i_A', 'int')."""
         if name[-1] in SUFFIX_TYPE:
+            if self.dialect == "mbasic" and keyword_dollar(name):
+                raise CompileFault("SN")    # MBASIC: NAME$ is the keyword NAME, then $
             base, type_ = name[:-1], SUFFIX_TYPE[name[-1]]
         else:
             base, type_ = name, self.deftypes[name[0]]
@@ -213,11 +217,14 @@ class ProgramCompiler:
                     self.fault("OM", ln.text)
                 self.code_seen = True
             statements.compile_line(self, ln)
+            if self.stopped:
+                break
         self.em.basic_line = program.lines[-1].number if program.lines else 0
         self.em.flush()
         self.em.emit("END(True)")            # past the last line
         self.em.reachable = False
-        self.errors += self.end_errors
+        if not self.stopped:
+            self.errors += self.end_errors
         if self.dialect == "bascom":
             # measured: 20 then 10 is SQ at line 10 (MBASIC just puts the lines in order)
             self.errors[:0] = [(ln.number, "SQ", ln.text) for ln in program.out_of_order]
@@ -229,6 +236,9 @@ class ProgramCompiler:
             self.errors = [e for e in self.errors if e[1] != "UL"]
         if self.errors:
             raise CompileError(self.errors, len(self.errors) - self.warnings)
+        if self.stopped:
+            raise LinkError("L80: ?Loading Error (BASCOM's code for a constant integer "
+                            "division by zero); the real linker stops too")
         if self.static_bytes > LINK_LIMIT:
             raise LinkError(f"L80: the program's arrays ({self.static_bytes} bytes) do not "
                             "fit in memory; the real linker stops too")

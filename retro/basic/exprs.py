@@ -20,6 +20,10 @@ RANK = {"int": 0, "sng": 1, "dbl": 2}
 NOCONST = object()
 
 
+# the CompileFault code of a fault that ends BASCOM's compile without an error listed
+STOPS = "stops"
+
+
 class CompileFault(Exception):
     """A compile-time error in an expression: code is 'TM', 'OV', '/0', 'SN', 'UF'."""
 
@@ -109,7 +113,12 @@ class ExprCompiler:
             value = fn(*args)
         except MathError as exc:
             if isinstance(exc, DivisionByZero) and type_ == "int":
-                return None     # measured: BASCOM refuses 5/0 but compiles 5\0
+                if self.prog.dialect == "bascom":
+                    # BASCOM lists nothing after 5\0 or 5 MOD .4, and L80 cannot load
+                    # what it made (measured: lm_intdiv's RESUME NEXT has no /X;
+                    # b6_p_idiv0, b6_p_mod0: L80's ?Loading Error)
+                    raise CompileFault(STOPS)
+                return None     # MBASIC meets it at run time
             if self.prog.dialect == "bascom":
                 raise CompileFault("OV" if type_ == "int" else self._fault_code(exc))
             return None

@@ -16,7 +16,7 @@ from lark.exceptions import LarkError
 from lark.lexer import Lexer
 
 from . import model as m
-from .tokens import Tok, TokenizeError, split_line_number, tokenize
+from .tokens import Tok, TokenizeError, split_line_number, terminal_name, tokenize
 
 
 class _TokenStream(Lexer):
@@ -480,11 +480,26 @@ def _salvage(text: str, col: int) -> list:
     good = parse_statements(head[:cut]) if cut > 0 else []
     if any(isinstance(s, m.Bad) for s in good):
         return good
-    return good + [m.Bad("SN", text)]
+    try:
+        first = tokenize(head[cut + 1:])[:1]
+    except (TokenizeError, ValueError, ArithmeticError):
+        first = []
+    # BASCOM: a function's name where a statement begins (LEN%=3) is UC
+    code = "UC" if first and first[0].type in _NOT_STATEMENTS else "SN"
+    return good + [m.Bad(code, text)]
 
 
 _OPERATORS = {"PLUS", "MINUS", "STAR", "SLASH", "CARET", "BSLASH", "EQ", "LT", "GT", "AND",
               "OR", "XOR", "EQV", "IMP", "MOD", "NOT"}
+
+
+# Reserved words that are functions or parts of a statement, never a statement's start
+_NOT_STATEMENTS = {terminal_name(w) for w in (
+    "ABS", "ATN", "ASC", "CINT", "CSNG", "CDBL", "CVI", "CVS", "CVD", "COS", "CHR$", "EXP",
+    "EOF", "FRE", "FIX", "HEX$", "INPUT$", "INSTR", "INT", "INP", "LEFT$", "LEN", "LOG",
+    "LOC", "LOF", "MKI$", "MKS$", "MKD$", "OCT$", "PEEK", "POS", "RIGHT$", "RND", "SGN",
+    "SIN", "SQR", "SPACE$", "STR$", "STRING$", "TAN", "USR", "VAL", "VARPTR", "STEP",
+    "TO")}
 
 
 def _salvage_tokens(toks: list[Tok]) -> list:
@@ -505,8 +520,11 @@ def _salvage_tokens(toks: list[Tok]) -> list:
             code = "SN"
         except (LarkError, ValueError, ArithmeticError):
             good += _print_items_before(chunk)
-            if len(chunk) > 1 and chunk[0].type == "LET" and chunk[1].type == "EQ":
-                code = "UC"      # BASCOM: LET with no variable (measured: b6_comp4)
+            if (len(chunk) > 1 and chunk[0].type == "LET" and chunk[1].type == "EQ"
+                    or chunk and chunk[0].type in _NOT_STATEMENTS):
+                # BASCOM: no statement begins so (measured: LET = 5, b6_comp4; LEN%=3,
+                # STEP%=4, INPUT$="I", b6_p_kwtype*; END!=2.5 and NAME=5 are SN)
+                code = "UC"
             break
         start = i + 1
     return good + [m.Bad(code, "")]

@@ -14,7 +14,7 @@ import re
 
 from . import bascomcost, exprcost, exprsite
 from . import model as m
-from .exprs import RANK, CompileFault
+from .exprs import RANK, STOPS, CompileFault
 from .names import CLOCK, END, STACK
 
 
@@ -57,6 +57,8 @@ def compile_line(c, line: m.Line) -> None:
 
 def compile_statements(c, stmts: list, line: m.Line, in_branch: bool = False) -> None:
     for k, s in enumerate(stmts):
+        if c.stopped:
+            return
         # MBASIC runs a branch's first statement as part of its IF (it does not pass
         # NEWSTT), so RESUME goes back to the IF and RESUME NEXT on to the branch's
         # second statement (measured: IF C<3 THEN ERROR 200 with RESUME 0 tests C
@@ -76,6 +78,9 @@ def compile_statements(c, stmts: list, line: m.Line, in_branch: bool = False) ->
             handler(c, s)
         except CompileFault as f:
             c.em.indent = indent        # a fault inside nested code leaves it
+            if f.code == STOPS:
+                c.stopped = True
+                return
             c.fault(f.code, f.detail if f.code == "UL" else line.text)
         if not c.em.reachable and c.dialect != "bascom":
             # what follows a jump in the same line can never run; MBASIC never looks at

@@ -68,6 +68,12 @@ SYMBOLS = {
 }
 
 TYPE_CHARS = "%!#$"
+_WORDS = {w for ws in RESERVED.values() for w in ws} | {"INPUT$"}    # INPUT$: INPUT, then $
+
+
+def keyword_dollar(name: str) -> bool:
+    """Is ``name`` a reserved word and a $, a string name only BASCOM reads (NAME$)?"""
+    return name[-1:] == "$" and name[:-1] in _WORDS
 
 
 def terminal_name(word: str) -> str:
@@ -116,6 +122,13 @@ def _match_keyword(text: str, i: int) -> str | None:
         nxt = text[i + n:i + n + 1]
         if nxt and (nxt.isalpha() or nxt == "."):
             return None       # LETTER, IFX: the whole run is a variable name
+        if nxt == "$" and not word.endswith("$") and word + "$" not in _WORDS:
+            # BASCOM reads a name with its $ before it looks for a reserved word, so
+            # NAME$, PRINT$, TO$ are string variables (LEN% and STEP% are not: UC;
+            # measured, tests/corpus/b6_p_kwtype*); MBASIC's cruncher takes the
+            # keyword and then fails, so the compiler refuses such a name for MBASIC
+            # (tokens.keyword_dollar)
+            return None
         return word
     return None
 
