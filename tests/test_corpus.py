@@ -72,6 +72,10 @@ ADDRESS_WHY = {
     "line": "which call of the line stops, or a size codesize guesses (an HL reused)",
 }
 ADDRESS_OFF = {
+    "a6_arr_div": "line",  # ours +3 bytes
+    "x6_chr_bytes": "line",  # ours -6 bytes
+    "x6_using_sales": "line",  # ours +6 bytes (PRINT USING's code)
+    "x6_width_pos": "line",  # ours -9 bytes (WIDTH's code)
     "b6_dblbits": "line",  # ours +12 bytes (DEFDBL: a double's code)
     "b6_logtab": "line",  # ours +44 bytes (a FOR STEP, LOG's doubles)
     "b6_mathbits": "line",  # ours -10 bytes
@@ -98,9 +102,7 @@ ADDRESS_OFF = {
     "lm_fileapp": "file",  # ours +8 bytes
     "lm_fileerr2": "file",  # ours +1 bytes
     "lm_omstr": "line",  # ours +5 bytes
-    "lm_valodd": "conv",  # ours -33 bytes
     "lm_valstr": "conv",  # ours +16 bytes
-    "loop_doubling": "line",  # ours -4 bytes
     "m6_ascchr": "line",  # ours +48 bytes
     "m6_convmix": "pow",  # ours +95 bytes
     "m6_deffn": "deffn",  # ours +149 bytes
@@ -108,7 +110,6 @@ ADDRESS_OFF = {
     "m6_powers": "pow",  # ours +2 bytes
     "m6_readdata": "line",  # ours -2 bytes
     "m6_spaces": "line",  # ours -24 bytes
-    "m6_valodd": "conv",  # ours -33 bytes
     "mid_assign2": "line",  # ours -16 bytes
     "mks_cvs_roundtrip": "conv",  # ours +39 bytes
     "nb_pow_neg": "pow",  # ours +54 bytes
@@ -124,7 +125,6 @@ ADDRESS_OFF = {
     "nu_pow_neg_whole": "pow",  # ours +23 bytes
     "nu_pow_table": "pow",  # ours +16 bytes
     "nu_rt_tm_fn": "deffn",  # ours -4 bytes
-    "num_exp_big": "line",  # ours -12 bytes
     "pow_cases": "pow",  # ours +26 bytes
     "pow_corner": "pow",  # ours +29 bytes
     "pow_negative": "pow",  # ours +46 bytes
@@ -132,8 +132,6 @@ ADDRESS_OFF = {
     "pow_precedence": "pow",  # ours +37 bytes
     "string_space_out": "line",  # ours -25 bytes
     "usr_call": "usr",  # ours -19 bytes
-    "val_overflow_print": "conv",  # ours +6 bytes
-    "val_str_edge": "conv",  # ours +6 bytes
 }
 
 

@@ -23,15 +23,28 @@ node of the line explains.  All addresses are as exact as the sizes codesize mod
 
 from __future__ import annotations
 
+import re
+
 from . import model as m
 from .codesize import PROLOGUE, Sizer, line_bytes
-from .codesizeexpr import fold
+from .codesizeexpr import _pow2, fold
 
 # which nodes can raise which runtime error (the two-letter codes of errors.py)
 _FC_FUNCS = {"SQR", "LOG", "ASC", "MID$", "LEFT$", "RIGHT$", "CHR$", "SPACE$", "STRING$",
              "INSTR", "SPC", "TAB", "PEEK", "INP", "MKI$", "CVI", "CVS", "CVD", "VAL",
              "HEX$", "OCT$", "CINT", "EOF", "LOC", "LOF", "FRE", "RND", "INT", "FIX"}
-_OV_FUNCS = {"CINT", "ABS", "EXP", "INT", "FIX", "SGN", "HEX$", "OCT$", "CSNG"}
+_OV_FUNCS = {"CINT", "ABS", "EXP", "INT", "FIX", "SGN", "HEX$", "OCT$", "CSNG", "VAL"}
+_NUMBER = re.compile(r"[+-]?(\d*\.?\d*)([ED][+-]?\d+)?")
+
+
+def _val(text: str) -> float:
+    """VAL of a constant string, near enough to tell an overflow (blanks skipped)."""
+    mt = _NUMBER.match(text.replace(" ", "").upper())
+    digits = mt.group(0).replace("D", "E") if mt and mt.group(1).strip(".") else "0"
+    try:
+        return float(digits)
+    except ValueError:
+        return 0.0
 
 
 def _can_raise(sizer: Sizer, e, code: str) -> bool:
@@ -85,6 +98,12 @@ def _cannot_fail(e, code: str) -> bool:
     if any(a is None for a in args):
         return False
     n, x = e.name.upper(), args[0]
+    if code == "OV":
+        rules_ov = {"VAL": lambda: abs(_val(x)) < 1.7e38, "EXP": lambda: x < 88.0}
+        try:
+            return n in rules_ov and bool(rules_ov[n]())
+        except TypeError:
+            return False
     if code != "FC":
         return False
     rules = {"LOG": lambda: x > 0, "SQR": lambda: x >= 0, "ASC": lambda: x != "",
@@ -102,6 +121,12 @@ def _tail(sizer: Sizer, e) -> int:
     if isinstance(e, m.Binary):
         t = sizer.etype(e)
         if t in ("sng", "dbl"):
+            r = fold(e.right)
+            if (e.op == "*" and isinstance(r, m.Num) and _pow2(r.value) and t == "sng"
+                    and float(r.value).is_integer() and isinstance(fold(e.left), m.Var)
+                    and sizer.etype(e.left) == "sng"):
+                return 0    # CALL $FSLA DW X DB k: its overflow is reported past them
+                            # (loop_doubling: X=X*2 at 4042H, the DB's end)
             lm = sizer._fmem(e.left, sizer.etype(e.left))
             rm = sizer._fmem(e.right, sizer.etype(e.right))
             return 4 if lm and rm else 2 if lm or rm else 1

@@ -1,0 +1,3 @@
+10 DIM A(5)
+20 FOR I=1 TO 3:A(I)=I:NEXT
+30 PRINT A(1)/A(0)

@@ -1,0 +1,2 @@
+10 X=0
+20 IF X=0 THEN PRINT 1/X

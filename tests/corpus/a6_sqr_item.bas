@@ -1,0 +1,2 @@
+10 X=-4
+20 PRINT "ROOT";SQR(X)
