@@ -15,7 +15,7 @@ from ..machine.errors import MachineFault
 from ..numbers import fin, mathb, mathfn, mbf
 from ..numbers.errors import DivisionByZero, IllegalFunctionCall, MathError, Overflow
 from ..record import Record
-from . import arrays, dblcost, loopcost, memory, ops, sngcost
+from . import arrays, dblcost, loopcost, mbasiccost, memory, ops, sngcost
 from .arrays import BasicArray
 from .console import Console, UserBreak
 from .errors import (
@@ -120,6 +120,11 @@ class Run:
         self.ns = ns
         ns.update(ops.Arith(self._soft_fault, dialect).namespace())
         ns["DADDN"] = ns["DADD"]    # a double FOR's step: loopcost charges its NEXT whole
+        if dialect == "mbasic":     # the interpreter's FMULT and FDIV by value
+            soft = ops.Arith(self._soft_fault, dialect).soft2
+            for name, op in (("SMUL", "mul"), ("SDIV", "div")):
+                ns["R" + name] = mbasiccost.timed(ns["R" + name], op, ns)
+                ns[name] = soft(ns["R" + name])
         for name, fn in ops.FUNCTIONS.items():
             ns[builtin(name)] = fn
         if dialect == "mbasic":
