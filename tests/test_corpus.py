@@ -76,6 +76,11 @@ ADDRESS_OFF = {
     "x6_chr_bytes": "line",  # ours -6 bytes
     "x6_using_sales": "line",  # ours +6 bytes (PRINT USING's code)
     "x6_width_pos": "line",  # ours -9 bytes (WIDTH's code)
+    "b6_ongosub": "line",  # ours +1 byte (ON K GOSUB with K=-1)
+    "b6_powint": "pow",  # ours +46 bytes
+    "b6_powtab": "pow",  # ours +48 bytes
+    "b6_readmix": "line",  # ours -12 bytes (READ NAME$,AGE%,H)
+    "b6_strbuild": "line",  # ours +42 bytes (a chain of string additions)
     "b6_dblbits": "line",  # ours +12 bytes (DEFDBL: a double's code)
     "b6_logtab": "line",  # ours +44 bytes (a FOR STEP, LOG's doubles)
     "b6_mathbits": "line",  # ours -10 bytes

@@ -1,0 +1,9 @@
+10 REM DOUBLES IN USING FIELDS
+20 DEFDBL A-Z
+30 A=1/3: B=2/3: C=123456789.123
+40 PRINT USING "#.###############";A;B
+50 PRINT USING "##########.###";C
+60 PRINT USING "#.####^^^^";C;A
+70 PRINT USING "+.##^^^^";-C
+80 PRINT USING "###.##";A*1000
+90 PRINT A;B;C
