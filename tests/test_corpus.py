@@ -72,6 +72,9 @@ ADDRESS_WHY = {
     "line": "which call of the line stops, or a size codesize guesses (an HL reused)",
 }
 ADDRESS_OFF = {
+    "b6_readmix": "line",  # ours -12 bytes (READ NAME$,AGE%,H)
+    "x6_checkbook": "file",  # ours +6 bytes
+    "x6_kill_open_missing": "file",  # ours +1 byte
     "a6_arr_div": "line",  # ours +3 bytes
     "x6_chr_bytes": "line",  # ours -6 bytes
     "x6_using_sales": "line",  # ours +6 bytes (PRINT USING's code)
@@ -79,9 +82,7 @@ ADDRESS_OFF = {
     "b6_ongosub": "line",  # ours +1 byte (ON K GOSUB with K=-1)
     "b6_powint": "pow",  # ours +46 bytes
     "b6_powtab": "pow",  # ours +48 bytes
-    "b6_readmix": "line",  # ours -12 bytes (READ NAME$,AGE%,H)
     "b6_strbuild": "line",  # ours +42 bytes (a chain of string additions)
-    "b6_dblbits": "line",  # ours +12 bytes (DEFDBL: a double's code)
     "b6_logtab": "line",  # ours +44 bytes (a FOR STEP, LOG's doubles)
     "b6_mathbits": "line",  # ours -10 bytes
     "b6_powneg": "pow",  # ours +55 bytes
@@ -94,10 +95,8 @@ ADDRESS_OFF = {
     "exp_log_print": "pow",  # ours +3 bytes
     "file_append": "file",  # ours +7 bytes
     "file_append_mode": "file",  # ours +7 bytes
-    "file_bad_number": "file",  # ours +6 bytes
     "file_close_twice": "file",  # ours +2 bytes
     "file_eof_err": "file",  # ours +1 bytes
-    "file_eof_output": "file",  # ours +3 bytes
     "file_input_past_end": "file",  # ours +1 bytes
     "file_kill_name": "file",  # ours +2 bytes
     "file_name_exists": "file",  # ours +4 bytes

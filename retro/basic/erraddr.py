@@ -199,21 +199,31 @@ _STMT_CODES = {
 
 def _file_sites(s) -> dict:
     """A PRINT #'s or INPUT #'s errors of the file: at its first call (``LXI H,f
-    CALL $PR0C`` / ``$IN0B``); INPUT #'s end of the file at ``CALL $IPUA``'s return."""
+    CALL $PR0C`` / ``$IN0B``; x6_fn_close_then7: PRINT #7 of no file is Out of Memory
+    there); INPUT #'s end of the file at ``CALL $IPUA``'s return; FIELD's number at
+    ``CALL $FLDA``'s."""
+    first = 6
+    if isinstance(s, m.Field):      # a number not open: at $FLDA (x6_fn_field2)
+        return {"BN": first, "OM": first}
     f = getattr(s, "file", None)
     if f is None or not isinstance(s, (m.Print, m.Input)):
         return {}
-    first = 6
-    sites = {"BM": first, "BN": first}
+    sites = {"BM": first, "BN": first, "OM": first, "": first}
     if isinstance(s, m.Input) and not s.line_input:
         sites["EF"] = first + 3
+    elif isinstance(s, m.Input):    # LINE INPUT #'s end of the file: at $LIPA, its end
+        del sites[""]
     return sites
 
 
 def _statement_sites(rec: _Recorder, base: int, out: dict) -> None:
-    """Note in ``out`` (code -> address offset) the first site of each code."""
+    """Note in ``out`` (code -> address offset) the first site of each code; any other
+    code (a file function's: EOF(1) of no file is Out of Memory at $EOF's return, as
+    x6_fn_eof_first measured) at the first function's CALL."""
     for e, end in rec.ends:
         e = fold(e)
+        if isinstance(e, m.Func) and "" not in out:
+            out[""] = base + end
         for code in ("/0", "OV", "FC", "TM", "LS"):
             if code not in out and _can_raise(rec, e, code) and not _cannot_fail(e, code):
                 out[code] = base + end - _tail(rec, e)
