@@ -15,7 +15,7 @@ from ..machine.errors import MachineFault
 from ..numbers import fin, mathb, mathfn, mbf
 from ..numbers.errors import DivisionByZero, IllegalFunctionCall, MathError, Overflow
 from ..record import Record
-from . import arrays, dblcost, loopcost, mbasiccost, memory, ops, sngcost
+from . import arrays, memory, ops
 from .arrays import BasicArray
 from .console import Console, UserBreak
 from .errors import (
@@ -60,10 +60,24 @@ EXIT = {"end": 0, "input": 0, "error": 1, "usage": 2, "budget": 3, "warmboot": 4
         "unmodelled": 5, "break": 130, "internal": 70}   # 130: ^C (SIGINT), as shells count it
 
 
-
 # BASCOM: the stack's bottom after CLEAR, the start-up's return into CP/M (an entry
 # as a GOSUB's, no block's label)
 _CP_M_RETURN = -1
+
+# The names a program may use and still run without the cost model: the clock, its
+# budget and ^C, END/STOP, the console's plain printing, the blocks (B0, B1, ...).
+_PLAIN = frozenset((CLOCK, BUDGET, BREAK, END, "STOP", "CON", "item", "newline", BLOCKS))
+
+
+def _global_names(code) -> set[str]:
+    """Every name the compiled ``code`` (and the functions in it) loads or stores, the
+    blocks' own names (B0, B1 ...) left out."""
+    names = {n for n in code.co_names if not (n[:1] == BLOCK and n[1:].isdigit())}
+    for c in code.co_consts:
+        if hasattr(c, "co_names"):
+            names |= _global_names(c)
+    return names
+
 
 class ForState(Record):
     _fields = ("key", "var", "lim", "step", "sgn", "body", "type")
@@ -121,6 +135,7 @@ class Run:
         ns.update(ops.Arith(self._soft_fault, dialect).namespace())
         ns["DADDN"] = ns["DADD"]    # a double FOR's step: loopcost charges its NEXT whole
         if dialect == "mbasic":     # the interpreter's FMULT and FDIV by value
+            from . import mbasiccost
             soft = ops.Arith(self._soft_fault, dialect).soft2
             for name, op in (("SMUL", "mul"), ("SDIV", "div")):
                 ns["R" + name] = mbasiccost.timed(ns["R" + name], op, ns)
@@ -157,11 +172,19 @@ class Run:
             # FRE: no BASIC heap to measure; the figure BASCOM printed as "Bytes Free"
             F_FRE=self._fre, F_INKEY_S=lambda: "",   # INKEY$: no key is down
             F_INPUT_S=self._input_chars,
-            FORCOST=partial(loopcost.for_setup_cost, dialect),
-            NCG=partial(loopcost.next_cost, dialect),
-            NC1S=loopcost.sng_step1_counter(dialect),
-            NC1I=partial(loopcost.next_cost_int_step1, dialect),
         )
+        if compiled.code is None:          # made once per program (and kept by the cache)
+            compiled.code = compile(compiled.source, "<basic>", "exec")
+        # A program that names nothing beyond the plain ones (10 END, PRINT "HI", A=1)
+        # neither needs nor imports the cost model and BASCOM's arithmetic below
+        # (sngcost, loopcost, dblcost, exprcost, bascomcost, dmathb: 14 M instructions)
+        plain = _global_names(compiled.code) <= _PLAIN.union(compiled.scalars)
+        if not plain:
+            from . import loopcost
+            ns.update(FORCOST=partial(loopcost.for_setup_cost, dialect),
+                      NCG=partial(loopcost.next_cost, dialect),
+                      NC1S=loopcost.sng_step1_counter(dialect),
+                      NC1I=partial(loopcost.next_cost_int_step1, dialect))
         ns["WN"] = ops.write_number
         self.strings = None
         arrays.MEMORY.pop("room", None)
@@ -169,8 +192,8 @@ class Run:
             self._string_space(compiled)
         else:
             self._bascom_strings(compiled)
-        if dialect == "bascom":          # value-dependent IF costs (bascomcost.py)
-            from . import bascomcost
+        if dialect == "bascom" and not plain:   # value-dependent IF costs (bascomcost.py)
+            from . import bascomcost, sngcost
             from .exprcost import SC, one_pass_names
             ns.update(one_pass_names())
             ns.update(CINA_=bascomcost.cina, SCJ_=bascomcost.sng_compare_jump, SC_=SC,
@@ -179,8 +202,9 @@ class Run:
                       STRCMP_=sngcost.string_compare)
         self.line_starts: list[tuple[int, int]] = []    # (T-state, line): --line-trace
         ns["LT_"] = lambda line, t, starts=self.line_starts: starts.append((t, line))
-        if dialect == "bascom":
+        if dialect == "bascom" and not plain:
             from ..numbers import dmathb
+            from . import dblcost
             # BASLIB's double math: it shares the run's doubles (their extension byte)
             doubles = ns["RDDIV"].__self__
             # each divide's cost by its quotient (dblcost.py); the math functions'
@@ -233,8 +257,6 @@ class Run:
         if machine is not None:
             machine.clock.attach(ns)        # the machine's clock counts in ns[CLOCK]
         ns[CLOCK] += compiled.startup       # BRUN's start-up (retro/basic/startup.py)
-        if compiled.code is None:          # made once per program (and kept by the cache)
-            compiled.code = compile(compiled.source, "<basic>", "exec")
         self.code = compiled.code
         exec(self.code, ns)
 
@@ -755,6 +777,7 @@ class Run:
             raise BasicError("NF")
         v = ns[fs.var]
         step = ns[fs.step]
+        from . import loopcost  # (a program with a NEXT has it already)
         if fs.type == "dbl":
             ns[CLOCK] += loopcost.next_cost(self.dialect, "sng", ops.to_s(v), ops.to_s(step),
                                           ops.to_s(ns[fs.lim]))
@@ -810,6 +833,7 @@ class Run:
             if line_input:
                 return (text,)
             if self.dialect == "bascom":     # the runtime reads the line by its text
+                from . import sngcost
                 self.ns[CLOCK] += sngcost.input_line(text, types)
             try:
                 return parse_input(text, types, self.dialect == "bascom")
