@@ -868,9 +868,11 @@ class Run:
         except Overflow as exc:
             if exc.fatal or self.dialect == "bascom":
                 # an integer out of range, or in BASCOM any number: Overflow at the
-                # READ, the pointer left on the item (measured: tests/corpus/
-                # x6_data_int_overflow, x6_data_fin_overflow, x6_data_ov_resume)
-                self.data_ptr -= 1
+                # READ; MBASIC leaves the pointer on the item, BASCOM goes past it
+                # (measured: tests/corpus/x6_data_int_overflow, x6_data_fin_overflow,
+                # x6_data_ov_resume)
+                if self.dialect == "mbasic":
+                    self.data_ptr -= 1
                 raise BasicError("OV") from None
             # MBASIC: too big for its type is a warning and the largest value
             self._print_soft(exc)

@@ -1,0 +1,5 @@
+10 FOR R=1 TO 3
+20 OPEN "A",#1,"R.TXT"
+30 PRINT "round";R
+40 CLOSE #1
+50 NEXT

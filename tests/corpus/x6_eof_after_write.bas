@@ -1,0 +1,4 @@
+10 OPEN "O",#1,"Z.TXT"
+20 PRINT #1,"only"
+30 PRINT EOF(1)
+40 CLOSE

@@ -1,0 +1,2 @@
+10 PRINT "c21"
+20 ERROR 21

@@ -1,0 +1,2 @@
+10 PRINT "c23"
+20 ERROR 23

@@ -1,0 +1,2 @@
+10 PRINT "c24"
+20 ERROR 24

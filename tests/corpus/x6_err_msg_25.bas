@@ -1,0 +1,2 @@
+10 PRINT "c25"
+20 ERROR 25

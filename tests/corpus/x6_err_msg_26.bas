@@ -1,0 +1,2 @@
+10 PRINT "c26"
+20 ERROR 26

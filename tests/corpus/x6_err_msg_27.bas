@@ -1,0 +1,2 @@
+10 PRINT "c27"
+20 ERROR 27

@@ -1,0 +1,2 @@
+10 PRINT "c28"
+20 ERROR 28

@@ -1,0 +1,2 @@
+10 PRINT "c30"
+20 ERROR 30

@@ -1,0 +1,2 @@
+10 PRINT "c31"
+20 ERROR 31

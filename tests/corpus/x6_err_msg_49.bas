@@ -1,0 +1,2 @@
+10 PRINT "c49"
+20 ERROR 49

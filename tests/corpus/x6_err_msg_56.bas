@@ -1,0 +1,2 @@
+10 PRINT "c56"
+20 ERROR 56

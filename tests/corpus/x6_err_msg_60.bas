@@ -1,0 +1,2 @@
+10 PRINT "c60"
+20 ERROR 60

@@ -1,0 +1,2 @@
+10 PRINT "c65"
+20 ERROR 65

@@ -1,0 +1,2 @@
+10 PRINT "c66"
+20 ERROR 66

@@ -1,0 +1,2 @@
+10 PRINT "c67"
+20 ERROR 67

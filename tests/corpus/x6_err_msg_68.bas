@@ -1,0 +1,2 @@
+10 PRINT "c68"
+20 ERROR 68

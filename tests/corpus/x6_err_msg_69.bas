@@ -1,0 +1,2 @@
+10 PRINT "c69"
+20 ERROR 69

@@ -1,0 +1,2 @@
+10 PRINT "c70"
+20 ERROR 70

@@ -1,0 +1,10 @@
+10 OPEN "O",#1,"T.TXT"
+20 WRITE #1,"x",1,"y"
+30 PRINT #1,"5 apples";",";"10"
+40 CLOSE
+50 OPEN "I",#1,"T.TXT"
+60 INPUT #1,A$,B,C$
+70 PRINT A$;B;C$
+80 INPUT #1,N,M
+90 PRINT N;M
+100 CLOSE

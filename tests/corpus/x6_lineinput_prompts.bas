@@ -1,0 +1,8 @@
+10 LINE INPUT "> ";A$
+20 LINE INPUT "";B$
+30 P$="Prompt? "
+40 LINE INPUT "Q";C$
+50 PRINT A$;"|";B$;"|";C$
+60 INPUT "";D
+70 INPUT "no q",E
+80 PRINT D;E

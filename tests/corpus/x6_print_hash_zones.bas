@@ -1,0 +1,9 @@
+10 OPEN "O",#1,"Z.TXT"
+20 PRINT #1,"a","b","c"
+30 PRINT #1,1,2;3
+40 PRINT #1,TAB(10);"x";SPC(3);"y"
+50 PRINT #1,STRING$(70,"-");"abcdefghijklmno"
+60 CLOSE
+70 OPEN "I",#1,"Z.TXT"
+80 WHILE NOT EOF(1): LINE INPUT #1,L$: PRINT LEN(L$);"<";L$;">": WEND
+90 CLOSE

@@ -1,0 +1,7 @@
+10 T=0: FOR I=1 TO 5: READ V(I): T=T+V(I): NEXT
+20 FOR I=1 TO 5
+30 P=V(I)/T*100
+40 PRINT USING "Item # ####.## ##.#% ";I;V(I);P;
+50 PRINT STRING$(INT(P/5),"*")
+60 NEXT
+70 DATA 10,20,35.5,4.5,30

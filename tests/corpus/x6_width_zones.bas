@@ -1,0 +1,10 @@
+10 WIDTH 30
+20 PRINT 1,2,3,4
+30 PRINT "abcdefghijklmnopqrstuvwxyz1234567890"
+40 PRINT TAB(35);"T"
+50 WIDTH 16
+60 PRINT "a","b","c"
+70 PRINT SPC(20);"s"
+80 WIDTH 200
+90 PRINT STRING$(150,"w")
+100 PRINT "x",STRING$(20,"-"),"y"
