@@ -432,10 +432,12 @@ def line_bytes(sizer: Sizer, line: m.Line, after=None) -> int:
     return n
 
 
-def main_bytes(program: m.Program, switches=frozenset()) -> tuple[int, Sizer]:
-    """The main module's bytes (the listing's last code offset) and the walk."""
-    sz = Sizer(switches)
-    n = PROLOGUE + sum(line_bytes(sz, ln) for ln in program.lines) + EPILOGUE
+def main_bytes(program: m.Program, switches=frozenset(), sizer: Sizer | None = None,
+               each_line=line_bytes) -> tuple[int, Sizer]:
+    """The main module's bytes (the listing's last code offset) and the walk
+    (``sizer``, ``each_line(sizer, line)``: erraddr.py's, which notes more on the way)."""
+    sz = Sizer(switches) if sizer is None else sizer
+    n = PROLOGUE + sum(each_line(sz, ln) for ln in program.lines) + EPILOGUE
     if "E" in sz.switches:                 # /E: a line number and address per line
         n += LINE_ENTRY * sum(1 for ln in program.lines if has_code(ln))
     if "D" in sz.switches:
@@ -460,12 +462,13 @@ def library_bytes(libs: set) -> int:
     return sum(LIBRARY[k] for k in mods)
 
 
-def layout(program: m.Program, data_bytes: int, switches=frozenset()) -> dict:
+def layout(program: m.Program, data_bytes: int, switches=frozenset(),
+           sizer: Sizer | None = None, each_line=line_bytes) -> dict:
     """Where the linked program lies: ``data`` (from 4000H, the runtime's 17 bytes and
     the FOR limits BASCOM keeps included), ``start`` (the main module), ``main_end``,
     ``end`` (L80's), ``code`` (end - start), ``strings`` (where string space begins)
     and ``guessed`` (statements of shapes not measured)."""
-    n, sz = main_bytes(program, switches)
+    n, sz = main_bytes(program, switches, sizer, each_line)
     data = (RUNTIME_DATA + data_bytes + sz.temps + 2 * sz.int_temps
             + TEMP_BYTES * sz.fac_temps + auto_arrays(sz))
     code = n + library_bytes(sz.libs) + TAIL

@@ -257,15 +257,12 @@ class ProgramCompiler:
                                    literals=_literals(program, self.data))
         if self.dialect == "bascom":        # BRUN's start-up before the first line
             from ..numbers.values import SIZE
-            from .codesize import layout
+            from .erraddr import layout_with_errors
             from .startup import bascom_startup
             data = self.static_bytes + sum(SIZE[t] for t in self.scalars.values())
             # the memory the linked program takes (retro/basic/codesize.py)
-            compiled.layout = layout(program, data, self.switches)
-            # where the runtime's error messages say each line's errors happen
-            from .erraddr import error_table
-            compiled.layout["lines"], compiled.layout["errors"] = error_table(
-                program, compiled.layout["start"], self.switches)
+            # ... and where the runtime's error messages say each line's errors happen
+            compiled.layout = layout_with_errors(program, data, self.switches)
             compiled.startup = bascom_startup(program, compiled.layout)
             compiled.static_dims = self.static_dims
         return compiled

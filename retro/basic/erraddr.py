@@ -26,7 +26,7 @@ from __future__ import annotations
 import re
 
 from . import model as m
-from .codesize import PROLOGUE, Sizer, line_bytes
+from .codesize import PROLOGUE, Sizer, layout, line_bytes
 from .codesizeexpr import _pow2, fold
 
 # which nodes can raise which runtime error (the two-letter codes of errors.py)
@@ -229,19 +229,19 @@ def _statement_sites(rec: _Recorder, base: int, out: dict) -> None:
                 out[code] = base + end - _tail(rec, e)
 
 
-def error_table(program: m.Program, start: int, switches=frozenset()) -> tuple[dict, dict]:
-    """``(lines, errors)``: each line's code address, and for each line a dict of
-    error code -> the address the real runtime would print for it (see the module's
-    docstring).  ``start`` is the main module's address (``layout()['start']``)."""
+def layout_with_errors(program: m.Program, data_bytes: int, switches=frozenset()) -> dict:
+    """codesize's ``layout()``, made by one walk that also notes ``lines`` (each line's
+    code address) and ``errors`` (for each line, error code -> the address the real
+    runtime would print for it: see the module's docstring)."""
     rec = _Recorder(switches)
-    pos = PROLOGUE
+    pos = [PROLOGUE]
     lines: dict = {}
     errors: dict = {}
-    for ln in program.lines:
-        lines[ln.number] = start + pos
+
+    def each_line(sz, ln) -> int:
         table: dict = {}
 
-        def after(s, at, n, table=table):
+        def after(s, at, n):
             _statement_sites(rec, at, table)
             for code in _STMT_CODES.get(type(s), ()):
                 table.setdefault(code, at + n)
@@ -253,6 +253,21 @@ def error_table(program: m.Program, start: int, switches=frozenset()) -> tuple[d
         rec.frames = [[0, 0]]
         rec.ends = []
         n = line_bytes(rec, ln, after)
-        errors[ln.number] = {k: start + pos + v for k, v in table.items()}
-        pos += n
-    return lines, errors
+        lines[ln.number] = pos[0]
+        errors[ln.number] = {k: pos[0] + v for k, v in table.items()}
+        pos[0] += n
+        return n
+
+    lay = layout(program, data_bytes, switches, rec, each_line)
+    start = lay["start"]
+    lay["lines"] = {k: start + v for k, v in lines.items()}
+    lay["errors"] = {k: {c: start + v for c, v in t.items()} for k, t in errors.items()}
+    return lay
+
+
+def error_table(program: m.Program, start: int, switches=frozenset()) -> tuple[dict, dict]:
+    """``(lines, errors)`` of :func:`layout_with_errors` for a main module at ``start``."""
+    lay = layout_with_errors(program, 0, switches)
+    shift = start - lay["start"]
+    return ({k: v + shift for k, v in lay["lines"].items()},
+            {k: {c: v + shift for c, v in t.items()} for k, t in lay["errors"].items()})
