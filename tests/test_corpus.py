@@ -136,14 +136,6 @@ ADDRESS_OFF = {
     "pow_precedence": "pow",  # ours +37 bytes
     "string_space_out": "line",  # ours -25 bytes
     "usr_call": "usr",  # ours -19 bytes
-    "x6_eof_after_write": "file",  # ours +3 bytes
-    "x6_fn_close_then7": "file",  # ours +6 bytes
-    "x6_fn_eof2": "file",  # ours +3 bytes
-    "x6_fn_eof5": "file",  # ours +3 bytes
-    "x6_fn_eof_first": "file",  # ours +3 bytes
-    "x6_fn_field2": "file",  # ours +9 bytes
-    "x6_fn_loc2": "file",  # ours +3 bytes
-    "x6_fn_lof2": "file",  # ours +3 bytes
     "x6_width_lprint_small": "line",  # ours -12 bytes (WIDTH LPRINT's code)
 }
 
