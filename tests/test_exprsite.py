@@ -3,10 +3,12 @@ the output and the line trace the two evaluations gave (exprcost's ``SC_.site`` 
 value code), on TRIDENT2 and on programs that take each way back to the two."""
 
 import random
+import re
 
 import pytest
 
-from retro.basic import exprcost, exprsite, sngcost
+from retro.basic import bascomplan, exprcost, exprsite, sngcost
+from retro.numbers.errors import MathError
 from retro.session import RunSpec, Session, SessionError
 
 
@@ -43,21 +45,35 @@ def _trident2() -> str:
 
 def test_every_costed_expression_of_trident2_is_evaluated_once():
     src = _source(_trident2())
-    # 3 of the 13 (117, 130, 155: one call each); the other 10 are charged as BASCOM's
-    # code computes them (bascomplan.py, a PLn_ function each, its value left to the
-    # value code: BASCOM re-orders them)
-    assert src.count("_sv, _st = SQ") == 3
-    assert src.count("T += PL") == 10
+    # 10 of the 13: 117, 130, 155 (one call each) in the order written, the seven that
+    # BASCOM re-orders (bascomplan.py) in its order, the value from the plan's own
+    # steps; 150 and 320 (their doubles charged as they run, dblcost.py) and 340's IF
+    # keep their plan's charge beside the value code
+    assert src.count("_sv, _st = SQ") == 10
+    assert src.count("    T += PL") - src.count("        T += PL") == 3
     # what is left of the two evaluations is only the way back, after a fault
     for line in src.splitlines():
         if ("SC_.site('SC_.t(" in line or 'SC_.site("SC_.t(' in line) and "SCL_(" not in line:
             assert line.startswith("        T += ")
 
 
-def test_trident2_clock_and_output_as_with_two_evaluations(monkeypatch):
-    once, twice = _both(monkeypatch, _trident2(), ["1,100", ".5,64", "2.2,121", "3,400"])
-    assert once[1] > 4 * 7_000_000 and once[0].count("AND T2") == 4
-    assert once == twice
+def test_trident2_prints_what_the_real_program_printed_where_the_orders_part(monkeypatch):
+    """On six inputs BASCOM's order of the costed lines (bascomplan.py) and the order
+    written give another last digit of YMAG: the one evaluation, in BASCOM's order,
+    prints the real program's answers (tests/data/trident2_order.bascom.csv, measured
+    with the oracle), each call as its interpretive forms charge it (_checked)."""
+    import csv
+
+    from conftest import REPO
+    with open(REPO / "tests" / "data" / "trident2_order.bascom.csv", newline="") as f:
+        rows = list(csv.DictReader(x for x in f if not x.startswith("#")))
+    seen: list = []
+    _checked(monkeypatch, seen)
+    monkeypatch.setenv("RETRO_CACHE_DIR", "off")
+    out = _run(_trident2(), [r["typed"] for r in rows])[0]
+    got = re.findall(r"YMAG = +(\S+) \nWHEN T1 = +(\S+) \nAND T2 = +(\S+) \n", out)
+    assert got == [(r["ymag"], r["t1"], r["t2"]) for r in rows]
+    assert seen.count("plan") > 200 and seen.count("tree") == 3 * len(rows)
 
 
 # each takes a way back: an overflow (soft: the message, then the largest single), a
@@ -100,8 +116,49 @@ def _expr(r: random.Random, depth: int) -> str:
     return f"{r.choice(['SIN', 'COS', 'ATN', 'ABS', 'TAN'])}({_expr(r, depth - 1)})"
 
 
-def test_random_single_expressions_keep_the_clock(monkeypatch):
+def _checked(monkeypatch, seen: list):
+    """Wrap every one-evaluation function the compiler makes: each call is checked
+    against the interpretive forms (bascomplan.run for BASCOM's order, exprcost's
+    (value, T) pairs for the order written); ``seen`` gets the kinds checked."""
+    def check(fn, kind, data, order):
+        pairs = None
+        if kind == "tree":
+            params = ", ".join(f"_{k}" for k in range(len(order)))
+            pairs = eval(f"lambda {params}: {exprcost.src(data)}", {"SC_": exprcost.SC})
+
+        def wrapped(*params):
+            try:
+                got = fn(*params)
+            except MathError:
+                return fn(*params)          # raises again: the way back
+            args = [params[k] for k in order]
+            want = bascomplan.run(data, args) if kind == "plan" else pairs(*args)
+            assert got == tuple(want), (kind, data, args, got, want)
+            seen.append(kind)
+            return got
+        return wrapped
+
+    def wrap(make, kind):
+        def source(name, data, leaves):
+            text, args = make(name, data, leaves)
+            order = [args.index(x) for x in leaves]
+            return text + f"{name} = CHECK_({name}, {kind!r}, {data!r}, {order!r})\n", args
+        return source
+
+    monkeypatch.setattr(exprsite, "plan_source", wrap(exprsite.plan_source, "plan"))
+    monkeypatch.setattr(exprsite, "function_source", wrap(exprsite.function_source, "tree"))
+    names = exprcost.one_pass_names
+    monkeypatch.setattr(exprcost, "one_pass_names", lambda: {**names(), "CHECK_": check})
+
+
+def test_random_single_expressions_evaluated_once_as_charged(monkeypatch):
+    """The one evaluation gives, call by call, the value and the T-states of the
+    interpretive forms: BASCOM's steps (bascomplan.run) where it re-orders, the
+    operations as written otherwise; a program whose costed lines keep the order
+    written runs as with two evaluations."""
     r = random.Random(19)
+    seen: list = []
+    _checked(monkeypatch, seen)
     for _ in range(12):
         lines = ["10 A = 1.5: B = -2.25: C = .1: D = 3", "20 FOR I% = 1 TO 3"]
         lines += [f"{30 + 10 * k} {r.choice('ABCD')} = {_expr(r, 4)}" for k in range(4)]
@@ -109,4 +166,6 @@ def test_random_single_expressions_keep_the_clock(monkeypatch):
                   "80 NEXT I%", "90 PRINT A; B; C; D", "100 END"]
         text = "\n".join(lines) + "\n"
         once, twice = _both(monkeypatch, text)
-        assert once == twice, text
+        if once[0] != "refused" and "PL" not in _source(text):
+            assert once == twice, text
+    assert seen.count("plan") > 50 and seen.count("tree") > 10

@@ -60,6 +60,7 @@ class ProgramCompiler:
         self.scalars: dict[str, str] = {}
         self.arrays: dict[str, tuple[str, str]] = {}
         self.constants: dict[str, object] = {}
+        self.constant_names: dict[tuple, str] = {}     # (type, repr) -> name
         self.functions: dict[str, UserFunction] = {}
         self.for_loops: dict[int, dict] = {}
         self.while_loops: dict[int, dict] = {}
@@ -141,8 +142,13 @@ class ProgramCompiler:
         return py
 
     def constant(self, value) -> str:
-        name = f"K{len(self.constants)}"
-        self.constants[name] = value
+        """The name of a constant holding ``value`` (one name per value: a statement
+        compiled twice, exprsite.one_pass, makes no second one)."""
+        key = (type(value).__name__, repr(value))
+        name = self.constant_names.get(key)
+        if name is None:
+            name = self.constant_names[key] = f"K{len(self.constants)}"
+            self.constants[name] = value
         return name
 
     def ns_fn(self, name: str) -> str:

@@ -359,6 +359,40 @@ def src(tree) -> str:
     return f"SC_.{kind}({', '.join(src(t) for t in tree[1:])})"
 
 
+def _linear(e) -> bool:
+    """Does BASCOM's compiler fold ``e`` into a term times a constant plus a constant
+    (exprs._linear: a single operation with one constant operand)?"""
+    return isinstance(e, m.Binary) and e.op in _OPS and (
+        (isinstance(e.right, m.Num) and not isinstance(e.left, m.Num)) or
+        (e.op in "+*" and isinstance(e.left, m.Num) and not isinstance(e.right, m.Num)))
+
+
+def _refolded(e) -> bool:
+    """Does the value code compute ``e`` otherwise than the tree charged for it, as
+    BASCOM's compiler folds it (exprs.py: two constant operations in a row made into
+    one, ``/k`` as a multiply by 1/k unless k is a power of two, ``X*(k/Y)`` as
+    ``(X*k)/Y``, an operation on two constants made at compile time)?  Then the one
+    evaluation (exprsite.py) could give another value: the two are kept."""
+    if isinstance(e, m.Binary):
+        if isinstance(e.left, m.Num) and isinstance(e.right, m.Num):
+            return True
+        if _linear(e):
+            other = e.right if isinstance(e.left, m.Num) else e.left
+            if _linear(other):
+                return True
+            if e.op == "/" and _power_of_two(e.right) is None:
+                return True
+        if e.op == "*" and any(isinstance(x, m.Binary) and x.op == "/" and
+                               isinstance(x.left, m.Num) for x in (e.left, e.right)):
+            return True
+        return _refolded(e.left) or _refolded(e.right)
+    if isinstance(e, m.Unary):
+        return _refolded(e.operand)
+    if isinstance(e, m.Func):
+        return any(_refolded(a) for a in e.args)
+    return False
+
+
 def _dynamic(e) -> bool:
     """Is there an operation to charge by value in ``e``?"""
     if isinstance(e, m.Binary):
@@ -438,10 +472,14 @@ def terms(c, e) -> tuple[int, list[str]]:
             # BASCOM's own code for it (bascomplan.py): the whole expression by its steps
             name = f"PL{len(c.site_sources)}_"
             c.site_sources.append(bascomplan.function_source(name, steps, len(leaves)))
-            return _static(c.profile, e), [f"{name}({', '.join(leaves)})"]
+            term = f"{name}({', '.join(leaves)})"
+            if not _refolded(e):            # for exprsite (one evaluation)
+                c.site_trees[term] = (e, "plan", steps, leaves)
+            return _static(c.profile, e), [term]
         if got is not None:
             term = _site(f"SC_.t({src(got[1])})", leaves)
-            c.site_trees[term] = (got[1], leaves)     # for exprsite (one evaluation)
+            if not _refolded(e):
+                c.site_trees[term] = (e, "tree", got[1], leaves)
             return got[0], [term]
     removed, out = 0, []
     children = (e.left, e.right) if isinstance(e, m.Binary) else \

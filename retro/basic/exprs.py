@@ -59,9 +59,15 @@ class ExprCompiler:
     def __init__(self, prog, params: dict[str, str] | None = None):
         self.prog = prog              # ProgramCompiler: types, names, constants
         self.params = params or {}    # DEF FN parameter key -> Python local name
+        # id(node) -> a single's Python name standing for that node (exprsite.one_pass)
+        self.subst: dict | None = None
+        self.subst_hits = 0
 
     # -- entry points
     def compile(self, e: m.Expr) -> Compiled:
+        if self.subst is not None and id(e) in self.subst:
+            self.subst_hits += 1
+            return Compiled(self.subst[id(e)], "sng")
         meth = getattr(self, "_" + type(e).__name__)
         return meth(e)
 

@@ -1,59 +1,39 @@
 """A BASCOM single expression charged by value, evaluated once for its value and its cost.
 
-exprcost.py charges a modelled single expression by a second evaluation, ``T +=
-SC_.site(...)``, which runs the expression again on (value, T) pairs.  When the
-statement's own value code holds the same expression (the same operations on the same
-operands in the same order, as text), this module replaces the two by one: a function
-``SQn_`` made with the program computes each operation once, with the raw arithmetic
-the value code uses, and adds each operation's cost from the operands it already has.
-It gives (value, T-states); the value stands for that text in the value code.
+exprcost.py charges a modelled single expression by a second evaluation: ``T +=
+SC_.site(...)``, which runs the expression again on (value, T) pairs in the order
+written, or ``T += PLn_(...)``, BASCOM's own steps (bascomplan.py: its compiler
+re-orders products, sums and repeated parts).  This module replaces the charge and the
+statement's value code by one function ``SQn_`` made with the program, which computes
+each operation once, with the raw arithmetic the value code uses, and adds each
+operation's cost from the operands it already has.  It gives (value, T-states), and
+the value stands for the costed node in the value code (the node is compiled again with
+a name in its place: ExprCompiler.subst).  A re-ordered expression's value is BASCOM's
+order's: the real program prints it where the two orders part in the last digit
+(TRIDENT2 on six inputs, tests/data/trident2_order.bascom.csv).
 
-Whatever could make the two differ sends the statement back to the two evaluations
-(the exception ``FB_``, or any arithmetic fault, caught where the code is emitted):
+Whatever could make the value and the charge differ sends the statement back to the
+two evaluations (the exception ``FB_``, or any arithmetic fault, caught where the code
+is emitted), whose value is the order written:
 
 * a fault in an operation (the cost side goes on with the fault's value, the value
   side redoes the statement softly);
 * a quotient BASCOM keeps where MBASIC's FDIV (the cost side's) flushes it to 0;
 * a function whose costed run's value is not the raw function's (a fault inside it);
-* ABS of a zero (ABS(-0.0) is -0.0 in the value code, 0.0 on the cost side).
+* ABS of a zero in the order written (ABS(-0.0) is -0.0 in the value code, 0.0 on the
+  cost side).
+
+An expression BASCOM's compiler folds (exprcost._refolded) keeps the two evaluations.
 """
 
 from __future__ import annotations
 
 import re
 
+from .bascomplan import _CONST_SUB, _FN_LEAF, LET, G
 from .names import CLOCK
 
-# the raw names the value code uses (statements.guarded), by the cost tree's operation
-_RAW = {"add": "RSADD", "sub": "RSSUB", "mul": "RSMUL", "div": "RSDIV", "pow": "RPOW",
-        "radd": "RSADD"}
-_IDENT = re.compile(r"[A-Za-z0-9_]")
 _FLUSH = re.compile(rf"^\s*{CLOCK} \+= \d+$")
-
-
-def value_text(tree, leaves: list[str]) -> str:
-    """The raw value code (as exprs.py writes it, R-prefixed as statements.guarded makes
-    it) of the operations of ``tree`` as the cost side does them."""
-    kind = tree[0]
-    if kind == "k":
-        return repr(tree[1])
-    if kind == "x":
-        return leaves[tree[1]]
-    if kind == "neg":
-        if tree[1][0] == "k":                   # -k: the compiler's constant
-            return repr(-tree[1][1] if tree[1][1] else 0.0)
-        return f"SNEG({value_text(tree[1], leaves)})"
-    if kind == "abs":
-        return f"F_ABS({value_text(tree[1], leaves)})"
-    if kind == "fn":
-        return f"R{tree[1]}({value_text(tree[2], leaves)})"
-    if kind == "divk":                          # D/(2*W) as written
-        return f"RSDIV({value_text(tree[1], leaves)}, {value_text(tree[3], leaves)})"
-    a, b = (value_text(t, leaves) for t in tree[1:])
-    if kind == "sub" and tree[2][0] == "k" and tree[2][1] and tree[1][0] != "k":
-        # BASCOM folds x - k into x + (-k) (exprs._linear); FSUB is FADD of -k
-        return f"RSADD({a}, {-tree[2][1]!r})"
-    return f"{_RAW[kind]}({a}, {b})"
 
 
 class _Gen:
@@ -177,13 +157,132 @@ def function_source(name: str, tree, leaves: list[str]) -> tuple[str, list[str]]
     return "\n".join(body) + "\n", list(g.params)
 
 
-def one_pass(c, raw: str, soft: str, temp: str) -> bool:
-    """Emit ``temp = `` the value of ``raw`` (its soft form ``soft``) with its by-value
-    cost in one evaluation, when the cost term charge() emitted last is an expression
-    of it (True); else leave both alone (False)."""
+
+# ------------------------------------------------------------- BASCOM's own order
+def plan_source(name: str, steps, leaves: list[str]) -> tuple[str, list[str]]:
+    """(the source of ``name``, the leaves' texts it takes): ``name(...)`` gives
+    (value, T-states) of bascomplan's ``steps`` in one pass, the value as BASCOM's code
+    computes it (its order, with the value code's raw operations) and the T-states
+    bascomplan.run charges, or raises ``MathError`` (``FB_`` among them) when the
+    value and the charge could part (a fault, a flushed quotient, a function's costed
+    run that faulted)."""
+    params: dict[str, str] = {}
+    lines: list[str] = []
+    costs: list[str] = []
+    glue = 0
+    temps: dict[int, str] = {}
+    fac = "0.0"
+    n = 0
+
+    def operand(o) -> str:
+        if o[0] == "x":
+            text = leaves[o[1]]
+            if text not in params:
+                params[text] = f"_{len(params)}"
+            return params[text]
+        return repr(o[1]) if o[0] == "k" else temps[o[1]]
+
+    def new() -> str:
+        nonlocal n
+        n += 1
+        return f"v{n}"
+
+    def binary(op: str, a: str, b: str) -> str:
+        """``a op b`` (``a`` the FAC's operand) into a new name: as bascomplan.op."""
+        nonlocal glue
+        v = new()
+        if op == "pow":
+            lines.append(f"{v}, c{v} = FNB2_('POW', RPOW, {a}, {b})")
+            glue += _FN_LEAF
+        else:
+            glue -= LET
+            if op == "add":
+                lines.append(f"{v} = RSADD({a}, {b})")
+                lines.append(f"c{v} = ADDC_({b}, {a}, False, {v})")
+            elif op == "sub":
+                neg = (repr(-float(b) if float(b) else 0.0) if _literal(b)
+                       else f"(-{b} if {b} else 0.0)")
+                lines.append(f"{v} = RSSUB({a}, {b})")
+                lines.append(f"c{v} = ADDC_({neg}, {a}, True, {v})")
+            elif op == "mul":
+                lines.append(f"{v} = RSMUL({a}, {b})")
+                lines.append(f"c{v} = MULC_({a}, {b})")
+            else:
+                lines.append(f"{v} = RSDIV({a}, {b})")
+                # BASCOM keeps some quotients FDIV (the charge's) flushes
+                lines.append(f"if not {v} and {a}: raise FB_")
+                lines.append(f"c{v} = DIVC_({a}, {b}, {v})")
+        costs.append(f"c{v}")
+        return v
+
+    for s in steps:
+        kind = s[0]
+        if kind == "A":
+            fac = binary(s[1], operand(s[2]), operand(s[3]))
+            glue += _CONST_SUB if s[1] == "sub" and s[3][0] == "k" else 0
+        elif kind == "C":
+            fac = binary(s[1], fac, operand(s[2]))
+            glue += G[f"C.{s[1]}"]
+        elif kind == "G":
+            fac = binary(s[1], operand(s[2]), fac)
+            glue += G[f"G.{s[1]}"]
+        elif kind == "E":
+            fac = binary(s[1], temps[s[2]], fac)
+            glue += G[f"E.{s[1]}"]
+        elif kind == "ST":
+            temps[s[1]] = fac
+            glue += G["ST"]
+        elif kind == "LD":
+            fac = temps[s[1]]
+            glue += G["LD"]
+        elif kind in ("UM", "NEG"):
+            a = operand(s[1]) if kind == "UM" else fac
+            fac = new()
+            lines.append(f"{fac} = SNEG({a})")
+            glue += G[kind]
+        elif kind == "FN":
+            x = fac if s[2] is None else operand(s[2])
+            fac = new()
+            lines.append(f"{fac}, c{fac} = FNB_({s[1]!r}, R{s[1]}, {x})")
+            costs.append(f"c{fac}")
+            glue += _FN_LEAF + (G["FN.fac"] if s[2] is None else
+                                G["FN.t"] if s[2][0] == "t" else 0)
+        else:                                       # ABS of the FAC
+            a, fac = fac, new()
+            lines.append(f"c{fac} = ABSC_({a})")
+            lines.append(f"{fac} = F_ABS({a})")
+            costs.append(f"c{fac}")
+    args = list(params.values())
+    key = f"({''.join(x + ', ' for x in args)})"
+    total = " + ".join([str(glue)] + costs)
+    body = [f"def {name}({', '.join(args)}):",
+            f"    _k = {key}",
+            f"    _r = {name}M.get(_k)",
+            "    if _r is not None:",
+            "        return _r",
+            *("    " + x for x in lines),
+            f"    _r = {name}M[_k] = ({fac}, {total})",
+            f"    if len({name}M) > 4096: {name}M.clear(); {name}M[_k] = _r",
+            "    return _r",
+            f"{name}M = {{}}"]
+    return "\n".join(body) + "\n", list(params)
+
+
+def _literal(text: str) -> bool:
+    return not text[:1].isalpha() and not text.startswith("_")
+
+
+# ------------------------------------------------------------------ the emitted code
+def one_pass(c, raw: str, soft: str, temp: str, again=None, raw_of=None) -> bool:
+    """Emit ``temp = `` the value of the statement's expression (``raw``, its soft form
+    ``soft``) with its by-value cost in one evaluation, when the cost term charge()
+    emitted last is that of one of its subexpressions (True); else leave both alone
+    (False).  ``again()`` compiles the expression again: with the costed
+    subexpression's node given the name ``_sv`` (ExprCompiler.subst), it gives the
+    value code around the one evaluation's value; ``raw_of`` makes a soft text raw."""
     em = c.em
     site, em.site = em.site, None
-    if site is None or c.dialect != "bascom":
+    if site is None or again is None or c.dialect != "bascom":
         return False
     block, index, indent, term = site
     if block is not em.current or indent != em.indent or index >= len(block) or \
@@ -191,33 +290,28 @@ def one_pass(c, raw: str, soft: str, temp: str) -> bool:
         return False
     if not all(_FLUSH.match(text) for text, _ in block[index + 1:]):
         return False            # something between them may look at the clock
-    tree, leaves = c.site_trees[term]
-    text = value_text(tree, leaves)
-    at = [i for i in _find(raw, text) if i == 0 or not _IDENT.match(raw[i - 1])]
-    if not at:
+    node, kind, data, leaves = c.site_trees[term]
+    exprs = c.exprs
+    exprs.subst, exprs.subst_hits = {id(node): "_sv"}, 0
+    try:
+        outer = again()
+    finally:
+        hits, exprs.subst = exprs.subst_hits, None
+    if hits != 1:
         return False
-    whole = raw
-    for i in reversed(at):
-        raw = raw[:i] + "_sv" + raw[i + len(text):]
     name = f"SQ{len(c.site_sources)}_"
-    source, args = function_source(name, tree, leaves)
+    source, args = (plan_source(name, data, leaves) if kind == "plan" else
+                    function_source(name, data, leaves))
     c.site_sources.append(source)
     del block[index]
     call = f"{name}({''.join(a + ', ' for a in args)})"
     em.emit(f"try:\n    _sv, _st = {call}\nexcept MathError:\n    {CLOCK} += {term}\n"
-            f"    try:\n        {temp} = {whole}\n    except MathError:\n"
+            f"    try:\n        {temp} = {raw}\n    except MathError:\n"
             f"        {temp} = {soft}\nelse:\n    {CLOCK} += _st")
-    if raw == "_sv":
+    if outer == "_sv":
         em.emit(f"    {temp} = _sv")
     else:
-        em.emit(f"    try:\n        {temp} = {raw}\n    except MathError:\n"
-                f"        {temp} = {soft}")
+        outer_raw = raw_of(outer)
+        em.emit(f"    try:\n        {temp} = {outer_raw}\n    except MathError:\n"
+                f"        {temp} = {outer}")
     return True
-
-
-def _find(s: str, sub: str) -> list[int]:
-    out, i = [], s.find(sub)
-    while i >= 0:
-        out.append(i)
-        i = s.find(sub, i + len(sub))
-    return out

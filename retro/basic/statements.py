@@ -174,7 +174,7 @@ def charge(c, key: str, *exprs) -> None:
         total -= removed
         if terms:
             c.em.emit(f"{CLOCK} += " + " + ".join(terms))
-            if len(terms) == 1 and terms[0] in c.site_trees:
+            if len(terms) == 1 and terms[0] in c.site_trees:   # exprsite may merge it
                 c.em.mark_site(terms[0])
     c.em.cost(total)
 
@@ -186,17 +186,22 @@ _SOFT_OPS = re.compile(r"\b(SADD|SSUB|SMUL|SDIV|DADD|DSUB|DMUL|DDIV|POW|SQR|SIN|
                        r"|EXP|LOG|IADD|ISUB|IMUL)\(")
 
 
-def guarded(c, code: str, temp: str = "_v") -> str:
+def _raw_of(code: str) -> str:
+    return _SOFT_OPS.sub(r"R\1(", code)
+
+
+def guarded(c, code: str, temp: str = "_v", again=None) -> str:
     """Evaluate ``code`` with the raw arithmetic first, and again with the soft one
     only when a fault happens (it then prints its message once, as MBASIC does).
 
     The soft wrappers cost a call per operation; most evaluations never fault.  Only
     for expressions without side effects (RND, INP, user functions, string literals
-    that could hold the names); the others keep the soft form."""
+    that could hold the names); the others keep the soft form.  ``again()`` compiles
+    the code once more (exprsite.one_pass: a costed part as one evaluation's value)."""
     if (not _SOFT_OPS.search(code) or "'" in code or '"' in code or "RND(" in code
             or "F_INP(" in code or "FN_" in code):
         return code
-    raw = _SOFT_OPS.sub(r"R\1(", code)
+    raw = _raw_of(code)
     if (_TIMED_DBL if c.dialect == "bascom" else _TIMED_MBASIC).search(code):
         # BASCOM's double + - / and MBASIC's single * / add their costs as they run
         # (dblcost.py, mbasiccost.py): a redo after a fault starts again from the clock
@@ -204,7 +209,7 @@ def guarded(c, code: str, temp: str = "_v") -> str:
         c.em.site = None
         c.em.emit(f"_t0 = {CLOCK}\ntry:\n    {temp} = {raw}\nexcept MathError:\n"
                   f"    {CLOCK} = _t0\n    {temp} = {code}")
-    elif not exprsite.one_pass(c, raw, code, temp):
+    elif not exprsite.one_pass(c, raw, code, temp, again, _raw_of):
         c.em.emit(f"try:\n    {temp} = {raw}\nexcept MathError:\n    {temp} = {code}")
     return temp
 
@@ -258,7 +263,8 @@ def _let(c, s: m.Let):
         value = guarded(c, c.exprs.let_value(s.expr, type_))
         c.em.emit(f"{arr}.data[_ak] = {value}")
         return
-    value = guarded(c, c.exprs.let_value(s.expr, type_))
+    value = guarded(c, c.exprs.let_value(s.expr, type_),
+                    again=lambda: c.exprs.let_value(s.expr, type_))
     assign(c, s.target, lambda t: value, c.current_line)
 
 
