@@ -72,7 +72,6 @@ ADDRESS_WHY = {
     "line": "which call of the line stops, or a size codesize guesses (an HL reused)",
 }
 ADDRESS_OFF = {
-    "b6_readmix": "line",  # ours -12 bytes (READ NAME$,AGE%,H)
     "x6_checkbook": "file",  # ours +6 bytes
     "x6_kill_open_missing": "file",  # ours +1 byte
     "a6_arr_div": "line",  # ours +3 bytes
@@ -113,7 +112,6 @@ ADDRESS_OFF = {
     "m6_fre": "line",  # ours -4 bytes
     "m6_powers": "pow",  # ours +2 bytes
     "m6_readdata": "line",  # ours -2 bytes
-    "m6_spaces": "line",  # ours -24 bytes
     "mid_assign2": "line",  # ours -16 bytes
     "mks_cvs_roundtrip": "conv",  # ours +39 bytes
     "nb_pow_neg": "pow",  # ours +54 bytes
@@ -124,7 +122,6 @@ ADDRESS_OFF = {
     "nd_file_name_kill": "file",  # ours +2 bytes
     "nf_exp_log": "line",  # ours +3 bytes
     "nu_chain": "chain",  # ours +6 bytes
-    "nu_err_int_div0": "line",  # ours +2 bytes
     "nu_file_input_past": "file",  # ours +2 bytes
     "nu_pow_neg_whole": "pow",  # ours +23 bytes
     "nu_pow_table": "pow",  # ours +16 bytes

@@ -214,7 +214,10 @@ class Sizer(FileSizer, ExprSizer):
         for it in items:
             e = fold(it[1])
             if it[0] != "expr":
-                n += self.int_hl(e) + 3
+                # LXI H,n CALL $TABA / $SPCA, and after the next item an LXI H,""
+                # CALL $PV1D (a probe's PRINT TAB(0);"D";TAB(-5);"E": two more)
+                self.add_const(("str", ""))
+                n += self.int_hl(e) + 3 + 6
                 continue
             t = self.etype(e)
             if isinstance(e, (m.Var, m.Str)) or (isinstance(e, m.Num) and t == "int"):

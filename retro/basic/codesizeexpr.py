@@ -168,8 +168,9 @@ class ExprSizer:
                 return self.compare_value(e)
             if e.op in ("*", "\\", "MOD") and isinstance(fold(e.right), m.Num):
                 return self.int_hl(e.left) + 5     # CALL $MODA DB n,n
-            if e.op == "\\" and isinstance(fold(e.left), m.Num):
-                return self.int_hl(e.right) + 5    # LHLD B% CALL $IDVD DB n,n (err_div_int)
+            if e.op in ("\\", "MOD") and isinstance(fold(e.left), m.Num):
+                # LHLD B% CALL $IDVD DB n,n (err_div_int); CALL $MODD DB n,n (a probe's)
+                return self.int_hl(e.right) + 5
             self.guessed += 1
             return self.int_hl(e.left) + 1 + self.int_hl(e.right) + 3       # XCHG, CALL
         if isinstance(e, m.Func):

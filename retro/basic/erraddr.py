@@ -130,7 +130,7 @@ def _tail(sizer: Sizer, e) -> int:
             lm = sizer._fmem(e.left, sizer.etype(e.left))
             rm = sizer._fmem(e.right, sizer.etype(e.right))
             return 4 if lm and rm else 2 if lm or rm else 1
-        left_num = e.op == "\\" and isinstance(fold(e.left), m.Num)
+        left_num = e.op in ("\\", "MOD") and isinstance(fold(e.left), m.Num)
         if t == "int" and e.op in ("*", "\\", "MOD") and (
                 isinstance(fold(e.right), m.Num) or left_num):
             # CALL $MODA DB n,n; CALL $IDVD DB n,n, whose /0 the runtime reports one
