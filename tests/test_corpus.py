@@ -42,9 +42,14 @@ KNOWN = {
                                     "leftover mantissa bytes; not modelled",
     ("tiny_quotients", "bascom"): "results near 2^-128 (exponent byte 1 and below) and "
                                   "zeros' leftover bytes; not modelled",
-    ("lm_zero_bytes_more", "mbasic"): "zeros' leftover bytes after constant folding "
-                                      "(1.5-1.5), INT/FIX, EXP's underflow, VAL and a "
-                                      "zero integer made single; not modelled",
+    ("lm_zero_bytes_more", "mbasic"): "an integer zero made single keeps the FAC's top "
+                                      "mantissa byte, whatever the last operation left "
+                                      "there (MKS$(0) is 0,0,49,0 after 1E-30/1E30; "
+                                      "INT/FIX of a single below 32768 give an integer, "
+                                      "so INT(.5) is 0,0,80,0, UNPACK's byte, and "
+                                      "INT(-.5)+1 a clean integer 0: m6_zprobe*); also "
+                                      "EXP's underflow and VAL(\"0\"); retro keeps no "
+                                      "FAC between operations",
     ("lm_zero_bytes_more", "bascom"): "zeros' leftover bytes of BASCOM's constant "
                                       "folding (1.5-1.5 keeps 0,0,192); not modelled",
     ("m6_fre", "bascom"): "BASCOM's string space after DIM A$(100) is 10 bytes "
@@ -56,6 +61,21 @@ KNOWN = {
     ("b6_p_kwtype2", "mbasic"): "MBASIC's INPUT$=\"I\" is an INPUT statement: it "
                                 "prints '? ' and reads the line before its syntax error "
                                 "(as b6_comp4); retro says Syntax error at once",
+    ("m6_frebisect", "bascom"): "BASCOM's string space: FRE(\"\") 37788 real, 37767 "
+                                "retro at the start (the compiled program's size, "
+                                "codesize.py's estimate)",
+    ("m6_wordfreq", "bascom"): "BASCOM's string space: FRE(\"\") 37901 real, 37874 retro "
+                               "(the compiled program's size, codesize.py's estimate)",
+    ("m6_wordfreq", "mbasic"): "FRE(\"\") after the WHILE loop is one byte less than "
+                               "retro's (29227 real); the same steps with IF/GOTO agree "
+                               "(m6_frebisect)",
+    ("m6_zprobe", "mbasic"): "zeros' leftover FAC bytes (see lm_zero_bytes_more)",
+    ("m6_zprobe", "bascom"): "zeros' leftover bytes of BASCOM's folding (-1!+1! keeps "
+                             "0,0,80; see lm_zero_bytes_more)",
+    ("m6_zprobe2", "mbasic"): "MKS$(0): the FAC's top byte as the last operation left it "
+                              "(0,0,C,0 here; see lm_zero_bytes_more)",
+    ("m6_zprobe2", "bascom"): "MKS$(0) after X=1.1*3 keeps 0,0,40 in BASCOM; not "
+                              "modelled",
 }
 
 

@@ -86,6 +86,8 @@ def _numbered(text: str) -> dict[int, str]:
 def carried(run, req: ChainRequest) -> dict:
     """MBASIC: the globals that go on, by name."""
     ns = run.ns
+    if req.restart:
+        return {}                       # RUN: nothing goes on
     if req.all:
         return {k: v for k, v in ns.items() if re.match(_VAR, k)}
     keep = {("a" if is_array else "v") + key for key, is_array in ns.get("COMMON_", ())}
@@ -150,7 +152,11 @@ def go_on(run, req) -> None:
         if req.merge else req.text
     compiled = compile_chained(run, text, req.name, req.line)
     old_ns, files, clock, budget = run.ns, run.files, run.ns[CLOCK], run.ns[BUDGET]
-    if run.dialect == "bascom":
+    if req.restart:                   # RUN: the manual's "closes all open files"
+        values = {}
+        files.close_all()
+        files = None
+    elif run.dialect == "bascom":
         values = by_position(old_ns, compiled.constants.get("COMMON_", ()))
     else:
         values = carried(run, req)

@@ -276,6 +276,10 @@ def _poke(c, s: m.Poke):
 
 def _randomize(c, s: m.Randomize):
     charge(c, "other", s.seed)
+    if c.dialect == "bascom" and isinstance(s.seed, m.Num):
+        # BASCOM's seed is an integer: RANDOMIZE 40000 is OV at compile time (measured:
+        # tests/corpus/m6_randprompt)
+        c.exprs.as_type(s.seed, "int")
     seed = c.exprs.as_type(s.seed, "sng") if s.seed is not None else "None"
     c.em.emit(f"RANDOMIZE_({seed})")
 

@@ -178,6 +178,7 @@ class ChainRequest(Exception):
         super().__init__(name)
         self.text, self.name, self.line = text, name, line
         self.all, self.merge, self.delete = all_, merge, delete
+        self.restart = False             # RUN: the same program, nothing carried
 
 
 class CommonMismatch(Exception):

@@ -305,8 +305,16 @@ def _while(c, s: m.While):
     em.place(top)
     charge(c, "IF", s.cond)
     from .statements import _truth
-    cond = _truth(c, s.cond)
     wend = c.loop_info.wend_of.get(id(s))
+    try:
+        cond = _truth(c, s.cond)
+    except CompileFault:
+        if wend is not None:
+            # a refused condition still opens the loop for its WEND (measured: WHILE A$
+            # is TM alone, tests/corpus/m6_whilestr)
+            c.while_loops[id(wend)] = {"top": top, "exit": em.new_label(),
+                                       "k": len(c.while_loops)}
+        raise
     if wend is None:
         if c.dialect == "bascom":
             # the compiler finds the unclosed WHILE at the end of the program

@@ -344,6 +344,15 @@ class Rename(Stmt):
 
 
 @dataclass(slots=True)
+class Command(Stmt):
+    """An interpreter command in a program: LIST (its lines ``lo``-``hi``), CONT,
+    NEW, DELETE, RENUM."""
+    word: str
+    lo: int = 0
+    hi: int = 65529
+
+
+@dataclass(slots=True)
 class NoOp(Stmt):
     """A statement that does nothing here (CLEAR, WIDTH): kept for the clock."""
     keyword: str

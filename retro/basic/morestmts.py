@@ -1,9 +1,11 @@
-"""MID$ assignment, OPTION BASE, TRON/TROFF, WRITE, WAIT: what each compiles to and costs."""
+"""MID$ assignment, OPTION BASE, TRON/TROFF, WRITE, WAIT, LIST and the other commands: what
+each compiles to and costs."""
 
 from __future__ import annotations
 
 from . import model as m
 from .exprs import CompileFault
+from .names import END
 from .statements import assign, charge, file_number
 
 
@@ -48,6 +50,28 @@ def _noop(c, s: m.NoOp):
     charge(c, "other")
     if s.keyword == "CLEAR":
         c.em.emit("CLEAR_()")
+
+
+def _command(c, s: m.Command):
+    """LIST, RUN, CONT, NEW, DELETE, RENUM in a program.  BASCOM compiles RUN and calls
+    the others an unrecognizable command (UC).  MBASIC: LIST lists and the run ends, CONT
+    is Can't continue, NEW, DELETE and RENUM end the run as they go back to the command
+    level; RUN starts the program again, its variables cleared and its files closed
+    (measured: tests/corpus/m6_cmd_*)."""
+    if c.dialect == "bascom" and s.word != "RUN":
+        raise CompileFault("UC")
+    charge(c, "other")
+    c.em.flush()
+    if s.word == "CONT":
+        c.em.emit("ERR('CN')")
+    elif s.word == "RUN":
+        c.em.emit(f"RUN_({s.lo if s.lo >= 0 else None})")
+    elif s.word == "LIST":
+        c.em.emit(f"LIST_({s.lo}, {s.hi})")
+    else:
+        c.em.emit(f"{END}()")
+    if c.em.indent == 1:
+        c.em.reachable = False
 
 
 def _trace(c, s: m.Trace):
@@ -100,4 +124,5 @@ HANDLERS = {
     m.Width: _width,
     m.Null: _null,
     m.NoOp: _noop,
+    m.Command: _command,
 }

@@ -395,6 +395,16 @@ class _ToModel(Transformer):
     def randomize_stmt(self, _r, seed):
         return m.Randomize(seed)
 
+    def list_stmt(self, _l, *items):
+        lo, hi = _line_range(items) if items else (0, 65529)
+        return m.Command("LIST", lo, hi)
+
+    def run_stmt(self, _r, line):
+        return m.Command("RUN", int(line.value) if line is not None else -1)
+
+    def command_stmt(self, word, *_args):
+        return m.Command(str(word.type))
+
     def clear_stmt(self, *_a):
         return m.NoOp("CLEAR")
 
@@ -514,6 +524,9 @@ def _salvage_tokens(toks: list[Tok]) -> list:
         if chunk and chunk[-1].type in _OPERATORS:
             code = "MO"          # MBASIC: an operator with nothing after it
         if any(c.type in ("IF", "ELSE") for c in chunk):
+            break
+        if chunk and chunk[0].type == "FN":
+            code = "UC"          # BASCOM: FNX=1 is no statement it knows (measured)
             break
         try:
             good += _TRANSFORMER.transform(_lark().parse(chunk))

@@ -162,7 +162,8 @@ class Run:
             SETG_=ns.__setitem__, MIDSET=ops.mid_set, WQ=ops.write_quote,
             OPTBASE_=self._option_base, TRACE_=self._trace, TRON_=False, WAIT_=self._wait,
             WIDTH_=self._width, VARPTR_=self._varptr, F_USR=self._usr,
-            CLEAR_=self._clear, NULLS_=self._nulls, SLIM=self._stack_levels(compiled),
+            CLEAR_=self._clear, LIST_=self._list, RUN_=self._run_again, NULLS_=self._nulls,
+            SLIM=self._stack_levels(compiled),
             STACKFULL=self._stack_full, CHAIN_=self._chain,
             F_LPOS=lambda _x=0: 1,
             WHILEAT_=self._while_at, WENDAT_=self._wend_at,
@@ -558,6 +559,23 @@ class Run:
             if self.strings is not None:
                 self.strings.clear()
                 self.ns["MADE_"].clear()
+
+    def _list(self, lo: int, hi: int) -> None:
+        """LIST in a program: the lines, then the run ends (back at MBASIC's Ok)."""
+        from . import lister        # only for a program that lists itself
+        for text in lister.listing(self.source_text or "", lo, hi):
+            self.con.write(text)
+            self.con.newline()
+        raise ProgramEnd()
+
+    def _run_again(self, line: int | None) -> None:
+        """RUN [line]: the same text again, as CHAIN starts a program but with nothing
+        carried over."""
+        if self.source_text is None:
+            raise ProgramEnd()
+        req = ChainRequest(self.source_text, "", line, False, False, None)
+        req.restart = True
+        raise req
 
     def _nulls(self, n: int) -> int:
         if not 0 <= n <= 255:

@@ -1,0 +1,2 @@
+10 FNX=1
+20 PRINT FNX

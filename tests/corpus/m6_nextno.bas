@@ -1,0 +1,2 @@
+10 PRINT "N"
+20 NEXT

@@ -1,0 +1,3 @@
+10 I=0
+20 WHILE I<3
+30 I=I+1: PRINT I

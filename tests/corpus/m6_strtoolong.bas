@@ -1,0 +1,2 @@
+10 A$="X"
+20 FOR I=1 TO 9: A$=A$+A$: PRINT LEN(A$);: NEXT

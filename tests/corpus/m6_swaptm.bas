@@ -1,0 +1,3 @@
+10 A=1: B$="X"
+20 PRINT "SWAPPING"
+30 SWAP A,B$

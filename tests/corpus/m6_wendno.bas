@@ -1,0 +1,2 @@
+10 PRINT "W"
+20 WEND

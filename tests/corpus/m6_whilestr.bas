@@ -1,0 +1,3 @@
+10 A$="Y"
+20 WHILE A$
+30 WEND
