@@ -61,14 +61,20 @@ KNOWN = {
     ("b6_p_kwtype2", "mbasic"): "MBASIC's INPUT$=\"I\" is an INPUT statement: it "
                                 "prints '? ' and reads the line before its syntax error "
                                 "(as b6_comp4); retro says Syntax error at once",
+    ("m6_gcstr", "bascom"): "BASCOM's FRE(\"\") after CLEAR 300, 200 passes of string "
+                            "garbage and DIM S$(20): 37685 real, 37915 retro; it agreed "
+                            "at 6a8969a, before main's CLEAR change (ff52c4d or near)",
+    ("m6_bubbles", "bascom"): "BASCOM's string space: FRE(\"\") 37672 real, 37756 retro "
+                              "(the compiled program's size, codesize.py's estimate)",
     ("m6_frebisect", "bascom"): "BASCOM's string space: FRE(\"\") 37788 real, 37767 "
                                 "retro at the start (the compiled program's size, "
                                 "codesize.py's estimate)",
     ("m6_wordfreq", "bascom"): "BASCOM's string space: FRE(\"\") 37901 real, 37874 retro "
                                "(the compiled program's size, codesize.py's estimate)",
-    ("m6_wordfreq", "mbasic"): "FRE(\"\") after the WHILE loop is one byte less than "
-                               "retro's (29227 real); the same steps with IF/GOTO agree "
-                               "(m6_frebisect)",
+    ("m6_wfprobe", "bascom"): "BASCOM's string space: FRE(\"\") 37913 real, 37890 retro "
+                              "(the compiled program's size, codesize.py's estimate)",
+    ("m6_wfprobe2", "bascom"): "BASCOM's string space: FRE(\"\") 38361 real, 38353 "
+                               "retro (the compiled program's size)",
     ("m6_zprobe", "mbasic"): "zeros' leftover FAC bytes (see lm_zero_bytes_more)",
     ("m6_zprobe", "bascom"): "zeros' leftover bytes of BASCOM's folding (-1!+1! keeps "
                              "0,0,80; see lm_zero_bytes_more)",
@@ -107,6 +113,11 @@ ADDRESS_OFF = {
     "b6_powneg": "pow",  # ours +55 bytes
     "lm_hexneg": "conv",  # ours +44 bytes
     "m6_hexoct": "conv",  # ours +3 bytes
+    "m6_chrbig": "line",  # ours +3 bytes
+    "m6_fnerr": "deffn",  # ours +38 bytes
+    "m6_sci": "line",  # ours +3 bytes (EXP's overflow)
+    "m6_tronerr": "line",  # ours +6 bytes
+    "m6_clock": "line",  # ours +3 bytes
     "chain_files_closed": "chain",  # ours +6 bytes
     "err_fc_sqr_neg_print": "line",  # ours +3 bytes
     "err_in_def_fn": "deffn",  # ours +42 bytes

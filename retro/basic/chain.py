@@ -150,7 +150,9 @@ def go_on(run, req) -> None:
     dialect carries over (the module docstring)."""
     text = merged(run.source_text or "", req.text, req.delete) \
         if req.merge else req.text
-    compiled = compile_chained(run, text, req.name, req.line)
+    # RUN: the same program, its lines already compiled (RUN's line is a jump target)
+    compiled = run.compiled if req.restart else compile_chained(run, text, req.name,
+                                                                req.line)
     old_ns, files, clock, budget = run.ns, run.files, run.ns[CLOCK], run.ns[BUDGET]
     if req.restart:                   # RUN: the manual's "closes all open files"
         values = {}

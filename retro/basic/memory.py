@@ -70,7 +70,9 @@ def crunched_bytes(text: str) -> int:
                 6 if text[i:i + 6].upper() == "GO SUB" else len(word))
             if word == "REM":
                 return n + 1 + (end - i - length)
-            n += 2 if word in TWO_BYTE or word == "ELSE" else 1
+            # ELSE gets a hidden ':' before it, WHILE a '+' token after it (the 5.21
+            # cruncher; measured: one byte of FRE per WHILE, tests/corpus/m6_wfprobe*)
+            n += 2 if word in TWO_BYTE or word in ("ELSE", "WHILE") else 1
             i += length
             if word == "DATA":
                 j = _end_of_data(text, i)

@@ -6,7 +6,7 @@ from __future__ import annotations
 from . import model as m
 from .exprs import CompileFault
 from .names import END
-from .statements import assign, charge, file_number
+from .statements import assign, charge, file_number, jump_to_line
 
 
 def _mid_assign(c, s: m.MidAssign):
@@ -64,6 +64,8 @@ def _command(c, s: m.Command):
     c.em.flush()
     if s.word == "CONT":
         c.em.emit("ERR('CN')")
+    elif s.word == "RUN" and s.lo >= 0 and c.label_of_line(s.lo) is None:
+        jump_to_line(c, s.lo)           # no such line: UL, as GOTO's
     elif s.word == "RUN":
         c.em.emit(f"RUN_({s.lo if s.lo >= 0 else None})")
     elif s.word == "LIST":

@@ -562,7 +562,7 @@ class Run:
 
     def _list(self, lo: int, hi: int) -> None:
         """LIST in a program: the lines, then the run ends (back at MBASIC's Ok)."""
-        from . import lister        # only for a program that lists itself
+        from . import lister  # only for a program that lists itself
         for text in lister.listing(self.source_text or "", lo, hi):
             self.con.write(text)
             self.con.newline()

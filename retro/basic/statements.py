@@ -32,6 +32,8 @@ def line_targets(program: m.Program) -> set[int]:
                 found.add(s.target)
             elif isinstance(s, m.OnGoto):
                 found.update(s.targets)
+            elif isinstance(s, m.Command) and s.word == "RUN" and s.lo >= 0:
+                found.add(s.lo)             # RUN line starts the run there
             elif isinstance(s, m.If):
                 if index + 1 < len(numbers):
                     found.add(numbers[index + 1])
