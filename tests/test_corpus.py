@@ -55,6 +55,11 @@ KNOWN = {
     ("m6_fre", "bascom"): "BASCOM's string space after DIM A$(100) is 10 bytes "
                           "smaller than retro's (FRE(\"\") 32539 real, 32529 retro): "
                           "the compiled program's size, codesize.py's estimate",
+    ("b6_fre", "bascom"): "the real program is 26 bytes smaller than codesize.py makes "
+                          "it (BASCOM's listing and L80's map: line 20, PRINT FRE(0)>1000;"
+                          "FRE(\"\")>100, is 25 bytes, retro's model 41, a relation used "
+                          "as a value being a guessed shape; the library 152 bytes, the "
+                          "model 162), so FRE(\"\") is 26 more",
     ("b6_comp4", "mbasic"): "MBASIC's INPUT A B prints its '? ' and reads the typed "
                             "line before it finds the syntax error in its list (the "
                             "input ran out there); retro says Syntax error at once",
@@ -100,6 +105,8 @@ ADDRESS_WHY = {
 ADDRESS_OFF = {
     "x6_checkbook": "file",  # ours +6 bytes
     "x6_kill_open_missing": "file",  # ours +1 byte
+    "b6_midassign": "line",  # ours +1 byte (MID$(A$,9)= past the end)
+    "b6_notneg": "conv",  # ours +12 bytes (-A% of -32768)
     "a6_arr_div": "line",  # ours +3 bytes
     "x6_chr_bytes": "line",  # ours -6 bytes
     "x6_using_sales": "line",  # ours +6 bytes (PRINT USING's code)
