@@ -172,6 +172,8 @@ ADDRESS_OFF = {
     "string_space_out": "line",  # ours -25 bytes
     "usr_call": "usr",  # ours -19 bytes
     "x6_width_lprint_small": "line",  # ours -12 bytes (WIDTH LPRINT's code)
+    "x6_on_goto_negative": "line",  # ours -12 bytes (ON GOTO's code)
+    "x6_width_table2": "line",  # ours -3 bytes (WIDTH's code)
 }
 
 

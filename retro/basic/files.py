@@ -75,6 +75,11 @@ class SeqIn:
         t = self.text
         j = t.find("\r", self.pos)
         j = len(t) if j < 0 else j
+        if j - self.pos > 255:
+            # a string holds 255: the rest is the next LINE INPUT's (measured, both:
+            # tests/corpus/x6_input_hash_long_line)
+            self.pos += 255
+            return t[self.pos - 255:self.pos]
         item = t[self.pos:j]
         self.pos = j
         self._end_of_line()
@@ -283,8 +288,11 @@ class Files:
 
     def lof(self, n) -> int:
         f = self.get(n, "IOR", "BN")
-        size = (f.size if f.mode == "I" else len(f.data) if f.mode == "R"
-                else len(f.data()))
+        if f.mode == "O":
+            # the records written to the disk so far (measured, both: 100 bytes
+            # printed are 0, 200 are 1: tests/corpus/x6_lof_seq_growth)
+            return len(f.data()) // RECORD
+        size = f.size if f.mode == "I" else len(f.data)
         return -(-size // RECORD)
 
     def loc(self, n) -> int:
@@ -320,9 +328,17 @@ class Files:
     def get_put(self, n, record, put: bool) -> None:
         f = self.get(n, "R")
         rec = f.loc + 1 if record is None else record
-        if not 1 <= rec <= 32767:
+        if self.dialect == "bascom":
+            rec &= 0xFFFF       # an unsigned word: GET #1,-1 is record 65535 (measured)
+        elif rec < 0:
+            raise BasicError("FC")      # measured: MBASIC's GET #1,-1
+        if not 1 <= rec <= 65535:
             raise BasicError("RN")
         start = (rec - 1) * f.reclen
+        if put and start + f.reclen > 65536 * RECORD:
+            # past CP/M 2.2's 8 MB file (65,536 records); not measured, so that a
+            # PUT #1,-1 does not make a host file of gigabytes
+            raise BasicError("DF")
         for sector in range(start // RECORD, (start + f.reclen - 1) // RECORD + 1):
             if sector != f.sector:       # the runtime reads the sector into its buffer
                 if f.dirty:              # after writing the one it held

@@ -523,6 +523,16 @@ def _salvage_tokens(toks: list[Tok]) -> list:
         chunk = toks[start:i]
         if chunk and chunk[-1].type in _OPERATORS:
             code = "MO"          # MBASIC: an operator with nothing after it
+        if any(c.type == "ELSE" for c in chunk) and not any(c.type == "IF" for c in chunk):
+            # MBASIC: an ELSE with no IF ends the statement and skips the rest of the
+            # line, as REM does (measured: PRINT "a";"b";ELSE prints ab, tests/corpus/
+            # x6_print_sn_trapped); BASCOM calls it SN (statements._bad)
+            head = chunk[:[c.type for c in chunk].index("ELSE")]
+            try:
+                good += _TRANSFORMER.transform(_lark().parse(head)) if head else []
+            except (LarkError, ValueError, ArithmeticError):
+                break
+            return good + [m.Bad("EL", "")]
         if any(c.type in ("IF", "ELSE") for c in chunk):
             break
         if chunk and chunk[0].type == "FN":

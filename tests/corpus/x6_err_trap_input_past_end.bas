@@ -1,0 +1,7 @@
+10 ON ERROR GOTO 200
+20 OPEN "O",#1,"IP.TXT": PRINT #1,"5": PRINT #1,"7": CLOSE
+30 OPEN "I",#1,"IP.TXT"
+40 S=0: N=0
+50 INPUT #1,X: S=S+X: N=N+1: GOTO 50
+200 IF ERR=62 THEN PRINT "end of file after";N;"numbers, sum";S: CLOSE: END
+210 PRINT "ERR";ERR: END

@@ -1,0 +1,8 @@
+10 FOR I=0 TO 3
+20 ON I GOTO 50,60
+30 PRINT I;"fell through"
+40 NEXT: GOTO 80
+50 PRINT "fifty": GOTO 40
+60 PRINT "sixty": GOTO 40
+80 I=-1: ON I GOTO 50
+90 PRINT "end"

@@ -1,0 +1,3 @@
+10 OPEN "O",#1,"TW.TXT": PRINT #1,"first version": CLOSE
+20 OPEN "O",#1,"TW.TXT": PRINT #1,"second": CLOSE
+30 OPEN "I",#1,"TW.TXT": LINE INPUT #1,A$: PRINT A$;EOF(1): CLOSE

@@ -1,0 +1,5 @@
+10 OPEN "O",#1,"RW.TXT"
+20 PRINT #1,"data"
+30 OPEN "I",#2,"RW.TXT"
+40 PRINT "EOF2";EOF(2)
+50 CLOSE
