@@ -127,7 +127,6 @@ ADDRESS_OFF = {
     "m6_clock": "line",  # ours +3 bytes
     "chain_files_closed": "chain",  # ours +6 bytes
     "err_fc_sqr_neg_print": "line",  # ours +3 bytes
-    "err_in_def_fn": "deffn",  # ours +42 bytes
     "err_tm_runtime": "deffn",  # ours -12 bytes
     "exp_log_print": "pow",  # ours +3 bytes
     "file_append": "file",  # ours +7 bytes
@@ -163,7 +162,6 @@ ADDRESS_OFF = {
     "nu_file_input_past": "file",  # ours +2 bytes
     "nu_pow_neg_whole": "pow",  # ours +23 bytes
     "nu_pow_table": "pow",  # ours +16 bytes
-    "nu_rt_tm_fn": "deffn",  # ours -4 bytes
     "pow_cases": "pow",  # ours +26 bytes
     "pow_corner": "pow",  # ours +29 bytes
     "pow_negative": "pow",  # ours +46 bytes

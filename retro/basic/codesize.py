@@ -116,6 +116,16 @@ class Sizer(FileSizer, ExprSizer):
             self.guessed += 1
             return 6
 
+    def s_DefFn(self, s: m.DefFn) -> int:
+        # JMP over the body, FNI: its value, RET (a probe's DEF FNI(X)=1/X); only a
+        # single's body was measured
+        t = self.vtype(s.name)
+        if t == "sng":
+            return 3 + self.fac(s.expr) + 1
+        self.guessed += 1
+        return 3 + (self.str_hl(s.expr) if t == "str" else self.int_hl(s.expr)
+                    if t == "int" else self.fac(s.expr)) + 1
+
     def s_Rem(self, s): return 0
     def s_Data(self, s):
         # JMP over it, DW the next DATA, the text after the word (its blank too), DB 0

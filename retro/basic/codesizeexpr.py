@@ -257,12 +257,26 @@ class ExprSizer:
             self.guessed += 1
             return sum(self.fac(a) for a in e.args) + 3
         if isinstance(e, m.FnCall):
-            self.guessed += 1
-            return sum(self.fac(a) + 5 for a in e.args) + 3
+            # each argument into its parameter: CALL $FASA DW X DW 2 (a memory operand)
+            # or CALL $FASO DW X after its value; then CALL FNI! (a probe's FNI(2))
+            if t != "sng" or any(self.etype(a) not in ("sng", "int") for a in e.args):
+                self.guessed += 1
+            n = 3
+            for a in e.args:
+                a = fold(a)
+                if self._fmem(a, self.etype(a)):
+                    self.mem_const(a, "sng")
+                    n += 7
+                else:
+                    n += self.fac(a) + 5
+            return n
         self.guessed += 1
         return 5
 
     def fac_binary(self, e: m.Binary, t: str) -> int:
+        left, right = fold(e.left), fold(e.right)
+        if left is not e.left or right is not e.right:     # 2^-1: two constants, a
+            e = m.Binary(e.op, left, right)                # $BEXA DW DW (a probe's)
         if e.op == "^":
             self.libs.add("^")
         lt, rt = self.etype(e.left), self.etype(e.right)

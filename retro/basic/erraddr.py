@@ -119,6 +119,7 @@ def _cannot_fail(e, code: str) -> bool:
 def _tail(sizer: Sizer, e) -> int:
     """The bytes of a node's code after its last CALL (DW and DB operands)."""
     if isinstance(e, m.Binary):
+        e = m.Binary(e.op, fold(e.left), fold(e.right))
         t = sizer.etype(e)
         if t in ("sng", "dbl"):
             r = fold(e.right)
@@ -146,6 +147,8 @@ class _Recorder(Sizer):
         super().__init__(switches)
         self.frames: list = [[0, 0]]               # [start, bytes counted so far]
         self.ends: list = []                       # (node, end offset) in the statement
+        self.fn_sites: dict = {}                   # DEF FN name -> its body's sites
+        self.line_at = 0                           # the line's offset in the module
 
     def _at(self, n: int) -> None:
         """The statement's code so far is ``n`` bytes (its own glue placed)."""
@@ -168,6 +171,18 @@ class _Recorder(Sizer):
             total += one - 3
         self._at(entry + total + 3)
         return total + 3
+
+
+def _def_fn(self, s: m.DefFn) -> int:
+    """DEF FN: its body's code after the JMP over it."""
+    entry = self.frames[-1][0] + self.frames[-1][1]
+    self._at(entry + 3)
+    n = Sizer.s_DefFn(self, s)
+    self._at(entry + n)
+    return n
+
+
+_Recorder.s_DefFn = _def_fn
 
 
 def _wrap(name: str):
@@ -224,6 +239,9 @@ def _statement_sites(rec: _Recorder, base: int, out: dict) -> None:
         e = fold(e)
         if isinstance(e, m.Func) and "" not in out:
             out[""] = base + end
+        if isinstance(e, m.FnCall):     # an error in the function's body is there, in
+            for code, at in rec.fn_sites.get(e.name.upper(), {}).items():   # its DEF
+                out.setdefault(code, at - rec.line_at)      # line (err_in_def_fn)
         for code in ("/0", "OV", "FC", "TM", "LS"):
             if code not in out and _can_raise(rec, e, code) and not _cannot_fail(e, code):
                 out[code] = base + end - _tail(rec, e)
@@ -242,6 +260,11 @@ def layout_with_errors(program: m.Program, data_bytes: int, switches=frozenset()
         table: dict = {}
 
         def after(s, at, n):
+            if isinstance(s, m.DefFn):      # its body's sites, by the function's name
+                body: dict = {}
+                _statement_sites(rec, at, body)
+                body.pop("", None)
+                rec.fn_sites[s.name.upper()] = {k: pos[0] + v for k, v in body.items()}
             _statement_sites(rec, at, table)
             for code in _STMT_CODES.get(type(s), ()):
                 table.setdefault(code, at + n)
@@ -252,6 +275,7 @@ def layout_with_errors(program: m.Program, data_bytes: int, switches=frozenset()
             rec.ends = []
         rec.frames = [[0, 0]]
         rec.ends = []
+        rec.line_at = pos[0]
         n = line_bytes(rec, ln, after)
         lines[ln.number] = pos[0]
         errors[ln.number] = {k: pos[0] + v for k, v in table.items()}
