@@ -260,6 +260,16 @@ def layout_with_errors(program: m.Program, data_bytes: int, switches=frozenset()
         table: dict = {}
 
         def after(s, at, n):
+            try:
+                _sites(s, at, n)
+            except (AttributeError, TypeError, ValueError, KeyError, IndexError,
+                    ZeroDivisionError, OverflowError, RecursionError):
+                pass        # a shape the walk does not know (the fuzzers'): the line's
+            table.setdefault("", at + n)           # start and ends still stand
+            rec.frames = [[0, 0]]
+            rec.ends = []
+
+        def _sites(s, at, n):
             if isinstance(s, m.DefFn):      # its body's sites, by the function's name
                 body: dict = {}
                 _statement_sites(rec, at, body)
@@ -271,8 +281,6 @@ def layout_with_errors(program: m.Program, data_bytes: int, switches=frozenset()
             for code, off in _file_sites(s).items():
                 table.setdefault(code, at + off)
             table.setdefault("", at + n)           # any other: the first statement's end
-            rec.frames = [[0, 0]]
-            rec.ends = []
         rec.frames = [[0, 0]]
         rec.ends = []
         rec.line_at = pos[0]
