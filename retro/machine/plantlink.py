@@ -53,19 +53,19 @@ def _whole(into: dict, build):
     if threading.current_thread() is not threading.main_thread():
         into["_arm"] = arm = build()
         return arm
-    import signal
+    import _signal  # signal's C module: no enums to make
     caught = []
-    old = signal.signal(signal.SIGINT, lambda *_: caught.append(True))
+    old = _signal.signal(_signal.SIGINT, lambda *_: caught.append(True))
     try:
         into["_arm"] = arm = build()
     finally:
         if old is not None:
-            signal.signal(signal.SIGINT, old)
+            _signal.signal(_signal.SIGINT, old)
     if caught and callable(old):
-        old(signal.SIGINT, None)          # Python's handler: KeyboardInterrupt, now
-    elif caught and old == signal.SIG_DFL:
+        old(_signal.SIGINT, None)         # Python's handler: KeyboardInterrupt, now
+    elif caught and old == _signal.SIG_DFL:
         import os
-        os.kill(os.getpid(), signal.SIGINT)
+        os.kill(os.getpid(), _signal.SIGINT)
     return arm
 
 
