@@ -172,6 +172,7 @@ ADDRESS_OFF = {
     "x6_width_lprint_small": "line",  # ours -12 bytes (WIDTH LPRINT's code)
     "x6_on_goto_negative": "line",  # ours -12 bytes (ON GOTO's code)
     "x6_width_table2": "line",  # ours -3 bytes (WIDTH's code)
+    "x6_input_dollar_file": "file",  # ours +7 bytes (INPUT$ of a file)
 }
 
 

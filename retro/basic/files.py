@@ -298,7 +298,8 @@ class Files:
     def loc(self, n) -> int:
         f = self.get(n, "IOR", "BN")
         if f.mode == "R":
-            return f.loc
+            # a signed word: BASCOM's record 65535 (GET #1,-1) is LOC -1 (measured)
+            return f.loc - 65536 if f.loc > 32767 else f.loc
         if f.mode == "I":
             # OPEN reads the first sector already (measured in both dialects: LOC is 1
             # before any INPUT #, tests/corpus/lm_filemode)

@@ -526,13 +526,14 @@ def _salvage_tokens(toks: list[Tok]) -> list:
         if any(c.type == "ELSE" for c in chunk) and not any(c.type == "IF" for c in chunk):
             # MBASIC: an ELSE with no IF ends the statement and skips the rest of the
             # line, as REM does (measured: PRINT "a";"b";ELSE prints ab, tests/corpus/
-            # x6_print_sn_trapped); BASCOM calls it SN (statements._bad)
+            # x6_print_sn_trapped); BASCOM calls it SN, or UC where a statement
+            # starts with it (statements._bad; x6_else_stray)
             head = chunk[:[c.type for c in chunk].index("ELSE")]
             try:
                 good += _TRANSFORMER.transform(_lark().parse(head)) if head else []
             except (LarkError, ValueError, ArithmeticError):
                 break
-            return good + [m.Bad("EL", "")]
+            return good + [m.Bad("EL", "" if head else "start")]
         if any(c.type in ("IF", "ELSE") for c in chunk):
             break
         if chunk and chunk[0].type == "FN":

@@ -840,7 +840,10 @@ class Run:
             if question or not first:
                 con.write("? ")
             try:
-                text = con.read_line(keep_line)
+                # BASCOM keeps the cursor (INPUT;) only at the first asking (measured:
+                # the line typed after ?Redo from Start ends with CR LF,
+                # tests/corpus/x6_input_redo_semicolon)
+                text = con.read_line(keep_line and (first or self.dialect == "mbasic"))
             except UserBreak as brk:
                 brk.line = line
                 raise

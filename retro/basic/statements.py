@@ -532,7 +532,9 @@ def _bad(c, s: m.Bad):
     # BASCOM's compiler calls a missing operand a syntax error too
     # (and UC is BASCOM's alone: MBASIC calls LET = 5 a syntax error)
     if c.dialect == "bascom":
-        raise CompileFault("SN" if s.code in ("MO", "EL") else s.code)
+        if s.code == "EL":
+            raise CompileFault("UC" if s.detail == "start" else "SN")
+        raise CompileFault("SN" if s.code == "MO" else s.code)
     if s.code == "EL":
         return              # MBASIC: a stray ELSE skips the rest of the line (parser)
     raise CompileFault("SN" if s.code == "UC" else s.code)

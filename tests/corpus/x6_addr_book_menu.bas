@@ -1,0 +1,17 @@
+10 REM address book with a menu, kept in a random file
+20 OPEN "R",#1,"ADDR.DAT",40
+30 FIELD #1,20 AS N$,20 AS T$
+40 N=LOF(1)*128\40
+50 PRINT "A)dd  L)ist  F)ind  Q)uit";
+60 INPUT C$
+70 IF C$="A" THEN GOSUB 200: GOTO 50
+80 IF C$="L" THEN GOSUB 300: GOTO 50
+90 IF C$="F" THEN GOSUB 400: GOTO 50
+100 IF C$="Q" THEN CLOSE: PRINT N;"entries": END
+110 PRINT "What?": GOTO 50
+200 LINE INPUT "Name: ";A$: LINE INPUT "Phone: ";B$
+210 N=N+1: LSET N$=A$: LSET T$=B$: PUT #1,N: RETURN
+300 FOR I=1 TO N: GET #1,I: PRINT I;N$;T$: NEXT: RETURN
+400 INPUT "Record";R
+410 IF R<1 OR R>N THEN PRINT "No record";R: RETURN
+420 GET #1,R: PRINT N$;" ";T$: RETURN

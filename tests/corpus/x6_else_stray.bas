@@ -1,0 +1,3 @@
+10 PRINT "a";"b";ELSE PRINT "no"
+20 PRINT "c": ELSE PRINT "d"
+30 PRINT "e"

@@ -1,0 +1,8 @@
+10 ON ERROR GOTO 100
+20 INPUT "Error code to raise";C
+30 IF C<0 THEN END
+40 ERROR C
+50 GOTO 20
+100 PRINT "got";ERR;"at";ERL
+110 IF ERR=13 THEN PRINT "type mismatch!"
+120 RESUME 20

@@ -1,0 +1,4 @@
+10 K$=INKEY$
+20 PRINT "len";LEN(K$)
+30 FOR I=1 TO 3: K$=INKEY$: PRINT "[";K$;"]";: NEXT
+40 PRINT

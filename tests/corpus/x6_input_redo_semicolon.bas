@@ -1,0 +1,4 @@
+10 INPUT;"Num";N
+20 PRINT " got";N
+30 INPUT "Two";A,B
+40 PRINT A;B

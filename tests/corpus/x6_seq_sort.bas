@@ -1,0 +1,15 @@
+10 REM read names from a file, sort, write back
+20 OPEN "O",#1,"NAMES.TXT"
+30 FOR I=1 TO 6: READ A$: PRINT #1,A$: NEXT: CLOSE
+40 DIM N$(20)
+50 OPEN "I",#1,"NAMES.TXT": C=0
+60 WHILE NOT EOF(1): C=C+1: INPUT #1,N$(C): WEND: CLOSE
+70 FOR I=1 TO C-1: FOR J=I+1 TO C
+80 IF N$(J)<N$(I) THEN SWAP N$(I),N$(J)
+90 NEXT J,I
+100 OPEN "O",#1,"SORTED.TXT"
+110 FOR I=1 TO C: WRITE #1,I,N$(I): NEXT: CLOSE
+120 OPEN "I",#1,"SORTED.TXT"
+130 WHILE NOT EOF(1): LINE INPUT #1,L$: PRINT L$: WEND
+140 CLOSE
+150 DATA pear,Apple,banana,"cherry pie",apple,Zucchini

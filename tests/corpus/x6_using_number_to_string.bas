@@ -1,0 +1,2 @@
+10 PRINT USING "!";5
+20 PRINT "after"

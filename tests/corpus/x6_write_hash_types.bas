@@ -1,0 +1,9 @@
+10 OPEN "O",#1,"WT.TXT"
+20 A%=-5: B!=1.5: C#=1/3#: D$="txt"
+30 WRITE #1,A%,B!,C#,D$
+40 WRITE #1,A%;B!;C#;D$
+50 WRITE #1,
+60 CLOSE
+70 OPEN "I",#1,"WT.TXT"
+80 WHILE NOT EOF(1): LINE INPUT #1,A$: PRINT "[";A$;"]": WEND
+90 CLOSE
