@@ -73,3 +73,23 @@ def test_conversions_and_folds():
 
 def test_doctest():
     assert doctest.testmod(bascomorder).failed == 0
+
+
+def test_values_against_the_real_bits():
+    # 200 random expressions (tools/bascom_order_values.py --n 200 --sets 4 --seed 77,
+    # drawn after the rules were written) on 4 operand sets: each result's MKS$/MKD$
+    # bytes as the real BASCOM 5.30a + BRUN printed them, against retro's
+    sys.path.insert(0, str(REPO / "tools"))
+    import bascom_order_values as values
+    data = REPO / "tests" / "data"
+    src = (data / "bascom_order_values.bas").read_text()
+    real = (data / "bascom_order_values.bascom.out").read_text()
+    r = values.random.Random(77)
+    sets = values.operand_sets(r, 4)
+    exprs = values.pick(r, 200, sets)
+    assert values.program(exprs, sets) == src
+    ok, total, bad = values.compare(exprs, real, values.run_retro(src, True), 4)
+    assert total == 800 and ok >= 795, bad
+    # the rules before bascomorder (exprs.BASCOM_ORDER off) got 632 of them
+    old, _, _ = values.compare(exprs, real, values.run_retro(src, False), 4)
+    assert old <= 640

@@ -181,7 +181,7 @@ class Unparsed(ValueError):
     """An instruction the reader of the listing does not know."""
 
 
-def _operand(tok: str):
+def _dw(tok: str):
     """A DW/LXI operand: a variable ('A', 'A%', 'A#') or a constant of the compiler."""
     tok = tok.split(None, 1)[1].split(",")[-1]
     if tok == "<const>":
@@ -214,10 +214,10 @@ def code_tree(code: str):
         if s.startswith("LXI H,") and not re.fullmatch(r"LXI H,[0-9A-F]{4}", s):
             what = s[6:]
             hl = ("fac",) if what in ("$AC%", "$DAC%") else ("t", what) if what.startswith("$FT%") \
-                else _operand("x " + what)
+                else _dw("x " + what)
             continue
         if s.startswith("LHLD "):
-            hl = _operand(s)
+            hl = _dw(s)
             int_run = hl[1].endswith("%")
             continue
         if not s.startswith("CALL $"):
@@ -236,9 +236,9 @@ def code_tree(code: str):
             pass
         elif name in ("FASA", "FASB"):
             arg("DW")
-            fac = _operand(arg("DW"))
+            fac = _dw(arg("DW"))
         elif name in ("FSLA", "FSLB"):
-            fac = ("*", _operand(arg("DW")), ("k",))
+            fac = ("*", _dw(arg("DW")), ("k",))
             arg("DB")
         elif name in ("FSLC", "FSLD"):
             fac = ("*", fac, ("k",))
@@ -251,13 +251,13 @@ def code_tree(code: str):
         elif base in _OPS and len(form) == 1:
             op = _OPS[base]
             if form in "AB":
-                a = _operand(arg("DW"))
-                b = _operand(arg("DW"))
+                a = _dw(arg("DW"))
+                b = _dw(arg("DW"))
                 fac = (op, a, b)
             elif form in "CD":
-                fac = (op, fac, _operand(arg("DW")))
+                fac = (op, fac, _dw(arg("DW")))
             elif form in "GH":
-                fac = (op, _operand(arg("DW")), fac)
+                fac = (op, _dw(arg("DW")), fac)
             elif form in "EF":
                 t = int(arg("DB").split()[1], 16)
                 fac = (op, temps[t], fac)
@@ -268,7 +268,7 @@ def code_tree(code: str):
         elif name in ("LTMA", "LTMB"):
             fac = temps[int(arg("DB").split()[1], 16)]
         elif name in ("UMFA", "UMFB"):
-            fac = ("neg", _operand(arg("DW")))
+            fac = ("neg", _dw(arg("DW")))
         elif name in ("UMFC", "UMFD"):
             fac = ("neg", fac)
         elif name.rstrip("D") in _FUNCS or name in _FUNCS:

@@ -15,12 +15,15 @@ computes.  The rules, derived from the compiler's listings of random expressions
   single chain, a power, ...).  A unit is *simple* when the code can name it as it is
   (a variable of the chain's own type: ``DW A!``); other units are *computed* (a
   function, an integer variable to float, a single variable in a double chain ...).
-  Inside a double chain a single-typed ``+``/``-``/``*``/``/`` is taken apart too, its
-  operands converted one by one (``B+C-A#``: B and C go to double first).
+  Inside a double chain a single-typed part is a unit computed in single and then
+  converted (``A#*(B*C)``), each single operand converted on its own (``CDBL(B)``).
+  A subexpression of constants only is one constant, folded as written
+  (``R=.075/12`` is the quotient: tests/corpus/prog_loan_table).
 * A chain is read through parentheses; a right operand's terms come in reverse
   order (``A*(B*C*D)`` is ``((A*D)*C)*B``; ``A-(B-C-D)`` is ``((A+D)+C)-B``), and
-  ``(x + y) - R``, y a variable or a constant, is read as ``(x - R) + y``
-  (``A+B-C`` is ``(A-C)+B``).
+  ``(x + y) - R`` is read as ``(x - R) + y``, R's own terms then in order (``A+B-C``
+  is ``(A-C)+B``; in a double chain this takes a single ``x + y`` apart:
+  ``B+C-(A#-B%)`` adds B% to B, then C).
 * Sums: the computed terms first, in order (a subtracted first one is taken from the
   chain's first variable or constant: ``1-D-A%`` is ``(1-A%)-D``), then the simple
   terms in order, then the constants, folded into one and added last (``2+A+3`` is
@@ -112,30 +115,34 @@ class _Typer:
         return "?"
 
 
-def order(e: m.Expr, typeof=leaf_type) -> m.Expr:
+def order(e: m.Expr, typeof=leaf_type, keep=()) -> m.Expr:
     """The tree BASCOM evaluates for ``e``, to be evaluated as written.
 
     ``typeof(leaf)`` gives a ``Var``/``Index``/``Num``'s type ('int', 'sng', 'dbl',
     'str'), and that of a ``FnCall`` or a function other than the numeric ones ('?'
     when unknown: a chain with such an operand is left as written).  Folded constants
     come back as ``Num`` of kind 'sng' or 'dbl' holding the value BASCOM's compiler
-    made; a fault while folding (an overflow, a division by zero) leaves the
-    constants as written.  Other nodes are reused or rebuilt; ``e`` itself is not
-    changed.
+    made; a fault while folding them (an overflow, a division by zero) is raised as
+    the ``MathError`` it is (BASCOM's compile-time OV or /0).  Other nodes are reused
+    or rebuilt; ``e`` itself is not changed.  A node whose ``id`` is in ``keep`` is
+    an operand taken whole and returned as it is (exprsite's costed node).
     """
-    return _Order(_Typer(typeof)).expr(e)
+    return _Order(_Typer(typeof), keep).expr(e)
 
 
 class _Order:
-    def __init__(self, typer: _Typer):
+    def __init__(self, typer: _Typer, keep=()):
         self.t = typer
+        self.keep = {k for k in keep}
 
     # ------------------------------------------------------------------ walking
     def expr(self, e):
         """``e`` with its chains in BASCOM's order (and its parts' chains too)."""
+        if id(e) in self.keep:
+            return e
         if isinstance(e, m.Binary) and e.op in _ADD + _MUL:
             t = self.t(e)
-            if t in ("sng", "dbl"):
+            if t in ("sng", "dbl") and not _constants_only(e):
                 return self.chain(e, t)
             return self.constant(m.Binary(e.op, self.expr(e.left), self.expr(e.right)))
         if isinstance(e, m.Binary):
@@ -155,8 +162,8 @@ class _Order:
         return e
 
     def inside(self, e, t: str) -> bool:
-        """Is ``e`` a node of a chain of type ``t`` (a single one inside a double)?"""
-        if not isinstance(e, m.Binary) or e.op not in _ADD + _MUL:
+        """Is ``e`` a node of a chain of type ``t``?"""
+        if not isinstance(e, m.Binary) or e.op not in _ADD + _MUL or id(e) in self.keep:
             return False
         return self.t(e) == t
 
@@ -178,7 +185,7 @@ class _Order:
             return
         left, right, neg = e.left, e.right, e.op == "-"
         if (neg and isinstance(left, m.Binary) and left.op == "+"
-                and self.t(left) in RANK):
+                and self.t(left) in RANK and id(left) not in self.keep):
             # (x + y) - R is read as (x - R) + y, R's terms in order
             self.terms(left.left, t, sign, out)
             self.terms(right, t, not sign, out, turn=False)
@@ -230,23 +237,24 @@ class _Order:
         return tree
 
     def fold_sum(self, consts, t):
+        """The constants of a sum folded in reading order (a fault propagates: the
+        compiler's OV)."""
         add = mbf.dadd if t == "dbl" else mbf.sadd
-        try:
-            k = None
-            for s, u in consts:
-                v = self.value(u, t)
-                if s:
-                    v = -v if v else v
-                k = v if k is None else add(k, v)
-        except MathError:
-            return None
+        if any(u.overflow for _, u in consts):
+            return None             # the compiler's OV, as written
+        k = None
+        for s, u in consts:
+            v = self.value(u, t)
+            if s:
+                v = -v if v else v
+            k = v if k is None else add(k, v)
         return m.Num(k, t)
 
     # ----------------------------------------------------------------- products
     def factors(self, e, t, den: bool, out: list, top: bool = False) -> None:
-        """(divisor?, unit) of a product in BASCOM's reading order."""
+        """(divisor?, unit, None) of a product in BASCOM's reading order."""
         if not (self.inside(e, t) and e.op in _MUL) or (_constants_only(e) and not top):
-            out.append((den, self.constant(e)))
+            out.append((den, self.constant(e), None))
             return
         self.factors(e.left, t, den, out)
         sub: list = []
@@ -256,8 +264,8 @@ class _Order:
     def product(self, e, t):
         fs: list = []
         self.factors(e, t, False, fs, top=True)
-        consts = [(d, u) for d, u in fs if isinstance(u, m.Num)]
-        rest = [(d, self.unit(u, t)) for d, u in fs if not isinstance(u, m.Num)]
+        consts = [(d, u) for d, u, _ in fs if isinstance(u, m.Num)]
+        rest = [(d, self.unit(u, t)) for d, u, _ in fs if not isinstance(u, m.Num)]
         k = self.fold_product(consts, t) if consts else None
         if not rest:
             return k if k is not None else self.as_written(e)
@@ -276,8 +284,8 @@ class _Order:
             lone = ds[0]
         if nc and k is not None and (not ns or len(ns) <= 1 and all(
                 not d for d, _ in consts)):
-            # K goes into a sum with a constant: (t+c)*k is t*k + c*k (a divisor's
-            # reciprocal too when no variable is a factor)
+            # K goes into a sum that ends with a constant, (t+c)*K as t*K + c*K, when
+            # no simple factor is left, or one and K has no divisor in it
             spread = self.spread(nc[0], k, t)
             if spread is not None:
                 nc, k = [spread] + nc[1:], None
@@ -319,27 +327,25 @@ class _Order:
             return None
         mul = mbf.dmul if t == "dbl" else mbf.smul
         x = u.left
-        try:
-            c = mul(self.value(u.right, t), self.value(k, t))
-            if isinstance(x, m.Binary) and x.op == "*" and isinstance(x.right, m.Num):
-                # t*k1 + c, times k: t*(k1*k) + c*k
-                x, k = x.left, m.Num(mul(self.value(x.right, t), self.value(k, t)), t)
-        except MathError:
-            return None
+        c = mul(self.value(u.right, t), self.value(k, t))
+        if isinstance(x, m.Binary) and x.op == "*" and isinstance(x.right, m.Num):
+            # t*k1 + c, times k: t*(k1*k) + c*k
+            x, k = x.left, m.Num(mul(self.value(x.right, t), self.value(k, t)), t)
         return m.Binary("+", m.Binary("*", x, k), m.Num(c, t))
 
     def fold_product(self, consts, t):
+        """The constants of a product folded in reading order, a divisor as its
+        reciprocal (a fault propagates: the compiler's OV or /0)."""
         mul, div = (mbf.dmul, mbf.ddiv) if t == "dbl" else (mbf.smul, mbf.sdiv)
         one = mbf.i2d(1) if t == "dbl" else 1.0
-        try:
-            k = None
-            for d, u in consts:
-                v = self.value(u, t)
-                if d:
-                    v = div(one, v)
-                k = v if k is None else mul(k, v)
-        except MathError:
+        if any(u.overflow for _, u in consts):
             return None
+        k = None
+        for d, u in consts:
+            v = self.value(u, t)
+            if d:
+                v = div(one, v)
+            k = v if k is None else mul(k, v)
         return m.Num(k, t)
 
     # ------------------------------------------------------------------- pieces
@@ -358,24 +364,50 @@ class _Order:
         if isinstance(u, m.Binary) and u.op in _MUL:
             for x, y in ((u.left, u.right), (u.right, u.left)):
                 if isinstance(y, m.Num) and y.value == 1 and (u.op == "*" or y is u.right) \
+                        and not _constants_only(x) \
                         and RANK.get(self.t(x), 3) >= RANK.get(self.t(y), 3):
                     return self.constant(x)
         if isinstance(u, m.Binary) and u.op in ("+", "-", "*") and self.t(u) == "int":
             a, b = self.constant(u.left), self.constant(u.right)
-            if isinstance(a, m.Num) and isinstance(b, m.Num) and a.kind == b.kind == "int":
+            if (isinstance(a, m.Num) and isinstance(b, m.Num) and a.kind == b.kind == "int"
+                    and not a.overflow and not b.overflow):
                 fn = {"+": mbf.iadd, "-": mbf.isub, "*": mbf.imul}[u.op]
                 v = fn(a.value, b.value)
                 if type(v) is int:
                     return m.Num(v, "int")
         if isinstance(u, m.Unary) and u.op == "-" and isinstance(u.operand, m.Num) \
-                and u.operand.kind == "int" and u.operand.value != -32768:
+                and u.operand.kind == "int" and not u.operand.overflow:
             return m.Num(-u.operand.value, "int")
-        if isinstance(u, m.Binary) and u.op in _ADD + _MUL and _constants_only(u) \
+        if isinstance(u, m.Binary) and u.op in _ADD + _MUL and _constants_only(u, True) \
                 and self.t(u) in ("sng", "dbl"):
-            r = self.chain(u, self.t(u))    # a chain of constants: one constant
-            if isinstance(r, m.Num):
-                return r
+            # a constant subexpression is folded as written (measured: R=.075/12 is
+            # the quotient, not .075*(1/12): tests/corpus/prog_loan_table)
+            try:
+                return m.Num(self.written(u), self.t(u))
+            except MathError:
+                return u
         return u
+
+    def written(self, e):
+        """The value of a constant subexpression computed as written, in its type."""
+        if isinstance(e, m.Num):
+            return e.value
+        if isinstance(e, m.Unary):
+            v = self.written(e.operand)
+            t = self.t(e)
+            return v if not v else (mbf.dneg(v) if t == "dbl" else
+                                    mbf.sneg(v) if t == "sng" else mbf.isub(0, v))
+        t = self.t(e)
+        a, b = self.written(e.left), self.written(e.right)
+        if t == "int":
+            v = {"+": mbf.iadd, "-": mbf.isub, "*": mbf.imul}[e.op](a, b)
+            if type(v) is not int:
+                raise MathError("integer overflow")
+            return v
+        conv = ops.to_d if t == "dbl" else ops.to_s
+        fn = {"+": mbf.dadd, "-": mbf.dsub, "*": mbf.dmul, "/": mbf.ddiv} if t == "dbl" \
+            else {"+": mbf.sadd, "-": mbf.ssub, "*": mbf.smul, "/": mbf.sdiv}
+        return fn[e.op](conv(a), conv(b))
 
     def value(self, u: m.Num, t: str):
         return ops.to_d(u.value) if t == "dbl" else ops.to_s(u.value)
@@ -384,13 +416,14 @@ class _Order:
         return m.Binary(e.op, self.expr(e.left), self.expr(e.right))
 
 
-def _constants_only(e) -> bool:
+def _constants_only(e, exact: bool = False) -> bool:
+    """Is ``e`` made of constants only (``exact``: none out of range as written)?"""
     if isinstance(e, m.Num):
-        return True
-    if isinstance(e, m.Binary):
-        return _constants_only(e.left) and _constants_only(e.right)
+        return not (exact and e.overflow)
+    if isinstance(e, m.Binary) and e.op in _ADD + _MUL:
+        return _constants_only(e.left, exact) and _constants_only(e.right, exact)
     if isinstance(e, m.Unary) and e.op == "-":
-        return _constants_only(e.operand)
+        return _constants_only(e.operand, exact)
     return False
 
 

@@ -13,11 +13,15 @@ from __future__ import annotations
 from ..numbers import mbf
 from ..numbers.errors import DivisionByZero, MathError
 from ..numbers.fac import SZero
-from . import memory, ops
+from . import bascomorder, memory, ops
 from . import model as m
 
 RANK = {"int": 0, "sng": 1, "dbl": 2}
 NOCONST = object()
+# BASCOM's own evaluation order (bascomorder.py); False: the earlier piecemeal rules
+# (_linear, _times_reciprocal, _reciprocal_d), kept to measure the two against the real
+# bits (tools/bascom_order_values.py)
+BASCOM_ORDER = True
 
 
 # the CompileFault code of a fault that ends BASCOM's compile without an error listed
@@ -62,14 +66,43 @@ class ExprCompiler:
         # id(node) -> a single's Python name standing for that node (exprsite.one_pass)
         self.subst: dict | None = None
         self.subst_hits = 0
+        self.ordered = False          # BASCOM: compiling a tree already in its order
 
     # -- entry points
     def compile(self, e: m.Expr) -> Compiled:
         if self.subst is not None and id(e) in self.subst:
             self.subst_hits += 1
             return Compiled(self.subst[id(e)], "sng")
+        if (self.prog.dialect == "bascom" and not self.ordered and BASCOM_ORDER
+                and isinstance(e, (m.Binary, m.Unary, m.Func))):
+            # BASCOM evaluates its chains of + - and * / in an order of its own, with
+            # its constants folded (bascomorder.py, from its listings): the tree in
+            # that order is then compiled as written (a node exprsite names is kept
+            # whole, its value the one-pass plan's)
+            self.ordered = True
+            try:
+                try:
+                    e = bascomorder.order(e, self._typeof, keep=self.subst or ())
+                except MathError as exc:    # folding its constants: OV, /0
+                    raise CompileFault(self._fault_code(exc)) from None
+                return getattr(self, "_" + type(e).__name__)(e)
+            finally:
+                self.ordered = False
         meth = getattr(self, "_" + type(e).__name__)
         return meth(e)
+
+    def _typeof(self, e: m.Expr) -> str:
+        """A leaf's type for bascomorder ('?': an operand it leaves alone)."""
+        if isinstance(e, m.Num):
+            return e.kind
+        if isinstance(e, (m.Var, m.Index)):
+            return self.prog.resolve(e.name)[1]
+        if isinstance(e, m.Func):
+            if e.name == "RND":
+                return "sng"
+            sig = _STRING_FUNCS.get(e.name)
+            return sig[1] if sig else "?"
+        return "?"
 
     def as_type(self, e: m.Expr, want: str) -> str:
         """Python text of ``e`` converted to type ``want`` (TM if string vs number)."""
@@ -214,11 +247,12 @@ class ExprCompiler:
         t = higher(a.type, b.type)
         if op == "/" and t == "int":
             t = "sng"
-        if op == "*" and t == "sng" and self.prog.dialect == "bascom":
+        old = self.prog.dialect == "bascom" and not self.ordered   # BASCOM_ORDER off
+        if op == "*" and t == "sng" and old:
             quotient = self._times_reciprocal(e, a, b)
             if quotient is not None:
                 return quotient
-        if (t == "sng" and self.prog.dialect == "bascom" and b.const is not NOCONST
+        if (t == "sng" and old and b.const is not NOCONST
                 and a.const is NOCONST and (a.type == "sng" or (a.type == "int"
                                                                 and op == "/"))):
             # an integer over a constant too: E#=A%/3 is A%*(1/3) (measured: 7 gives
@@ -226,13 +260,13 @@ class ExprCompiler:
             linear = self._linear(op, self.convert(a, "sng"), ops.to_s(b.const))
             if linear is not None:
                 return linear
-        if (t == "dbl" and op == "/" and self.prog.dialect == "bascom"
+        if (t == "dbl" and op == "/" and old
                 and b.const is not NOCONST and a.const is NOCONST):
             recip = self._reciprocal_d(b.const)
             if recip is not None:       # BASCOM: a/k is a * (1/k), 1/k made by the compiler
                 return self._arith("DMUL", self.prog.ns_fn("DMUL"),
                                    [self.convert(a, "dbl"), self.const(recip, "dbl")], "dbl")
-        if (t == "sng" and self.prog.dialect == "bascom" and b.type == "sng"
+        if (t == "sng" and old and b.type == "sng"
                 and op in ("+", "*") and a.const is not NOCONST and b.const is NOCONST):
             return self._linear(op, b, ops.to_s(a.const))    # 24+I, 3*I: as I+24, I*3
         prefix = {"int": "I", "sng": "S", "dbl": "D"}[t]
