@@ -90,6 +90,7 @@ def test_values_against_the_real_bits():
     assert values.program(exprs, sets) == src
     ok, total, bad = values.compare(exprs, real, values.run_retro(src, True), 4)
     assert total == 800 and ok >= 795, bad
-    # the rules before bascomorder (exprs.BASCOM_ORDER off) got 632 of them
+    # the rules before bascomorder (exprs.BASCOM_ORDER off) got 632 of them (646 with
+    # exprsite's plans of 11587a7)
     old, _, _ = values.compare(exprs, real, values.run_retro(src, False), 4)
-    assert old <= 640
+    assert old < ok - 100

@@ -181,7 +181,7 @@ class _Order:
         """(negative?, unit) of a sum in BASCOM's reading order; ``turn``: a right
         operand's terms come reversed."""
         if not (self.inside(e, t) and e.op in _ADD) or (_constants_only(e) and not top):
-            out.append((sign, self.constant(e)))
+            out.append((sign, e if id(e) in self.keep else self.constant(e)))
             return
         left, right, neg = e.left, e.right, e.op == "-"
         if (neg and isinstance(left, m.Binary) and left.op == "+"
@@ -254,7 +254,7 @@ class _Order:
     def factors(self, e, t, den: bool, out: list, top: bool = False) -> None:
         """(divisor?, unit, None) of a product in BASCOM's reading order."""
         if not (self.inside(e, t) and e.op in _MUL) or (_constants_only(e) and not top):
-            out.append((den, self.constant(e), None))
+            out.append((den, e if id(e) in self.keep else self.constant(e), None))
             return
         self.factors(e.left, t, den, out)
         sub: list = []

@@ -77,17 +77,18 @@ class ExprCompiler:
                 and isinstance(e, (m.Binary, m.Unary, m.Func))):
             # BASCOM evaluates its chains of + - and * / in an order of its own, with
             # its constants folded (bascomorder.py, from its listings): the tree in
-            # that order is then compiled as written (a node exprsite names is kept
-            # whole, its value the one-pass plan's)
-            self.ordered = True
+            # that order is then compiled as written
+            # exprsite's named node stands in only for the whole expression: inside a
+            # chain it would change the order (then the two evaluations stay)
+            self.ordered, subst, self.subst = True, self.subst, None
             try:
                 try:
-                    e = bascomorder.order(e, self._typeof, keep=self.subst or ())
+                    e = bascomorder.order(e, self._typeof)
                 except MathError as exc:    # folding its constants: OV, /0
                     raise CompileFault(self._fault_code(exc)) from None
                 return getattr(self, "_" + type(e).__name__)(e)
             finally:
-                self.ordered = False
+                self.ordered, self.subst = False, subst
         meth = getattr(self, "_" + type(e).__name__)
         return meth(e)
 

@@ -30,6 +30,8 @@ from __future__ import annotations
 
 import re
 
+from . import bascomorder
+from . import model as m
 from .bascomplan import _CONST_SUB, _FN_LEAF, LET, G
 from .names import CLOCK
 
@@ -292,6 +294,8 @@ def one_pass(c, raw: str, soft: str, temp: str, again=None, raw_of=None) -> bool
         return False            # something between them may look at the clock
     node, kind, data, leaves = c.site_trees[term]
     exprs = c.exprs
+    if not _same_order(exprs, node, kind, data, leaves):
+        return False            # the value code's order (bascomorder) is another one
     exprs.subst, exprs.subst_hits = {id(node): "_sv"}, 0
     try:
         outer = again()
@@ -315,3 +319,92 @@ def one_pass(c, raw: str, soft: str, temp: str, again=None, raw_of=None) -> bool
         em.emit(f"    try:\n        {temp} = {outer_raw}\n    except MathError:\n"
                 f"        {temp} = {outer}")
     return True
+
+
+# ------------------------------------------------- the one evaluation's order, checked
+_SYM = {"add": "+", "sub": "-", "mul": "*", "div": "/", "pow": "^", "radd": "+"}
+
+
+def _bin(op: str, a: str, b: str) -> str:
+    if op in "+*" and b < a:
+        a, b = b, a                     # MBF's add and multiply commute
+    return f"({a}{op}{b})"
+
+
+def _plan_text(steps, leaves) -> str:
+    """The tree a plan's steps compute (bascomplan.run's forms), as text."""
+    fac, temps = "", {}
+
+    def arg(o):
+        return leaves[o[1]] if o[0] == "x" else f"k{o[1]!r}" if o[0] == "k" else temps[o[1]]
+    for s in steps:
+        kind = s[0]
+        if kind == "A":
+            fac = _bin(_SYM[s[1]], arg(s[2]), arg(s[3]))
+        elif kind == "C":
+            fac = _bin(_SYM[s[1]], fac, arg(s[2]))
+        elif kind == "G":
+            fac = _bin(_SYM[s[1]], arg(s[2]), fac)
+        elif kind == "E":
+            fac = _bin(_SYM[s[1]], temps[s[2]], fac)
+        elif kind == "ST":
+            temps[s[1]] = fac
+        elif kind == "LD":
+            fac = temps[s[1]]
+        elif kind == "UM":
+            fac = f"-({arg(s[1])})"
+        elif kind == "NEG":
+            fac = f"-({fac})"
+        elif kind == "FN":
+            fac = f"{s[1]}({fac if s[2] is None else arg(s[2])})"
+        else:
+            fac = f"ABS({fac})"
+    return fac
+
+
+def _tree_text(t, leaves) -> str:
+    """The tree exprcost's (value, T) pairs compute, as text."""
+    kind = t[0]
+    if kind == "k":
+        return f"k{float(t[1])!r}"
+    if kind == "x":
+        return leaves[t[1]]
+    if kind == "neg":
+        return f"-({_tree_text(t[1], leaves)})"
+    if kind == "abs":
+        return f"ABS({_tree_text(t[1], leaves)})"
+    if kind == "fn":
+        return f"{t[1]}({_tree_text(t[2], leaves)})"
+    if kind == "divk":
+        return _bin("/", _tree_text(t[1], leaves), _tree_text(t[3], leaves))
+    return _bin(_SYM[kind], _tree_text(t[1], leaves), _tree_text(t[2], leaves))
+
+
+def _model_text(exprs, e) -> str | None:
+    """bascomorder's tree, as text (None: a node the two others never hold)."""
+    if isinstance(e, m.Num):
+        return f"k{float(e.value)!r}"
+    if isinstance(e, m.Var):
+        return exprs.compile(e).code
+    if isinstance(e, m.Unary) and e.op == "-":
+        x = _model_text(exprs, e.operand)
+        return None if x is None else f"-({x})"
+    if isinstance(e, m.Func) and len(e.args) == 1:
+        x = _model_text(exprs, e.args[0])
+        return None if x is None else f"{e.name}({x})"
+    if isinstance(e, m.Binary) and e.op in "+-*/^":
+        a, b = _model_text(exprs, e.left), _model_text(exprs, e.right)
+        return None if a is None or b is None else _bin(e.op, a, b)
+    return None
+
+
+def _same_order(exprs, node, kind, data, leaves) -> bool:
+    """Does the one evaluation compute the costed node in the order the value code
+    does (exprs.BASCOM_ORDER: bascomorder's, from BASCOM's listings)?  Where the plan
+    or the tree written differs from it, the value stays the value code's."""
+    from . import exprs as exprs_mod
+    if not exprs_mod.BASCOM_ORDER:
+        return True
+    mine = _model_text(exprs, bascomorder.order(node, exprs._typeof))
+    theirs = _plan_text(data, leaves) if kind == "plan" else _tree_text(data, leaves)
+    return mine == theirs
