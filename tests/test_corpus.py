@@ -103,6 +103,8 @@ ADDRESS_WHY = {
     "line": "which call of the line stops, or a size codesize guesses (an HL reused)",
 }
 ADDRESS_OFF = {
+    "b6_dblpow": "pow",  # ours +15 bytes ((-8#)^(1/3), a double power)
+    "b6_fndbl": "deffn",  # ours +5 bytes
     "x6_checkbook": "file",  # ours +6 bytes
     "x6_kill_open_missing": "file",  # ours +1 byte
     "b6_midassign": "line",  # ours +1 byte (MID$(A$,9)= past the end)

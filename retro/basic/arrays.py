@@ -24,7 +24,7 @@ class BasicArray:
     __slots__ = ("name", "type", "bounds", "data", "zero", "checked", "stray", "strides", "lo",
                  "nbytes", "common")
 
-    def __init__(self, name: str, type_: str, zero, checked: bool):
+    def __init__(self, name: str, type_: str, zero, checked):
         self.name = name
         self.type = type_
         self.zero = zero
@@ -93,8 +93,9 @@ class BasicArray:
         for s, b, k in zip(subs, self.bounds, self.strides):
             if not self.lo <= s <= b:
                 if self.checked:
-                    # MBASIC: a negative subscript is refused as it is made an integer
-                    raise BasicError("FC" if s < 0 else "BS")
+                    # MBASIC: a negative subscript is refused as it is made an integer;
+                    # BASCOM's /D check calls it out of range too (measured: b6_dimneg)
+                    raise BasicError("FC" if s < 0 and self.checked == "mbasic" else "BS")
                 return None
             flat += s * k
         return flat

@@ -237,13 +237,13 @@ def _next(c, s: m.Next):
         em.flush()
         if (c.dialect == "bascom" and type_ == "int" and entry is not None
                 and entry.get("const_lim") is not None
-                and type(entry.get("const_step")) is int
-                and not -32768 <= entry["const_lim"] + (
-                    1 if entry["const_step"] >= 0 else -1) <= 32767):
-            # the compiler tests I% > lim as I% >= lim+1 (lim-1 counting down), so
-            # FOR I%=1 TO 32767 is refused at its NEXT whatever the step (measured:
-            # STEP 5 too), but FOR I%=32760 TO 32766 STEP 2 compiles and wraps round
-            # past 32766 for ever (tests/corpus/b6_forint, hung)
+                and type(entry.get("const_step")) is int and entry["const_step"] >= 0
+                and entry["const_lim"] == 32767):
+            # the compiler tests I% > lim as I% >= lim+1, so FOR I%=1 TO 32767 is
+            # refused at its NEXT whatever the step (measured: STEP 5 too), but FOR
+            # I%=32760 TO 32766 STEP 2 compiles and wraps round past 32766 for ever
+            # (tests/corpus/b6_forint, hung), as does a loop down to -32768
+            # (b6_forlim2: no lim-1)
             raise CompileFault("OV")
         if entry is not None and entry.get("body") is not None:
             var = entry["var"]

@@ -240,7 +240,8 @@ class Run:
         ns.update(compiled.constants)
         for py, type_ in compiled.scalars.items():
             ns[py] = ZERO[type_]
-        checked = dialect == "mbasic" or "D" in compiled.switches   # /D: checks
+        # MBASIC checks subscripts, BASCOM with /D (BasicArray.checked: who checks)
+        checked = "mbasic" if dialect == "mbasic" else "D" in compiled.switches and "bascom"
         arrays.MEMORY["used"] = 0
         for py, (key, type_) in compiled.arrays.items():
             ns[py] = BasicArray(key, type_, ZERO[type_], checked)

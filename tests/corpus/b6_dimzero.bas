@@ -1,0 +1,6 @@
+10 REM SMALL AND ODD ARRAYS
+20 DIM A(0),B%(1),C$(0)
+30 A(0)=5: B%(1)=7: C$(0)="Z"
+40 PRINT A(0);B%(1);C$(0)
+50 PRINT B%(0)
+60 A(1)=3: PRINT A(1)
