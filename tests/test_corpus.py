@@ -153,7 +153,6 @@ ADDRESS_OFF = {
     "m6_readdata": "line",  # ours -2 bytes
     "mid_assign2": "line",  # ours -16 bytes
     "mks_cvs_roundtrip": "conv",  # ours +39 bytes
-    "nb_pow_neg": "pow",  # ours +54 bytes
     "nb_runtime_tm": "conv",  # ours -3 bytes
     "nc_file_append_count": "file",  # ours -8 bytes
     "nc_input_past_end": "file",  # ours +1 bytes
@@ -165,10 +164,7 @@ ADDRESS_OFF = {
     "nu_pow_neg_whole": "pow",  # ours +23 bytes
     "nu_pow_table": "pow",  # ours +16 bytes
     "pow_cases": "pow",  # ours +26 bytes
-    "pow_corner": "pow",  # ours +29 bytes
-    "pow_negative": "pow",  # ours +46 bytes
     "pow_negative_more": "pow",  # ours +2 bytes
-    "pow_precedence": "pow",  # ours +37 bytes
     "string_space_out": "line",  # ours -25 bytes
     "usr_call": "usr",  # ours -19 bytes
     "x6_width_lprint_small": "line",  # ours -12 bytes (WIDTH LPRINT's code)

@@ -99,7 +99,7 @@ def _cannot_fail(e, code: str) -> bool:
         return False
     n, x = e.name.upper(), args[0]
     if code == "OV":
-        rules_ov = {"VAL": lambda: abs(_val(x)) < 1.7e38, "EXP": lambda: x < 88.0}
+        rules_ov = {"VAL": lambda: abs(_val(x)) < 1.7e38, "EXP": lambda: x <= 88.0}
         try:
             return n in rules_ov and bool(rules_ov[n]())
         except TypeError:
@@ -114,6 +114,12 @@ def _cannot_fail(e, code: str) -> bool:
         return n in rules and bool(rules[n]())
     except TypeError:
         return False
+
+
+def _before(e, code: str) -> int:
+    """^'s Illegal Function Call names the CALL itself, not its return (measured:
+    (-8)^(1/3) in nb_pow_neg, pow_corner, pow_negative, pow_precedence)."""
+    return 3 if code == "FC" and isinstance(e, m.Binary) and e.op == "^" else 0
 
 
 def _tail(sizer: Sizer, e) -> int:
@@ -244,7 +250,7 @@ def _statement_sites(rec: _Recorder, base: int, out: dict) -> None:
                 out.setdefault(code, at - rec.line_at)      # line (err_in_def_fn)
         for code in ("/0", "OV", "FC", "TM", "LS"):
             if code not in out and _can_raise(rec, e, code) and not _cannot_fail(e, code):
-                out[code] = base + end - _tail(rec, e)
+                out[code] = base + end - _tail(rec, e) - _before(e, code)
 
 
 def layout_with_errors(program: m.Program, data_bytes: int, switches=frozenset()) -> dict:
