@@ -80,26 +80,3 @@ def test_trident2_input_to_input_within_three_percent(tmp_path):
         span, real_span = ours[at[1]][0] - ours[at[0]][0], trace[-1][0] - trace[0][0]
         assert abs(span - real_span) <= 0.03 * real_span, (typed, span, real_span)
 
-
-def test_single_multiply_and_divide_by_value(tmp_path):
-    """C=A*B and C=A/B under MBASIC by their operands (mbasiccost.py: FMULT by the
-    FAC's bytes and bits, FDIV by the quotient): every line of mbasic_sng_lines.csv
-    within 63 T (the multiplies) and 111 T (the divides), as the probe ran them, in
-    programs of 120 samples (the first of each, which makes C, left out)."""
-    rows = _rows("mbasic_sng_lines.csv")
-    got = []
-    for at in range(0, len(rows), 120):
-        part = rows[at:at + 120]
-        lines, n = [], 100
-        for r in part:
-            lines += [f"{n} {r['setup']}", f"{n + 1} {r['statement']}"]
-            n += 10
-        after = _after(tmp_path, lines + [f"{n} END"])
-        got += [(r, after[101 + 10 * k]) for k, r in enumerate(part) if k]
-    checked = 0
-    for r, t in got:
-        if r["statement"] in ("C=A*B", "C=A/B"):
-            bound = 63 if "*" in r["statement"] else 111
-            assert abs(t - int(r["tstates"])) <= bound, (r, t)
-            checked += 1
-    assert checked >= 140

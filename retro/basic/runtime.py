@@ -134,12 +134,6 @@ class Run:
         self.ns = ns
         ns.update(ops.Arith(self._soft_fault, dialect).namespace())
         ns["DADDN"] = ns["DADD"]    # a double FOR's step: loopcost charges its NEXT whole
-        if dialect == "mbasic":     # the interpreter's FMULT and FDIV by value
-            from . import mbasiccost
-            soft = ops.Arith(self._soft_fault, dialect).soft2
-            for name, op in (("SMUL", "mul"), ("SDIV", "div")):
-                ns["R" + name] = mbasiccost.timed(ns["R" + name], op, ns)
-                ns[name] = soft(ns["R" + name])
         for name, fn in ops.FUNCTIONS.items():
             ns[builtin(name)] = fn
         if dialect == "mbasic":
