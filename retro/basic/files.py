@@ -147,6 +147,7 @@ class Files:
         self.known: set = set()          # numbers OPENed or CLOSEd so far
         self.open_files: dict[int, object] = {}
         self.field_keys: dict[str, tuple[RandomFile, int, int]] = {}
+        self.closed_fields: dict[int, list] = {}    # the FIELDs of a closed number
 
     # -- names
     def path(self, name: str) -> Path:
@@ -215,6 +216,15 @@ class Files:
             if not 1 <= size <= 32767:
                 raise BasicError("FC")
             f = RandomFile(path, size)
+            # a FIELD's variables point into file n's buffer, which the next random
+            # OPEN of n uses again: they see its GETs without a new FIELD (measured,
+            # both: tests/corpus/x6_lof_big)
+            for field in self.closed_fields.pop(n, ()):
+                offset, width, key, _setter = field
+                if offset + width <= size:
+                    f.fields.append(field)
+                    if key is not None:
+                        self.field_keys[key] = (f, offset, width)
         self.open_files[n] = f
 
     def close(self, numbers) -> None:
@@ -227,6 +237,8 @@ class Files:
                 f.close()
             for key in [k for k, v in self.field_keys.items() if v[0] is f]:
                 del self.field_keys[key]
+            if f.mode == "R" and f.fields:
+                self.closed_fields[n] = f.fields
 
     def kill(self, name: str) -> None:
         path = self.path(name)
@@ -288,12 +300,19 @@ class Files:
 
     def lof(self, n) -> int:
         f = self.get(n, "IOR", "BN")
+        # CP/M's record count of the FCB's current extent (128 records each), not the
+        # file's: 200 records written are LOF 72, and 128 once OPENed again (measured,
+        # both: tests/corpus/x6_lof_big); a file being written counts the records on
+        # the disk so far (100 bytes printed: 0, x6_lof_seq_growth)
         if f.mode == "O":
-            # the records written to the disk so far (measured, both: 100 bytes
-            # printed are 0, 200 are 1: tests/corpus/x6_lof_seq_growth)
-            return len(f.data()) // RECORD
-        size = f.size if f.mode == "I" else len(f.data)
-        return -(-size // RECORD)
+            total = len(f.data()) // RECORD
+            at = total
+        elif f.mode == "I":
+            total, at = -(-f.size // RECORD), f.pos // RECORD
+        else:
+            total, at = -(-len(f.data) // RECORD), f.sector or 0
+        extent = min(at, max(total - 1, 0)) // 128
+        return max(0, min(128, total - extent * 128))
 
     def loc(self, n) -> int:
         f = self.get(n, "IOR", "BN")
