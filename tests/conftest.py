@@ -70,7 +70,8 @@ def expected_status(text: str, dialect: str) -> int:
     """The exit status ``retro run`` owes a real binary's console output ``text``: 1 when
     the run ended with an error message, else 0."""
     if dialect == "bascom":          # the message may wrap (WIDTH): join the lines
-        hits = len(re.findall(r" at (address [0-9A-F]{4}|line \d+)", text.replace("\n", "")))
+        hits = len(re.findall(r" at (address [0-9A-F]{4}|line \d+)| - No Line Number",
+                              text.replace("\n", "")))
         stops = len(re.findall(r"^STOP at address", text, re.M))
         return 1 if hits > stops else 0
     if any(not m.group(0).startswith("Break in") for m in MBASIC_ERROR.finditer(text)):

@@ -60,6 +60,9 @@ EXIT = {"end": 0, "input": 0, "error": 1, "usage": 2, "budget": 3, "warmboot": 4
         "unmodelled": 5, "break": 130, "internal": 70}   # 130: ^C (SIGINT), as shells count it
 
 
+# BASCOM: a RESUME NEXT past the last statement (its "Internal Error - No Line Number")
+NO_LINE = "no line number"
+
 # BASCOM: the stack's bottom after CLEAR, the start-up's return into CP/M (an entry
 # as a GOSUB's, no block's label)
 _CP_M_RETURN = -1
@@ -411,6 +414,8 @@ class Run:
 
     def _error_text(self, err: BasicError, line: int | None) -> str:
         msg = err.message(self.dialect)
+        if err.detail == NO_LINE:
+            return f"{msg} - No Line Number"
         if self.dialect == "mbasic":
             return f"{msg} in {line}" if line is not None else msg
         if self.compiled.switches & {"D", "E", "X"} and line is not None:
@@ -425,7 +430,7 @@ class Run:
             self.con.newline_if_needed()
         self.con.write(self._error_text(err, line))
         self.con.newline()
-        if self.dialect == "bascom":
+        if self.dialect == "bascom" and err.detail != NO_LINE:
             self.con.newline()          # and ends the program with its CRLF
         self.con.flush()
 
@@ -477,6 +482,12 @@ class Run:
         entries = self.compiled.stmt_entries
         k = self.resume_stmt + (1 if where == -2 else 0)
         if k >= len(entries):
+            if self.dialect == "bascom":
+                # no statement after the last: the runtime finds no line to go on at
+                # and stops, untrapped (measured: RESUME NEXT of an RE raised by the
+                # program's last statement, tests/corpus/b6_resnoerr)
+                self.in_trap = True
+                raise BasicError("IE", detail=NO_LINE)
             raise ProgramEnd()
         return entries[k][0]
 

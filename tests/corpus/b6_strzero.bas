@@ -1,0 +1,5 @@
+10 REM STRINGS WITH NUL AND COMPARISONS
+20 A$="A"+CHR$(0)+"B": B$="A"
+30 PRINT LEN(A$);A$>B$;A$=B$
+40 C$=CHR$(0): PRINT LEN(C$);C$="";C$>""
+50 PRINT "a"<"A";"Z"<"a";"10"<"9"
