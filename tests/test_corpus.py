@@ -71,6 +71,14 @@ KNOWN = {
                             "at 6a8969a, before main's CLEAR change (ff52c4d or near)",
     ("m6_bubbles", "bascom"): "BASCOM's string space: FRE(\"\") 37672 real, 37756 retro "
                               "(the compiled program's size, codesize.py's estimate)",
+    ("m6_killopen", "mbasic"): "CLOSE of a file KILLed while open: Disk full on retro's "
+                               "CP/M (where this was measured), which retro does not "
+                               "model: under cpm80 (file_kill_open) the same KILL "
+                               "leaves BASCOM's END silent, so which is CP/M 2.2's "
+                               "BDOS is not settled",
+    ("m6_killopen2", "bascom"): "BASCOM's END closing a file KILLed while open: Disk "
+                                "Full on retro's CP/M, nothing under cpm80 "
+                                "(file_kill_open); see m6_killopen",
     ("m6_frebisect", "bascom"): "BASCOM's string space: FRE(\"\") 37788 real, 37767 "
                                 "retro at the start (the compiled program's size, "
                                 "codesize.py's estimate)",
@@ -127,6 +135,7 @@ ADDRESS_OFF = {
     "m6_sci": "line",  # ours +3 bytes (EXP's overflow)
     "m6_tronerr": "line",  # ours +6 bytes
     "m6_clock": "line",  # ours +3 bytes
+    "m6_omstrarr": "line",  # ours -16 bytes
     "chain_files_closed": "chain",  # ours +6 bytes
     "err_fc_sqr_neg_print": "line",  # ours +3 bytes
     "err_tm_runtime": "deffn",  # ours -12 bytes

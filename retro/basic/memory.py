@@ -23,6 +23,11 @@ from ..numbers import fin
 from ..numbers.errors import Overflow
 
 EMPTY_FREE = 29763               # FRE(0) with no program (MBASIC's "Bytes free")
+# CLEAR ,top[,stack]: the top of BASIC's memory and the stack's bytes MBASIC starts with
+# (derived from FRE(0) after CLEAR ,40000 and CLEAR 100,38000,200: 15311 and 312 bytes
+# fewer; tests/corpus/m6_clearargs)
+MBASIC_TOP = 55311
+MBASIC_STACK = 512
 VALUE_BYTES = {"int": 2, "sng": 4, "dbl": 8, "str": 3}
 # the functions the cruncher codes as 0FFH and a second byte
 TWO_BYTE = frozenset("""LEFT$ RIGHT$ MID$ SGN INT ABS SQR RND SIN LOG EXP COS TAN ATN FRE

@@ -354,8 +354,10 @@ class Command(Stmt):
 
 @dataclass(slots=True)
 class NoOp(Stmt):
-    """A statement that does nothing here (CLEAR, WIDTH): kept for the clock."""
+    """A statement that does nothing here (CLEAR, WIDTH): kept for the clock.  CLEAR's
+    ``args``: its three expressions (None where left out)."""
     keyword: str
+    args: tuple = ()
 
 
 @dataclass(slots=True)

@@ -49,7 +49,19 @@ def _null(c, s: m.Null):
 def _noop(c, s: m.NoOp):
     charge(c, "other")
     if s.keyword == "CLEAR":
-        c.em.emit("CLEAR_()")
+        top, stack = (s.args[1:3] if s.args else (None, None))
+        if c.dialect == "mbasic" and (top is not None or stack is not None):
+            # MBASIC's CLEAR ,top,stack moves the top of memory and sizes the stack
+            code = [c.exprs.as_type(e, "sng") if e is not None else "None"
+                    for e in (top, stack)]
+            c.em.emit(f"CLEAR_({code[0]}, {code[1]})")
+        else:
+            if c.dialect == "bascom":
+                # BASCOM takes them as integers: CLEAR ,40000 is OV (m6_clearargs)
+                for e in s.args:
+                    if isinstance(e, m.Num):
+                        c.exprs.as_type(e, "int")
+            c.em.emit("CLEAR_()")
 
 
 def _command(c, s: m.Command):

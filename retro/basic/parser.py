@@ -405,8 +405,15 @@ class _ToModel(Transformer):
     def command_stmt(self, word, *_args):
         return m.Command(str(word.type))
 
-    def clear_stmt(self, *_a):
-        return m.NoOp("CLEAR")
+    def clear_stmt(self, _c, *items):
+        args: list = [None, None, None]
+        k = 0
+        for x in items:
+            if _is_tok(x, "COMMA"):
+                k += 1
+            elif x is not None:
+                args[k] = x
+        return m.NoOp("CLEAR", tuple(args))
 
     def null_stmt(self, _n, count):
         return m.Null(count)

@@ -131,6 +131,8 @@ class Run:
         self.files = files if files is not None else Files(drive, dialect)
         self.start = compiled.start_label   # where the run starts (CHAIN's line)
         self.source_text: str | None = None   # the BASIC text, for CHAIN MERGE
+        # MBASIC's CLEAR ,top,stack: memory.MBASIC_TOP and _STACK moved by mem_shift bytes
+        self.mem_top, self.mem_stack, self.mem_shift = memory.MBASIC_TOP, memory.MBASIC_STACK, 0
         self.pinned: dict[int, tuple] = {}     # VARPTR'd variables: address -> (name, type)
         self.while_depth: dict[int, int] = {}  # MBASIC: WHILE k -> the stack's depth there
         ns: dict = {}
@@ -537,8 +539,15 @@ class Run:
         for a in arrays:
             a.lo = base
 
-    def _clear(self) -> None:
-        """CLEAR: numbers 0, strings empty, arrays gone, files closed."""
+    def _clear(self, top=None, stack=None) -> None:
+        """CLEAR: numbers 0, strings empty, arrays gone, files closed.  MBASIC's
+        ``top`` and ``stack`` (CLEAR ,top,stack) move what FRE counts."""
+        if top is not None:
+            self.mem_top = int(top) & 0xFFFF
+        if stack is not None:
+            self.mem_stack = int(stack)
+        self.mem_shift = (self.mem_top - memory.MBASIC_TOP) + (memory.MBASIC_STACK
+                                                              - self.mem_stack)
         ns = self.ns
         for py, type_ in self.compiled.scalars.items():
             ns[py] = ZERO[type_]
@@ -666,7 +675,7 @@ class Run:
             self.strings.collect()
         if made is None:              # the variables the run has made so far
             made = sum(self.ns["MADE_"].values())
-        return float(memory.EMPTY_FREE - self.compiled.text_bytes - made
+        return float(memory.EMPTY_FREE + self.mem_shift - self.compiled.text_bytes - made
                      - arrays.MEMORY["used"] - self.strings.used)
 
     def _bascom_strings(self, compiled) -> None:
@@ -696,7 +705,7 @@ class Run:
                        if v and py not in fields and v not in literals)
 
         def room() -> int:
-            return fixed - arrays.MEMORY["used"] - strings.used
+            return fixed + self.mem_shift - arrays.MEMORY["used"] - strings.used
 
         def array_room(nbytes: int) -> bool:
             """Is there room for an array of ``nbytes`` (REASON: collect, then look again)?"""

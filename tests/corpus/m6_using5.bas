@@ -1,0 +1,8 @@
+10 A$="##.## "
+20 FOR I=1 TO 4: READ X: PRINT USING A$;X;: NEXT: PRINT
+30 PRINT USING "**$##.##";.5;-.5;1234.567
+40 PRINT USING "#.##^^^^ ";0;1;-1;9.999E+20
+50 PRINT USING "& and &";"this";"that"
+60 PRINT USING "TOTAL: $$#,###.##  (#)";12345.678;7
+70 PRINT USING "+.###";-.0005;.0005
+80 DATA 1.005,2.675,-0.125,99.995
