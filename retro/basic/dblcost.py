@@ -122,11 +122,44 @@ def add_features(a: Fraction, b: Fraction, sub: bool) -> dict[str, int]:
 
 def add_extra(a: Fraction, b: Fraction, sub: bool = False) -> int:
     """T-states of the double ``a + b`` beyond the profile's ``op.dbl.add`` (``b``
-    already negated for a subtract)."""
-    f = add_features(a, b, sub)
-    if not f:
+    already negated for a subtract): :func:`add_features`' counts times ``rt.DADD.*``,
+    worked out here without the dict (the run calls this for every double add)."""
+    if not a or not b:
         return 0
-    return sum(_ADD[k] * v for k, v in f.items() if v) - _ADD["base"]
+    A = _ADD
+    t = A["op-"] if sub else 0
+    na, ea, ma = _ddec(a)
+    nb, eb, mb = _ddec(b)
+    swap = ea < eb
+    if swap:
+        na, ea, ma, nb, eb, mb = nb, eb, mb, na, ea, ma
+    s = ea - eb
+    if s >= 57:
+        return t + A["out.swap" if swap else "out"] - A["base"]
+    t += A["byte"] * (s >> 3) + A["bit"] * (s & 7) + (A["swap"] if swap else 0)
+    shifted = (mb << 8) >> s
+    if na == nb:
+        x = (ma << 8) + shifted
+        if x >> 64:
+            t += A["carry"]
+            x >>= 1
+        unlike = 0
+    else:
+        unlike = 1
+        t += A["unlike"] + (A["unlike.op-"] if sub else 0) + (A["swap.unlike"] if swap else 0)
+        x = ((ma - (shifted >> 8)) << 8) | (shifted & 0xFF)
+        if x < 0:
+            t += A["neg"]
+            x = -x
+        if not x:
+            return t + A["cancel"]
+        k = 64 - x.bit_length()
+        if k:
+            t += A["norm"] + A["nbyte"] * (k >> 3) + A["nbit"] * (k & 7)
+            x <<= k
+    if x & 0x80:
+        t += A["round"] + (A["round.unlike"] if unlike else 0)
+    return t
 
 
 def timed_add(dadd, ns: dict, sub: bool = False):
