@@ -7,14 +7,15 @@ import re
 
 import pytest
 
-from retro.basic import bascomplan, exprcost, exprsite, sngcost
+from retro.basic import bascomplan, exprcost, exprsite
+from retro.basic import sngfn as sfn
 from retro.numbers.errors import MathError
 from retro.session import RunSpec, Session, SessionError
 
 
 def _run(text: str, typed: list[str]) -> tuple:
-    sngcost.fn_value_cost.cache_clear()          # no memo carried from the other way
-    sngcost.VALUES.clear()
+    sfn.fn_value_cost.cache_clear()          # no memo carried from the other way
+    sfn.VALUES.clear()
     exprcost._MEMO.clear()
     try:
         r = Session(RunSpec(text, inputs=typed, echo=True, plant="none", line_trace=True,

@@ -9,6 +9,8 @@ import pytest
 from conftest import REPO
 
 from retro.basic import sngcost as sc
+from retro.basic import sngfn as sfn
+from retro.basic import sngio as sio
 from retro.linetrace import _common, read_lines
 from retro.tools.fit_sngcost import MEASURED, PRINT_LINE, samples
 
@@ -27,11 +29,11 @@ def _model(statement: str, v: dict) -> int | None:
     if statement == "C=A/B":
         return sc.div_line(v["A"], v["B"])
     if statement == "C=A^B":
-        return sc.fn_value_cost("POW", v["A"], v["B"])[1] + sc.LINE1
+        return sfn.fn_value_cost("POW", v["A"], v["B"])[1] + sc.LINE1
     if statement.startswith("C=") and statement.endswith("(A)"):
-        return sc.fn_value_cost(statement[2:5], v["A"])[1] + sc.LINE1
+        return sfn.fn_value_cost(statement[2:5], v["A"])[1] + sc.LINE1
     if statement == "PRINT A":
-        return sc.print_number(v["A"]) + PRINT_LINE
+        return sio.print_number(v["A"]) + PRINT_LINE
     if statement == "A=Z%":
         return sc.csng(v["Z%"]) + sc.LINE1
     if statement == "Z%=A":
@@ -266,7 +268,7 @@ def test_trident2_shapes_within_one_percent(shape_lines, source):
 
 def test_a_costed_function_leaves_the_raw_functions_value():
     """The compiled code's raw SIN ... ^ read the value a costed run of the same argument
-    left (sngcost.VALUES): it is what the raw function computes; a run with a fault (EXP's
+    left (sngfn.VALUES): it is what the raw function computes; a run with a fault (EXP's
     overflow, LOG of a negative) leaves none, so the raw function computes and raises."""
     import random
 
@@ -279,34 +281,34 @@ def test_a_costed_function_leaves_the_raw_functions_value():
         name = r.choice(sorted(raw))
         args = tuple(mathfn.frcsng(r.choice((1, -1)) * r.uniform(.5, 1) * 2.0 ** r.randint(-30, 8))
                      for _ in range(2 if name == "POW" else 1))
-        sc.VALUES.clear()
-        sc.fn_value_cost.cache_clear()
-        sc.fn_value_cost(name, *args)
-        if (name, *args) in sc.VALUES:
+        sfn.VALUES.clear()
+        sfn.fn_value_cost.cache_clear()
+        sfn.fn_value_cost(name, *args)
+        if (name, *args) in sfn.VALUES:
             hits += 1
-            assert sc.VALUES[(name, *args)] == raw[name](*args), (name, args)
+            assert sfn.VALUES[(name, *args)] == raw[name](*args), (name, args)
     assert hits > 2000
     for name, args in (("EXP", (100.0,)), ("LOG", (-1.0,)), ("POW", (0.0, -1.0))):
-        sc.VALUES.clear()
-        sc.fn_value_cost.cache_clear()
-        sc.fn_value_cost(name, *args)
-        assert not sc.VALUES
+        sfn.VALUES.clear()
+        sfn.fn_value_cost.cache_clear()
+        sfn.fn_value_cost(name, *args)
+        assert not sfn.VALUES
         with pytest.raises(errors.MathError):
             raw[name](*args)
-    shared = sc.shared_functions({k: raw[n] for n, k in sc._SHARED.items()})
-    sc.VALUES[("SIN", 1.0)] = 0.25                  # read, not computed
+    shared = sfn.shared_functions({k: raw[n] for n, k in sfn._SHARED.items()})
+    sfn.VALUES[("SIN", 1.0)] = 0.25                  # read, not computed
     try:
         assert shared["RSIN"](1.0) == 0.25 and shared["RSIN"](2.0) == mathb.ssin(2.0)
     finally:
-        sc.VALUES.clear()
+        sfn.VALUES.clear()
     assert shared["EXP"] is shared["REXP"]
 
 
 def test_the_routines_int_and_path_as_the_feature_forms():
     """fn_value_cost's INT and path written out: the feature forms' numbers."""
     for whole in (None, 0, 0.0, 1.0, -1.0, 7.0, -300.0, 65535.0):
-        assert sc._int_cost(whole) == sc._dot(sc._INT, sc.int_features(whole))
-    run = sc._Costed()
+        assert sfn._int_cost(whole) == sc._dot(sfn._INT, sfn.int_features(whole))
+    run = sfn._Costed()
     for na, ns, nm, nd in ((0, 0, 0, 0), (3, 0, 5, 0), (1, 2, 3, 4), (0, 12, 0, 1)):
         run.na, run.ns, run.nm, run.nd = na, ns, nm, nd
         assert run.path() == "".join(f"{k}{v}" for k, v in

@@ -7,6 +7,7 @@ import random
 
 from retro.basic import sngcost as sc
 from retro.basic import sngfast
+from retro.basic import sngfn as sfn
 from retro.numbers import mathb, mathfn, mbf
 
 
@@ -47,13 +48,13 @@ def test_the_one_pass_add_is_the_two_steps():
 
 def _reference_poly(x, coeffs):
     """sngcost's costed POLY without the one pass."""
-    run = sc._Costed()
-    saved = sc._fast_poly
-    sc._fast_poly = lambda x, c: None
+    run = sfn._Costed()
+    saved = sfn._fast_poly
+    sfn._fast_poly = lambda x, c: None
     try:
         value = run.poly(x, coeffs)
     finally:
-        sc._fast_poly = saved
+        sfn._fast_poly = saved
     return value, run.t + 2 * (len(coeffs) - 1) * sc.LINE2, run.fault
 
 

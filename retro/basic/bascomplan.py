@@ -30,7 +30,7 @@ oracle: ``tools/probe_specs/issue19_plans.py``, ``bascom_expr_lines.csv``).  The
 from __future__ import annotations
 
 from ..numbers import mbf
-from . import sngcost
+from . import sngcost, sngfn
 from .timing import load
 
 _P = load("bascom")
@@ -324,7 +324,7 @@ def op(op, fac, reg):
     (fac the FAC's operand: the multiply's looped one, the add's accumulator) less the
     store."""
     if op == "pow":
-        v, t = sngcost.fn_value_cost("POW", fac, reg)
+        v, t = sngfn.fn_value_cost("POW", fac, reg)
         return v, t + _FN_LEAF
     if op == "div" and not reg:
         return 0.0, 0
@@ -379,7 +379,7 @@ def run(steps, args) -> tuple[float, int]:
             t += G["NEG"]
         elif kind == "FN":
             x = fac if s[2] is None else _arg(s[2], args, temps)
-            fac, c = sngcost.fn_value_cost(s[1], x)
+            fac, c = sngfn.fn_value_cost(s[1], x)
             t += c + _FN_LEAF + (G["FN.fac"] if s[2] is None else
                                  G["FN.t"] if s[2][0] == "t" else 0)
         else:                                   # ABS of the FAC

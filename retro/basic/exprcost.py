@@ -16,7 +16,7 @@ from __future__ import annotations
 import math
 
 from ..numbers import errors, mbf
-from . import bascomplan, sngcost
+from . import bascomplan, sngcost, sngfn, sngio
 from .console import ZONE
 from .lazymodel import model as m
 from .names import CLOCK
@@ -97,12 +97,12 @@ class Costs:
 
     @staticmethod
     def pow(p, q):
-        v, t = sngcost.fn_value_cost("POW", p[0], q[0])
+        v, t = sngfn.fn_value_cost("POW", p[0], q[0])
         return v, p[1] + q[1] + t
 
     @staticmethod
     def fn(name, p):
-        v, t = sngcost.fn_value_cost(name, p[0])
+        v, t = sngfn.fn_value_cost(name, p[0])
         return v, p[1] + t
 
     @staticmethod
@@ -145,7 +145,7 @@ class Costs:
     @staticmethod
     def printed(p) -> int:
         """A PRINT item's T-states for the single in ``p``."""
-        return p[1] + sngcost.print_number(p[0])
+        return p[1] + sngio.print_number(p[0])
 
 
 _SITES: dict = {}
@@ -159,13 +159,13 @@ class Fallback(errors.MathError):
     """A costed expression's one evaluation cannot stand for the two: redo it as two."""
 
 
-_fn_value_cost = sngcost.fn_value_cost
+_fn_value_cost = sngfn.fn_value_cost
 _copysign = math.copysign
 
 
 def fn_both(name: str, raw, x: float) -> tuple[float, int]:
     """(the value, T-states) of the single function ``name`` of ``x``: the costed run's
-    (sngcost.fn_value_cost), which must be the value code's ``raw(x)``."""
+    (sngfn.fn_value_cost), which must be the value code's ``raw(x)``."""
     v, t = _fn_value_cost(name, x)
     w = raw(x)
     if w != v or (not w and _copysign(1.0, w) != _copysign(1.0, v)):
@@ -494,7 +494,7 @@ def terms(c, e) -> tuple[int, list[str]]:
 
 def charge_print_item(c, item, static: int) -> bool:
     """A PRINT item charged as the runtime spends it (True), else False: a string
-    literal by its characters, a single by its value (sngcost.print_number).
+    literal by its characters, a single by its value (sngio.print_number).
     ``static``: the item's expression as the profile charges it (its loads)."""
     if c.dialect != "bascom":
         return False

@@ -40,6 +40,7 @@ only), not FOR/NEXT: see there.
 
 from __future__ import annotations
 
+from ..hardware import data_rows
 from ..numbers.mbf import cint_s, sng_from_bytes, sng_to_bytes
 
 __all__ = ["for_setup_cost", "next_cost", "next_cost_sng_step1", "next_cost_int_step1",
@@ -56,90 +57,95 @@ _from_mbf = sng_from_bytes          # (lo, mo, ho+sign, exponent) -> the single
 
 
 # --------------------------------------------------------------------------- 8080 paths
-# Costs exclude the CALL into the routine; sub-routine bodies include their RET.
-_MOVFR = 60          # XCHG SHLD MOV MOV SHLD XCHG RET
-_SWAP = 239          # CMA INR XCHG, CALL PUSHF(108), XCHG, CALL MOVFR, POP B, POP D
-_UNPACK = 104
+# Costs exclude the CALL into the routine; sub-routine bodies include their RET.  FADD's
+# steps are data (retro/data/fadd_8080.csv, each with its instructions).
+FADD = {r["step"]: int(r["tstates"]) for r in data_rows("fadd_8080.csv")}
+_MOVFR = FADD["movfr"]
+_SWAP = FADD["swap"]
+_UNPACK = FADD["unpack"]
 _SIGN = {1: 70, -1: 61, 0: 28}   # SIGN body: positive / negative / zero FAC
 
 
 def _shiftr(n: int, c: int, d: int, e: int, fast: bool):
     """SHIFTR of c,d,e right by n into the rounding byte b -> (T, c, d, e, b)."""
-    t, b = 7, 0                                  # MVI B,0
+    f = FADD
+    t, b = f["shiftr.entry"], 0                  # MVI B,0
     while n >= 8:                                # SUI/JC + MOV B,E/E,D/D,C MVI C,0 JMP
-        t += 49
+        t += f["shiftr.byte"]
         b, e, d, c = e, d, c, 0
         n -= 8
-    t += 29                                      # SUI JC ADI MOV L,A
+    t += f["shiftr.bits"]                        # SUI JC ADI MOV L,A
     left = n
     if fast:
-        t += 23                                  # MOV A,D ORA E ORA B JNZ
+        t += f["shiftr.fast.test"]               # MOV A,D ORA E ORA B JNZ
         if not (d or e or b):
-            t += 5
+            t += f["shiftr.fast.take"]
             while True:
                 if not left:
-                    return t + 16, c, d, e, b   # DCR L, RZ taken
+                    return t + f["shiftr.fast.done"], c, d, e, b   # DCR L, RZ taken
                 left -= 1
                 cy, c = c & 1, c >> 1
-                t += 29                          # DCR RZ RAR MOV JNC
+                t += f["shiftr.fast.bit"]        # DCR RZ RAR MOV JNC
                 if cy:                           # a one fell out: JMP SHFTC, go on slowly
                     d, e, b = 0x80 | (d >> 1), ((d & 1) << 7) | (e >> 1), \
                         ((e & 1) << 7) | (b >> 1)
-                    t += 62
+                    t += f["shiftr.fast.out"]
                     break
-    t += 80 * left + 20                          # 80 T per bit, XRA DCR RZ to finish
+    t += f["shiftr.bit"] * left + f["shiftr.end"]   # per bit, XRA DCR RZ to finish
     v = ((c << 24) | (d << 16) | (e << 8) | b) >> left
     return t, v >> 24, (v >> 16) & 0xFF, (v >> 8) & 0xFF, v & 0xFF
 
 
 def _fadd(arg, fac, fast: bool):
     """FADD: FAC := arg (registers) + FAC -> (T, result bytes)."""
-    t = 14                                       # MOV A,B ORA A RZ
+    f = FADD
+    t = f["reg.test"]                            # MOV A,B ORA A RZ
     if not arg[3]:
-        return t + 6, fac
-    t += 27                                      # LDA FAC ORA A JZ
+        return t + f["reg.zero"], fac
+    t += f["fac.test"]                           # LDA FAC ORA A JZ
     if not fac[3]:
         return t + _MOVFR, arg
-    t += 14                                      # SUB B JNC
+    t += f["compare"]                            # SUB B JNC
     if fac[3] < arg[3]:
         t += _SWAP
         arg, fac = fac, arg
     n = fac[3] - arg[3]
-    t += 7                                       # CPI 25
+    t += f["range"]                              # CPI 25
     if n >= 25:
-        return t + 11, fac
-    t += 5 + 11 + 17 + _UNPACK + 5 + 10 + 17     # RNC PUSH CALL UNPACK MOV POP CALL SHIFTR
+        return t + f["far"], fac
+    t += f["call.shiftr"] + _UNPACK              # RNC PUSH CALL UNPACK MOV POP CALL SHIFTR
     exp = fac[3]
     neg = bool(fac[2] & 0x80)
     ts, c, d, e, b = _shiftr(n, arg[2] | 0x80, arg[1], arg[0], fast)
-    t += ts + 29                                 # MOV ORA LXI JP
+    t += ts + f["signs"]                         # MOV ORA LXI JP
     big = ((fac[2] | 0x80) << 16) | (fac[1] << 8) | fac[0]
     if (arg[2] ^ fac[2]) & 0x80 == 0:            # like signs: FADDA
-        t += 95
+        t += f["like.add"]
         s = big + ((c << 16) | (d << 8) | e)
         if s >> 24:                              # carry: bump exponent, SHRADD one
-            t += 140
+            t += f["like.carry"]
             exp += 1
             b = ((s & 1) << 7) | (b >> 1)
             s >>= 1
         c, d, e = s >> 16, (s >> 8) & 0xFF, s & 0xFF
     else:                                        # FADD3 then NORMAL
-        t += 71
+        t += f["unlike.sub"]
         r = (big << 8) - ((c << 24) | (d << 16) | (e << 8) | b)
         if r < 0:
-            t += 17 + 98                         # CC NEGR taken
+            t += f["unlike.negr"]                # CC NEGR taken
             r, neg = -r, not neg
         else:
-            t += 11
-        t, exp, r = _normal(t + 14, exp, r & 0xFFFFFFFF)
+            t += f["unlike.pos"]
+        t, exp, r = _normal(t + f["normal.entry"], exp, r & 0xFFFFFFFF)
         if r is None:
             return t, (0, 0, 0, 0)
         c, d, e, b = r >> 24, (r >> 16) & 0xFF, (r >> 8) & 0xFF, r & 0xFF
-    t += 135                                     # ROUND + MOVFR, no round-up
+    t += f["round"]                              # ROUND + MOVFR, no round-up
     if b & 0x80:                                 # CM ROUNDA taken
-        t += 11
+        t += f["round.up"]
         m = ((c << 16) | (d << 8) | e) + 1
-        t += 11 if e != 0xFF else 21 if d != 0xFF else 31 if c != 0xFF else 53
+        t += (f["round.carry1"] if e != 0xFF else f["round.carry2"] if d != 0xFF else
+              f["round.carry3"] if c != 0xFF else f["round.carry4"])
         if m >> 24:
             m, exp = 0x800000, exp + 1
         c, d, e = m >> 16, (m >> 8) & 0xFF, m & 0xFF
@@ -148,36 +154,38 @@ def _fadd(arg, fac, fast: bool):
 
 def _normal(t: int, exp: int, r: int):
     """NORMAL on the 32-bit c,d,e,b -> (T, exponent, r or None for zero)."""
+    f = FADD
     sh = 0
     while True:                                  # NORM1: whole zero bytes first
-        t += 24
+        t += f["normal.byte.test"]
         if r >> 24:
             break
-        t += 49
+        t += f["normal.byte"]
         r = (r << 8) & 0xFFFFFFFF
         sh -= 8
         if sh == -32:
-            return t + 27, 0, None
+            return t + f["normal.zero"], 0, None
     while not r & 0x80000000:                    # NORM3 JP NORM2
-        t += 33
+        t += f["normal.bit.test"]
         if not r & 0xFFFFFF:                     # small int: only c is set
             c = r >> 24
             k = 8 - c.bit_length()
-            t += 5 + 19 * (k + 1) + 24
+            t += (f["normal.small"] + f["normal.small.bit"] * (k + 1) +
+                  f["normal.small.end"])
             sh -= k
             r = ((c << k) << 24) | (r & 0xFFFFFF)
             break
-        t += 43
+        t += f["normal.bit"]
         sh -= 1
         r = (r << 1) & 0xFFFFFFFF
     else:
-        t += 10
-    t += 29                                      # NORM3A
+        t += f["normal.end"]
+    t += f["normal.done"]                        # NORM3A
     if sh:
-        t += 44
+        t += f["normal.exp"]
         exp += sh
         if exp <= 0:
-            return t + 27, 0, None
+            return t + f["normal.zero"], 0, None
     return t, exp, r
 
 

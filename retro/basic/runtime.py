@@ -193,18 +193,18 @@ class Run:
         else:
             self._bascom_strings(compiled)
         if dialect == "bascom" and not plain:   # value-dependent IF costs (bascomcost.py)
-            from . import bascomcost, sngcost
+            from . import bascomcost, sngcost, sngio
             from .exprcost import SC, one_pass_names
             ns.update(one_pass_names())
             ns.update(CINA_=bascomcost.cina, SCJ_=bascomcost.sng_compare_jump, SC_=SC,
                       SCL_=bascomcost.sng_less_jump, FORX_=bascomcost.for_entry,
                       CSNG_=sngcost.csng, CINT_=sngcost.cint,
-                      STRCMP_=sngcost.string_compare)
+                      STRCMP_=sngio.string_compare)
         self.line_starts: list[tuple[int, int]] = []    # (T-state, line): --line-trace
         ns["LT_"] = lambda line, t, starts=self.line_starts: starts.append((t, line))
         if dialect == "bascom" and not plain:
             from ..numbers import dmathb
-            from . import dblcost
+            from . import dblcost, sngfn
             # BASLIB's double math: it shares the run's doubles (their extension byte)
             doubles = ns["RDDIV"].__self__
             # each divide's cost by its quotient (dblcost.py); the math functions'
@@ -229,7 +229,7 @@ class Run:
                       F_MID_S=ops.f_mid_bascom, F_ABS=ops.f_abs_bascom,
                       # BASCOM: an EXP overflow, a 0^-1 stop the program
                       EXP=ns["REXP"], POW=ns["RPOW"])
-            ns.update(sngcost.shared_functions(ns))     # a value the costing computed
+            ns.update(sngfn.shared_functions(ns))     # a value the costing computed
         if dialect == "bascom" and "T" in compiled.switches:
             ns.update(TO_I=ops.to_i_floor, F_CINT=ops.to_i_floor)   # /T: INT, not rounding
         if dialect == "bascom" and "D" in compiled.switches:
@@ -869,8 +869,8 @@ class Run:
             if line_input:
                 return (text,)
             if self.dialect == "bascom":     # the runtime reads the line by its text
-                from . import sngcost
-                self.ns[CLOCK] += sngcost.input_line(text, types)
+                from . import sngio
+                self.ns[CLOCK] += sngio.input_line(text, types)
             try:
                 return parse_input(text, types, self.dialect == "bascom")
             except ValueError:

@@ -1,14 +1,16 @@
-"""BASCOM's single add and multiply with their cost, value and T-states in one pass.
+"""BASCOM's single add and multiply walked on the mantissas: their value and T-states.
 
-sngcost.py charges an operation by recomputing the runtime's path from the operands
-after the core's arithmetic (``mbf.sadd``) has given the value: FADD's cost walks the
-aligned mantissas, the shift and NORMAL that make the sum anyway.  Here the same walk
-also rounds the sum (FADD's ROUND), so one pass over the 24-bit mantissas gives both,
-and POLY runs on (sign, exponent, mantissa) triples from one coefficient to the next
-without a float between.  Only the common case is done here: both operands non-zero singles
-and every exponent far inside the range (no fault, no flush to zero); anything else
-returns ``None`` and the caller takes sngcost's two steps.  tests/test_sngfast.py
-checks both against sngcost's forms on random singles.
+FADD's T-states by path are loopcost's (``loopcost.FADD``, from retro/data/fadd_8080.csv:
+the listing's steps counted with the 8080 datasheet); here they are walked on (sign,
+exponent, 24-bit mantissa) triples, the path BASCOM's runtime takes (no fast shift):
+:func:`fadd` aligns, adds or subtracts, normalises and rounds in one pass, so it gives
+the sum and its cost together, and :func:`fmul` does the same for FMULT with the fitted
+constants (``rt.FMUL.*``).  sngcost._add_fast and _mul_fast charge an operation whose
+value the core's arithmetic gave by these walks, and :func:`add` and :func:`poly` (POLY,
+``acc = c + x*acc``) take value and cost from them at once, for non-zero singles far
+inside the range (anything else returns ``None`` and the caller takes sngcost's two
+steps).  tests/test_sngfast.py checks them against the core's arithmetic and sngcost's
+feature forms on random singles.
 
 The fitted constants are sngcost's; :func:`bind` takes them (sngcost._refresh calls it).
 """
@@ -17,18 +19,45 @@ from __future__ import annotations
 
 from math import frexp, ldexp
 
+from .loopcost import FADD as _F
+
 _C: dict = {}
+
+# FADD's steps summed as the walk meets them (BASCOM: no fast shift); ENTRY and SWAP
+# go into sngcost's path glue (_A_PATH2)
+ENTRY = _F["reg.test"] + _F["fac.test"] + _F["compare"]          # both non-zero
+SWAP = _F["swap"]
+_FAR = _F["range"] + _F["far"]                                      # shifted out whole
+# the alignment (CPI 25, RNC PUSH CALL UNPACK ... CALL SHIFTR, SHIFTR, MOV ORA LXI JP)
+_ALIGN7 = tuple(_F["range"] + _F["call.shiftr"] + _F["unpack"] + _F["shiftr.entry"] +
+                _F["shiftr.byte"] * (n >> 3) + _F["shiftr.bits"] + _F["shiftr.bit"] * (n & 7) +
+                _F["shiftr.end"] + _F["signs"] for n in range(25))
+_LIKE0 = _F["like.add"] + _F["round"]
+_LIKE1 = _LIKE0 + _F["like.carry"]
+_NORM_IN = _F["normal.entry"] + _F["normal.byte.test"]
+_UNLIKE_NEG = _F["unlike.sub"] + _F["unlike.negr"] + _NORM_IN
+_UNLIKE_POS = _F["unlike.sub"] + _F["unlike.pos"] + _NORM_IN
+_ZBYTE = _F["normal.byte"] + _F["normal.byte.test"]                 # a whole zero byte
+_ZERO4 = _F["normal.zero"] - _F["normal.byte.test"]                 # the fourth: zero
+_BIT = _F["normal.bit.test"] + _F["normal.bit"]
+_NEND = _F["normal.end"]
+_DONE = _F["normal.done"] + _F["round"]
+_DONE_SH = _DONE + _F["normal.exp"]
+_BTEST, _BSHIFT = _F["normal.bit.test"], _F["normal.bit"]
+_SMALL, _SMALL_BIT, _SMALL_END = _F["normal.small"], _F["normal.small.bit"], \
+    _F["normal.small.end"]
+_R1, _R2, _R3, _R4 = (_F["round.up"] + _F[f"round.carry{k}"] for k in (1, 2, 3, 4))
 
 
 def bind(ns: dict) -> None:
     """Take the cost constants from sngcost's namespace ``ns`` (after each refit)."""
-    global _A_PATH2, _A_SUB, _A_NORM, _A_SHIFTED, _A_ZBYTE, _ALIGN7, _LIKE, _UNLIKE
+    global _A_PATH2, _A_SUB, _A_NORM, _A_SHIFTED, _A_ZBYTE, _LIKE, _UNLIKE
     global _M_BYTE, _M_BYTE2, _M_BYTE3, _M_BIT, _M_NORM, _M_ROUND, _M_NEG, _M_LEFTNEG
     _A_PATH2, _A_SUB, _A_NORM = ns["_A_PATH2"], ns["_A_SUB"], ns["_A_NORM"]
     # the path's glue by the swap, then by the result's sign (an index, not a key)
     _LIKE = tuple((_A_PATH2[False, w, False], _A_PATH2[False, w, True]) for w in (0, 1))
     _UNLIKE = tuple((_A_PATH2[True, w, False], _A_PATH2[True, w, True]) for w in (0, 1))
-    _A_SHIFTED, _A_ZBYTE, _ALIGN7 = ns["_A_SHIFTED"], ns["_A_ZBYTE"], ns["_ALIGN7"]
+    _A_SHIFTED, _A_ZBYTE = ns["_A_SHIFTED"], ns["_A_ZBYTE"]
     _M_BYTE, _M_BYTE2, _M_BYTE3, _M_BIT = ns["_M_BYTE"], ns["_M_BYTE2"], ns["_M_BYTE3"], \
         ns["_M_BIT"]
     _M_NORM, _M_ROUND, _M_NEG, _M_LEFTNEG = ns["_M_NORM"], ns["_M_ROUND"], ns["_M_NEG"], \
@@ -39,29 +68,30 @@ def bind(ns: dict) -> None:
 _LO, _HI = -100, 100        # exponents (frexp's) where nothing can overflow or flush
 
 
-def _fadd(rn, re_, rm, fn, fe, fm):
-    """FADD of the register operand (sign, exponent, 24-bit mantissa) and the FAC's:
-    (sign, exponent, mantissa, T-states less the subtract's), or None off the common
-    path (a cancellation, NORMAL's byte-wise finish)."""
-    unlike = rn != fn
-    if fe < re_:
-        path = (_UNLIKE if unlike else _LIKE)[1]
+def fadd(rn, re_, rm, fn, fe, fm, finish: bool = False):
+    """FADD of the register operand (sign, exponent, 24-bit mantissa) and the FAC's,
+    both non-zero: (sign, exponent, mantissa, T-states, the larger operand's exponent,
+    swapped), the T-states with the alignment, the add and ROUND but neither the entry
+    and swap nor NORMAL's exponent glue (sngcost's fitted ``_A_PATH2``, ``_A_NORM``).
+    None for a cancellation and, unless ``finish``, for NORMAL's byte-wise finish; with
+    ``finish`` that path's T-states are walked too (its value is not the sum's then)."""
+    swapped = fe < re_
+    if swapped:
         rn, re_, rm, fn, fe, fm = fn, fe, fm, rn, re_, rm
-    else:
-        path = (_UNLIKE if unlike else _LIKE)[0]
     n = fe - re_
     if n >= 25:
-        return fn, fe, fm, path[fn] + 18
+        return fn, fe, fm, _FAR, fe, swapped
+    t = _ALIGN7[n]
     v = (rm << 8) >> n                          # c,d,e and the rounding byte b
-    if not unlike:
+    if rn == fn:
         s = fm + (v >> 8)
         if s >> 24:
-            t = 95 + 140 + 135
+            t += _LIKE1
             b = ((s & 1) << 7) | (v & 0xFE) >> 1
             m = s >> 1
             e = fe + 1
         else:
-            t = 95 + 135
+            t += _LIKE0
             b = v & 0xFF
             m = s
             e = fe
@@ -70,46 +100,100 @@ def _fadd(rn, re_, rm, fn, fe, fm):
         w = (fm << 8) - v
         neg = fn
         if w < 0:
-            t = 71 + 115 + 14 + 24
+            t += _UNLIKE_NEG
             w = -w
             neg = not neg
         elif w:
-            t = 71 + 11 + 14 + 24
+            t += _UNLIKE_POS
         else:
             return None                         # cancellation
         sh = 0
         while not w >> 24:
-            t += 73
+            t += _ZBYTE
             w = (w << 8) & 0xFFFFFFFF
             sh -= 8
         k = 32 - w.bit_length()
         if k and not w & ((1 << (25 - k)) - 1):
-            return None                         # NORMAL's byte-wise finish
-        t += 76 * k + 10 + (_A_ZBYTE if sh == -8 else 0)
-        sh -= k
-        w = (w << k) & 0xFFFFFFFF
-        t += 29 + 44 + 135 if sh else 29 + 135
+            if not finish:
+                return None                     # NORMAL's byte-wise finish
+            small = False
+            while not w & 0x80000000:
+                t += _BTEST
+                if not w & 0xFFFFFF:
+                    j = 8 - (w >> 24).bit_length()
+                    t += _SMALL + _SMALL_BIT * (j + 1) + _SMALL_END
+                    sh -= j
+                    w = ((w >> 24) << j) << 24
+                    small = True
+                    break
+                t += _BSHIFT
+                sh -= 1
+                w = (w << 1) & 0xFFFFFFFF
+            if not small:
+                t += _NEND
+        else:
+            t += _BIT * k + _NEND + (_A_ZBYTE if sh == -8 else 0)
+            sh -= k
+            w = (w << k) & 0xFFFFFFFF
+        t += _DONE_SH if sh else _DONE
         b = w & 0xFF
         m = w >> 8
         e = fe + sh
     if b & 0x80:                                # ROUND, by the bytes the carry runs over
         if m & 0xFF != 0xFF:
-            t += 22
+            t += _R1
         elif m & 0xFF00 != 0xFF00:
-            t += 32
+            t += _R2
         elif m & 0xFF0000 != 0xFF0000:
-            t += 42
+            t += _R3
         else:
-            t += 64
+            t += _R4
         m += 1
         if m >> 24:
             m = 0x800000
             e += 1
-    if unlike:
-        shift = fe - e
-        if shift > 0:
-            t += _A_NORM * shift + _A_SHIFTED
-    return neg, e, m, t + path[neg] + _ALIGN7[n]
+    return neg, e, m, t, fe, swapped
+
+
+def fmul(an, ae, am, xn, xe, xm):
+    """FMULT of the left operand (sign, exponent, 24-bit mantissa: the one whose bytes
+    are looped over) and the right one, both non-zero: (sign, exponent, mantissa,
+    T-states as sngcost charges it, before LINE2)."""
+    p = am * xm
+    t = (_M_BYTE3 if am & 0xFF else _M_BYTE2) + _M_BIT * am.bit_count()
+    if not am & 0xFF00:
+        t -= _M_BYTE
+    if p < 0x800000000000:
+        t += _M_NORM
+        pm = p >> 23
+        pe = ae + xe - 1
+        g = (p >> 22) & 1
+    else:
+        pm = p >> 24
+        pe = ae + xe
+        g = (p >> 23) & 1
+    if g:
+        t += _M_ROUND
+        pm += 1
+        if pm >> 24:
+            pm = 0x800000
+            pe += 1
+    if an:
+        t += _M_LEFTNEG
+        if not xn:
+            t += _M_NEG
+    elif xn:
+        t += _M_NEG
+    return an != xn, pe, pm, t
+
+
+def _glued(rn, fn, got) -> int:
+    """A walk's T-states with FADD's entry, swap and NORMAL's exponent glue."""
+    neg, e, _, t, top, swapped = got
+    t += ((_UNLIKE if rn != fn else _LIKE)[swapped])[neg]
+    if rn != fn and top > e:
+        t += _A_NORM * (top - e) + _A_SHIFTED
+    return t
 
 
 def add(reg: float, fac: float, sub: bool = False):
@@ -128,13 +212,14 @@ def add(reg: float, fac: float, sub: bool = False):
     rm, fm = int(rx), int(fx)
     if rm != rx or fm != fx:
         return None                             # not singles (24 bits)
-    got = _fadd(rn, re_, rm, fn, fe, fm)
+    got = fadd(rn, re_, rm, fn, fe, fm)
     if got is None:
         return None
-    neg, e, m, t = got
+    neg, e, m = got[:3]
     if not _LO < e < _HI:
         return None
     r = ldexp(m, e - 24)
+    t = _glued(rn, fn, got)
     return (-r if neg else r), (t + _A_SUB if sub else t)
 
 
@@ -173,107 +258,17 @@ def poly(x: float, coeffs: tuple):
     t = 0
     for i in range(1, len(tab)):
         # the multiply, acc the left operand (its bytes looped over), x the right
-        p = am * xm
-        t += (_M_BYTE3 if am & 0xFF else _M_BYTE2) + _M_BIT * am.bit_count()
-        if not am & 0xFF00:
-            t -= _M_BYTE
-        if p < 0x800000000000:
-            t += _M_NORM
-            pm = p >> 23
-            pe = ae + xe - 1
-            g = (p >> 22) & 1
-        else:
-            pm = p >> 24
-            pe = ae + xe
-            g = (p >> 23) & 1
-        if g:
-            t += _M_ROUND
-            pm += 1
-            if pm >> 24:
-                pm = 0x800000
-                pe += 1
-        if an:
-            t += _M_LEFTNEG
-            if not xneg:
-                t += _M_NEG
-        elif xneg:
-            t += _M_NEG
+        pn, pe, pm, c = fmul(an, ae, am, xneg, xe, xm)
         if not _LO < pe < _HI:
             return None
-        # the add, the coefficient in the registers: _fadd written out (a call and a
-        # tuple less per step)
+        # the add, the coefficient in the registers
         cn, ce, cm = tab[i]
-        pn = an != xneg
-        unlike = cn != pn
-        if pe < ce:
-            path = (_UNLIKE if unlike else _LIKE)[1]
-            rm, n, fn, fe, fm = pm, ce - pe, cn, ce, cm
-        else:
-            path = (_UNLIKE if unlike else _LIKE)[0]
-            rm, n, fn, fe, fm = cm, pe - ce, pn, pe, pm
-        if n >= 25:
-            t += path[fn] + 18
-            an, ae, am = fn, fe, fm
-            continue
-        v = (rm << 8) >> n
-        if not unlike:
-            s = fm + (v >> 8)
-            if s >> 24:
-                t += 95 + 140 + 135
-                b = ((s & 1) << 7) | (v & 0xFE) >> 1
-                m = s >> 1
-                e = fe + 1
-            else:
-                t += 95 + 135
-                b = v & 0xFF
-                m = s
-                e = fe
-            neg = fn
-        else:
-            w = (fm << 8) - v
-            neg = fn
-            if w < 0:
-                t += 71 + 115 + 14 + 24
-                w = -w
-                neg = not neg
-            elif w:
-                t += 71 + 11 + 14 + 24
-            else:
-                return None                     # cancellation
-            sh = 0
-            while not w >> 24:
-                t += 73
-                w = (w << 8) & 0xFFFFFFFF
-                sh -= 8
-            k = 32 - w.bit_length()
-            if k and not w & ((1 << (25 - k)) - 1):
-                return None                     # NORMAL's byte-wise finish
-            t += 76 * k + 10 + (_A_ZBYTE if sh == -8 else 0)
-            sh -= k
-            w = (w << k) & 0xFFFFFFFF
-            t += 29 + 44 + 135 if sh else 29 + 135
-            b = w & 0xFF
-            m = w >> 8
-            e = fe + sh
-        if b & 0x80:
-            if m & 0xFF != 0xFF:
-                t += 22
-            elif m & 0xFF00 != 0xFF00:
-                t += 32
-            elif m & 0xFF0000 != 0xFF0000:
-                t += 42
-            else:
-                t += 64
-            m += 1
-            if m >> 24:
-                m = 0x800000
-                e += 1
-        if unlike and fe > e:
-            t += _A_NORM * (fe - e) + _A_SHIFTED
-        t += path[neg] + _ALIGN7[n]
-        an, ae, am = neg, e, m
+        got = fadd(cn, ce, cm, pn, pe, pm)
+        if got is None:
+            return None
+        t += c + _glued(cn, pn, got)
+        an, ae, am = got[:3]
         if not _LO < ae < _HI:
             return None
     r = ldexp(am, ae - 24)
     return (-r if an else r), t
-

@@ -359,7 +359,7 @@ def _input(c, s: m.Input):
         if (c.dialect == "bascom" and types == ["str"] and not s.line_input
                 and isinstance(s.targets[0], m.Var)):
             # BASCOM releases the variable's old string; an empty one costs less
-            # (rt.INSTR.oldempty; the typed line's part is sngcost.input_line's)
+            # (rt.INSTR.oldempty; the typed line's part is sngio.input_line's)
             old = c.exprs.compile(s.targets[0]).code
             c.em.emit(f"if not {old}: {CLOCK} += {c.profile['rt.INSTR.oldempty']}")
     # MBASIC copies a string typed (or read from a file's buffer) into string space

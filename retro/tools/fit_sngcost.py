@@ -23,6 +23,8 @@ from pathlib import Path
 import numpy as np
 
 from ..basic import sngcost as sc
+from ..basic import sngfn as sfn
+from ..basic import sngio as sio
 from ..numbers.fin import parse_constant
 
 DATA = Path(__file__).resolve().parents[1] / "data"
@@ -59,7 +61,7 @@ def _report(label, pairs):
 
 def _forget():
     sc._refresh()
-    sc.fn_value_cost.cache_clear()
+    sfn.fn_value_cost.cache_clear()
 
 
 def fit(rows):
@@ -96,37 +98,37 @@ def fit(rows):
     for s, v, t in rows:
         if s == "C=A^B":
             fns.append(("POW", (v["A"], v["B"]), t))
-        elif s.startswith("C=") and s[2:5] in sc.ROUTINES and s.endswith("(A)"):
+        elif s.startswith("C=") and s[2:5] in sfn.ROUTINES and s.endswith("(A)"):
             fns.append((s[2:5], (v["A"],), t))
     feats, y = [], []
     for name, args, t in fns:
-        _, run = sc.fn_path(name, *args)
+        _, run = sfn.fn_path(name, *args)
         f = {f"FN.{name}.{run.path()}": 1}
-        f.update({f"INT.{k}": n for k, n in sc.int_features(run.whole).items()})
+        f.update({f"INT.{k}": n for k, n in sfn.int_features(run.whole).items()})
         feats.append(f)
         y.append(t - sc.LINE1 - run.t)
     got = _lstsq(feats, y)
     out["rt.FN."] = {k[3:]: v for k, v in got.items() if k.startswith("FN.")}
     out["rt.INT."] = {k[4:]: v for k, v in got.items() if k.startswith("INT.")}
     _forget()
-    sc._INT.clear()
-    sc._INT.update(out["rt.INT."])
-    sc._GLUE.clear()
+    sfn._INT.clear()
+    sfn._INT.update(out["rt.INT."])
+    sfn._GLUE.clear()
     for k, v in out["rt.FN."].items():
         name, p = k.split(".")
-        sc._GLUE.setdefault(name, {})[p] = v
-    sc._GLUE_OF.clear()             # its memo of the glue by path
+        sfn._GLUE.setdefault(name, {})[p] = v
+    sfn._GLUE_OF.clear()             # its memo of the glue by path
     for name in sorted({n for n, _, _ in fns}):
-        _report(f"{name}", [(sc.fn_value_cost(n, *a)[1] + sc.LINE1, t)
+        _report(f"{name}", [(sfn.fn_value_cost(n, *a)[1] + sc.LINE1, t)
                             for n, a, t in fns if n == name])
 
     prints = [(v["A"], t) for s, v, t in rows if s == "PRINT A"]
-    feats = [sc.fout_features(x) for x, _ in prints]
+    feats = [sio.fout_features(x) for x, _ in prints]
     out["rt.FOUT."] = _lstsq(feats, [t - PRINT_LINE - f.pop("ops", 0)
                                      for f, (_, t) in zip(feats, prints)])
-    sc._FOUT.clear()
-    sc._FOUT.update(out["rt.FOUT."])
-    _report("PRINT A", [(sc.print_number(x) + PRINT_LINE, t) for x, t in prints])
+    sio._FOUT.clear()
+    sio._FOUT.update(out["rt.FOUT."])
+    _report("PRINT A", [(sio.print_number(x) + PRINT_LINE, t) for x, t in prints])
 
     with open(MEASURED.parent / "bascom_input_lines.csv", newline="") as f:
         typed = [(r["typed"], int(r["tstates"])) for r in
@@ -135,14 +137,14 @@ def fit(rows):
         one = [(r["typed"], int(r["tstates"])) for r in
                csv.DictReader(line for line in f if not line.startswith("#"))]
     # INPUT D,X and INPUT F: the reading's single operations by value, the glue fitted
-    paths = [sc.fin_path(s) for s, _ in typed] + [sc.fin_path(s, ("sng",)) for s, _ in one]
+    paths = [sio.fin_path(s) for s, _ in typed] + [sio.fin_path(s, ("sng",)) for s, _ in one]
     ys = [t for _, t in typed] + [t for _, t in one]
     out["rt.FIN."] = _lstsq([f for f, _ in paths], [t - d for (_, d), t in zip(paths, ys)])
-    sc._FIN.clear()
-    sc._FIN.update(out["rt.FIN."])
-    sc.input_line.cache_clear()
-    _report("INPUT D,X", [(sc.input_line(s), t) for s, t in typed])
-    _report("INPUT F", [(sc.input_line(s, ("sng",)), t) for s, t in one])
+    sio._FIN.clear()
+    sio._FIN.update(out["rt.FIN."])
+    sio.input_line.cache_clear()
+    _report("INPUT D,X", [(sio.input_line(s), t) for s, t in typed])
+    _report("INPUT F", [(sio.input_line(s, ("sng",)), t) for s, t in one])
     return out
 
 
