@@ -224,42 +224,144 @@ def _refresh() -> None:
     sngfast.bind(globals())
 
 
-_walk, _fmul = sngfast.fadd, sngfast.fmul
+
+# FADD's steps as sngfast sums them (loopcost.FADD, retro/data/fadd_8080.csv)
+_ALIGN7, _FAR, _LIKE0, _LIKE1 = sngfast._ALIGN7, sngfast._FAR, sngfast._LIKE0, sngfast._LIKE1
+_UNLIKE_NEG, _UNLIKE_POS, _ZBYTE, _ZERO4 = sngfast._UNLIKE_NEG, sngfast._UNLIKE_POS, \
+    sngfast._ZBYTE, sngfast._ZERO4
+_BIT, _NEND, _DONE, _DONE_SH = sngfast._BIT, sngfast._NEND, sngfast._DONE, sngfast._DONE_SH
+_BTEST, _BSHIFT, _SMALL, _SMALL_BIT, _SMALL_END = sngfast._BTEST, sngfast._BSHIFT, \
+    sngfast._SMALL, sngfast._SMALL_BIT, sngfast._SMALL_END
+_R1, _R2, _R3, _R4 = sngfast._R1, sngfast._R2, sngfast._R3, sngfast._R4
 
 
 def _add_fast(reg: float, fac: float, sub: bool, r: float) -> int:
     """``fac + reg`` (``reg`` negated already for a subtract) whose result is ``r``:
-    FADD's path for BASCOM walked on the 24-bit mantissas (sngfast.fadd, ``reg`` in the
-    registers) and the glue by the path (the entry and swap, the result's sign, the
-    subtract, NORMAL's shift of the exponent)."""
+    FADD's path for BASCOM (no fast shift; ``reg`` in the registers) and the glue, on
+    the 24-bit mantissas: sngfast.fadd's walk for the cost alone, written out (a
+    function's cost runs a dozen of these), with NORMAL's byte-wise finish and the
+    operands that are not singles, which the walk leaves out."""
     if not reg or not fac:
         return _A_ZERO_LEFT if not fac else _A_ZERO_RIGHT
     if not r:
         return _A_CANCEL
     fr, re_ = _frexp(reg)
     ff, fe = _frexp(fac)
-    rm, fm = int(fr * 16777216.0), int(ff * 16777216.0)
-    rn, fn = rm < 0, fm < 0
-    got = _walk(rn, re_, -rm if rn else rm, fn, fe, -fm if fn else fm, True)
-    unlike = rn != fn
-    t = got[3] + _A_PATH2[unlike, got[5], r < 0]
+    unlike = (reg < 0) != (fac < 0)
+    if fe < re_:
+        t = _A_PATH2[unlike, True, r < 0]               # the swap
+        fr, re_, ff, fe = ff, fe, fr, re_
+    else:
+        t = _A_PATH2[unlike, False, r < 0]
     if sub:
         t += _A_SUB
+    n = fe - re_
+    if n >= 25:
+        t += _FAR
+    else:
+        t += _ALIGN7[n]
+        v = int(fr * 16777216.0)
+        if v < 0:
+            v = -v
+        v = (v << 8) >> n                               # c,d,e and the rounding byte b
+        fm = int(ff * 16777216.0)
+        if fm < 0:
+            fm = -fm
+        if not unlike:
+            s = fm + (v >> 8)
+            if s >> 24:
+                t += _LIKE1
+                b = ((s & 1) << 7) | (v & 0xFE) >> 1
+                m = s >> 1
+            else:
+                t += _LIKE0
+                b = v & 0xFF
+                m = s
+        else:
+            w = (fm << 8) - v
+            # and NORMAL: whole zero bytes first (w is not zero: the result is not)
+            if w < 0:
+                t += _UNLIKE_NEG
+                w = -w
+            else:
+                t += _UNLIKE_POS
+            sh = 0
+            while not w >> 24:
+                t += _ZBYTE
+                w = (w << 8) & 0xFFFFFFFF
+                sh -= 8
+                if sh == -32:                   # (only for operands not singles)
+                    shift = fe - _frexp(r)[1]
+                    return t + _ZERO4 + (_A_NORM * shift + _A_SHIFTED if shift > 0 else 0)
+            k = 32 - w.bit_length()                     # bits to shift
+            if k and not w & ((1 << (25 - k)) - 1):
+                # the low bytes run out on the way: the byte-wise finish
+                small = False
+                while not w & 0x80000000:
+                    t += _BTEST
+                    if not w & 0xFFFFFF:
+                        j = 8 - (w >> 24).bit_length()
+                        t += _SMALL + _SMALL_BIT * (j + 1) + _SMALL_END
+                        sh -= j
+                        w = ((w >> 24) << j) << 24
+                        small = True
+                        break
+                    t += _BSHIFT
+                    sh -= 1
+                    w = (w << 1) & 0xFFFFFFFF
+                if not small:
+                    t += _NEND
+            else:
+                t += _BIT * k + _NEND + _A_ZBYTE * (sh == -8)
+                sh -= k
+                w = (w << k) & 0xFFFFFFFF
+            t += _DONE_SH if sh else _DONE
+            b = w & 0xFF
+            m = w >> 8
+            shift = fe - _frexp(r)[1]
+            if shift > 0:
+                t += _A_NORM * shift + _A_SHIFTED
+        if b & 0x80:
+            if m & 0xFF != 0xFF:
+                t += _R1
+            elif m & 0xFF00 != 0xFF00:
+                t += _R2
+            elif m & 0xFF0000 != 0xFF0000:
+                t += _R3
+            else:
+                t += _R4
+        return t
     if unlike:
-        shift = got[4] - _frexp(r)[1]
+        shift = fe - _frexp(r)[1]
         if shift > 0:
             t += _A_NORM * shift + _A_SHIFTED
     return t
 
 
 def _mul_fast(fac: float, reg: float) -> int:
-    """``fac * reg`` (``fac`` the left operand, looped over): sngfast.fmul's T-states."""
+    """``fac * reg`` (``fac`` the left operand, looped over): sngfast.fmul's T-states
+    for the cost alone, written out (no value, no call)."""
     if not fac or not reg:
         return _M_ZERO_LEFT if not fac else _M_ZERO_RIGHT
-    ff, fe = _frexp(fac)
-    rf, re_ = _frexp(reg)
-    am, xm = int(ff * 16777216.0), int(rf * 16777216.0)
-    return _fmul(am < 0, fe, -am if am < 0 else am, xm < 0, re_, -xm if xm < 0 else xm)[3]
+    ma = int(abs(_frexp(fac)[0]) * 16777216.0)
+    p = ma * int(abs(_frexp(reg)[0]) * 16777216.0)
+    t = _M_BYTE3 if ma & 0xFF else _M_BYTE2
+    if not ma & 0xFF00:
+        t -= _M_BYTE
+    t += _M_BIT * ma.bit_count()
+    if p < 0x800000000000:
+        t += _M_NORM
+        if (p >> 22) & 1:
+            t += _M_ROUND
+    elif (p >> 23) & 1:
+        t += _M_ROUND
+    if fac < 0:
+        t += _M_LEFTNEG
+        if reg > 0:
+            t += _M_NEG
+    elif reg < 0:
+        t += _M_NEG
+    return t
 
 
 def _div_fast(a: float, b: float, q: float) -> int:

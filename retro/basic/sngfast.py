@@ -71,19 +71,23 @@ _LO, _HI = -100, 100        # exponents (frexp's) where nothing can overflow or 
 def fadd(rn, re_, rm, fn, fe, fm, finish: bool = False):
     """FADD of the register operand (sign, exponent, 24-bit mantissa) and the FAC's,
     both non-zero: (sign, exponent, mantissa, T-states, the larger operand's exponent,
-    swapped), the T-states with the alignment, the add and ROUND but neither the entry
-    and swap nor NORMAL's exponent glue (sngcost's fitted ``_A_PATH2``, ``_A_NORM``).
-    None for a cancellation and, unless ``finish``, for NORMAL's byte-wise finish; with
-    ``finish`` that path's T-states are walked too (its value is not the sum's then)."""
+    swapped), the T-states with the alignment, the add and ROUND and, unless
+    ``finish``, the glue (sngcost's fitted ``_A_PATH2`` by the swap and the result's
+    sign, NORMAL's exponent glue ``_A_NORM``).  None for a cancellation and, unless
+    ``finish``, for NORMAL's byte-wise finish; with ``finish`` that path's T-states are
+    walked too (its value is not the sum's then) and the glue is left to the caller."""
+    unlike = rn != fn
     swapped = fe < re_
     if swapped:
         rn, re_, rm, fn, fe, fm = fn, fe, fm, rn, re_, rm
     n = fe - re_
     if n >= 25:
-        return fn, fe, fm, _FAR, fe, swapped
+        if finish:
+            return fn, fe, fm, _FAR, fe, swapped
+        return fn, fe, fm, _FAR + (_UNLIKE if unlike else _LIKE)[swapped][fn], fe, swapped
     t = _ALIGN7[n]
     v = (rm << 8) >> n                          # c,d,e and the rounding byte b
-    if rn == fn:
+    if not unlike:
         s = fm + (v >> 8)
         if s >> 24:
             t += _LIKE1
@@ -105,6 +109,8 @@ def fadd(rn, re_, rm, fn, fe, fm, finish: bool = False):
             neg = not neg
         elif w:
             t += _UNLIKE_POS
+        elif finish:                            # NORMAL's four zero bytes (operands
+            return fn, fe, 0, t + _UNLIKE_POS + 4 * _ZBYTE + _ZERO4, fe, swapped   # not singles)
         else:
             return None                         # cancellation
         sh = 0
@@ -152,6 +158,10 @@ def fadd(rn, re_, rm, fn, fe, fm, finish: bool = False):
         if m >> 24:
             m = 0x800000
             e += 1
+    if not finish:
+        t += (_UNLIKE if unlike else _LIKE)[swapped][neg]
+        if unlike and fe > e:
+            t += _A_NORM * (fe - e) + _A_SHIFTED
     return neg, e, m, t, fe, swapped
 
 
@@ -187,15 +197,6 @@ def fmul(an, ae, am, xn, xe, xm):
     return an != xn, pe, pm, t
 
 
-def _glued(rn, fn, got) -> int:
-    """A walk's T-states with FADD's entry, swap and NORMAL's exponent glue."""
-    neg, e, _, t, top, swapped = got
-    t += ((_UNLIKE if rn != fn else _LIKE)[swapped])[neg]
-    if rn != fn and top > e:
-        t += _A_NORM * (top - e) + _A_SHIFTED
-    return t
-
-
 def add(reg: float, fac: float, sub: bool = False):
     """(``fac + reg``, sngcost._add_fast's T-states for it) in one pass (``reg``
     already negated for a subtract), or None off the common path."""
@@ -219,7 +220,7 @@ def add(reg: float, fac: float, sub: bool = False):
     if not _LO < e < _HI:
         return None
     r = ldexp(m, e - 24)
-    t = _glued(rn, fn, got)
+    t = got[3]
     return (-r if neg else r), (t + _A_SUB if sub else t)
 
 
@@ -266,7 +267,7 @@ def poly(x: float, coeffs: tuple):
         got = fadd(cn, ce, cm, pn, pe, pm)
         if got is None:
             return None
-        t += c + _glued(cn, pn, got)
+        t += c + got[3]
         an, ae, am = got[:3]
         if not _LO < ae < _HI:
             return None
