@@ -111,6 +111,8 @@ ADDRESS_WHY = {
     "line": "which call of the line stops, or a size codesize guesses (an HL reused)",
 }
 ADDRESS_OFF = {
+    "b6_errfnarg": "deffn",  # ours -4 bytes (LOG(0) inside a DEF FN)
+    "b6_intdivs": "line",  # ours +26 bytes (A%\B% by zero after C\D, C MOD D)
     "b6_dblpow": "pow",  # ours +15 bytes ((-8#)^(1/3), a double power)
     "b6_fndbl": "deffn",  # ours +5 bytes
     "x6_checkbook": "file",  # ours +6 bytes
