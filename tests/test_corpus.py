@@ -66,9 +66,6 @@ KNOWN = {
     ("b6_p_kwtype2", "mbasic"): "MBASIC's INPUT$=\"I\" is an INPUT statement: it "
                                 "prints '? ' and reads the line before its syntax error "
                                 "(as b6_comp4); retro says Syntax error at once",
-    ("m6_gcstr", "bascom"): "BASCOM's FRE(\"\") after CLEAR 300, 200 passes of string "
-                            "garbage and DIM S$(20): 37685 real, 37915 retro; it agreed "
-                            "at 6a8969a, before main's CLEAR change (ff52c4d or near)",
     ("m6_bubbles", "bascom"): "BASCOM's string space: FRE(\"\") 37672 real, 37756 retro "
                               "(the compiled program's size, codesize.py's estimate)",
     ("m6_killopen", "mbasic"): "CLOSE of a file KILLed while open: Disk full on retro's "

@@ -560,6 +560,8 @@ class Run:
         arrays.MEMORY["used"] = 0             # the arrays' bytes are free again
         self.files.close_all()
         if self.dialect == "bascom":
+            for key, bounds in self.compiled.static_dims.items():
+                ns["a" + key].lay_out(bounds)   # the compiler's arrays stay, all zero
             self.strings.clear()
             # BASCOM's CLEAR sets the stack afresh: what a RETURN then pops is the
             # start-up's return to CP/M, and the program ends without its final CRLF
