@@ -1,0 +1,2 @@
+10 NAME$="Ann": AGE=3
+20 PRINT NAME$;AGE
