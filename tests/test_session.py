@@ -33,8 +33,10 @@ RUNS = {
 # oracle's lines measure them; an integer element with constant subscripts set to a
 # constant (LXI H / SHLD); TEACH's IF B%(I) < 0 AND C%(I) > 0 by its 8080 code and a FOR
 # that is not entered (the real TEACH's last two gaps, issue 19); INPUT of a single read
-# with its single operations by value (CONTROL's and SQBODE's logs moved; TEACH's not)
-TEACH_EVENTS_SHA256 = "af9c679f519a73a5f4f4dd19c38ca4c0319c0f99378c72265254448c6cc94757"
+# with its single operations by value (CONTROL's and SQBODE's logs moved; TEACH's not);
+# ca968d4: INPUT X$ by the variable's old string, IF X$ = "YES" by the characters the
+# compare finds equal (TEACH's INPUT R$ and IF R$ lines, bascom_string2_lines.csv)
+TEACH_EVENTS_SHA256 = "1ef54c8c1b042c8636d4f09dcfa12dfeac25a50cb84c540d7b26266e8b04c684"
 
 
 @pytest.mark.parametrize("name", sorted(RUNS))
