@@ -257,18 +257,108 @@ def poly(x: float, coeffs: tuple):
         return None                             # not a single (24 bits)
     an, ae, am = tab[0]
     t = 0
+    # fmul and fadd written out (a call and a tuple less per step: POLY is most of the
+    # costed functions' time), the same steps and sums
     for i in range(1, len(tab)):
         # the multiply, acc the left operand (its bytes looped over), x the right
-        pn, pe, pm, c = fmul(an, ae, am, xneg, xe, xm)
+        p = am * xm
+        t += (_M_BYTE3 if am & 0xFF else _M_BYTE2) + _M_BIT * am.bit_count()
+        if not am & 0xFF00:
+            t -= _M_BYTE
+        if p < 0x800000000000:
+            t += _M_NORM
+            pm = p >> 23
+            pe = ae + xe - 1
+            g = (p >> 22) & 1
+        else:
+            pm = p >> 24
+            pe = ae + xe
+            g = (p >> 23) & 1
+        if g:
+            t += _M_ROUND
+            pm += 1
+            if pm >> 24:
+                pm = 0x800000
+                pe += 1
+        if an:
+            t += _M_LEFTNEG
+            if not xneg:
+                t += _M_NEG
+        elif xneg:
+            t += _M_NEG
         if not _LO < pe < _HI:
             return None
         # the add, the coefficient in the registers
         cn, ce, cm = tab[i]
-        got = fadd(cn, ce, cm, pn, pe, pm)
-        if got is None:
-            return None
-        t += c + got[3]
-        an, ae, am = got[:3]
+        pn = an != xneg
+        unlike = cn != pn
+        if pe < ce:
+            path = (_UNLIKE if unlike else _LIKE)[1]
+            rm, n, fn, fe, fm = pm, ce - pe, cn, ce, cm
+        else:
+            path = (_UNLIKE if unlike else _LIKE)[0]
+            rm, n, fn, fe, fm = cm, pe - ce, pn, pe, pm
+        if n >= 25:
+            t += path[fn] + _FAR
+            an, ae, am = fn, fe, fm
+            continue
+        v = (rm << 8) >> n
+        if not unlike:
+            s = fm + (v >> 8)
+            if s >> 24:
+                t += _LIKE1
+                b = ((s & 1) << 7) | (v & 0xFE) >> 1
+                m = s >> 1
+                e = fe + 1
+            else:
+                t += _LIKE0
+                b = v & 0xFF
+                m = s
+                e = fe
+            neg = fn
+        else:
+            w = (fm << 8) - v
+            neg = fn
+            if w < 0:
+                t += _UNLIKE_NEG
+                w = -w
+                neg = not neg
+            elif w:
+                t += _UNLIKE_POS
+            else:
+                return None                     # cancellation
+            sh = 0
+            while not w >> 24:
+                t += _ZBYTE
+                w = (w << 8) & 0xFFFFFFFF
+                sh -= 8
+            k = 32 - w.bit_length()
+            if k and not w & ((1 << (25 - k)) - 1):
+                return None                     # NORMAL's byte-wise finish
+            t += _BIT * k + _NEND + (_A_ZBYTE if sh == -8 else 0)
+            sh -= k
+            w = (w << k) & 0xFFFFFFFF
+            t += _DONE_SH if sh else _DONE
+            b = w & 0xFF
+            m = w >> 8
+            e = fe + sh
+        if b & 0x80:
+            if m & 0xFF != 0xFF:
+                t += _R1
+            elif m & 0xFF00 != 0xFF00:
+                t += _R2
+            elif m & 0xFF0000 != 0xFF0000:
+                t += _R3
+            else:
+                t += _R4
+            m += 1
+            if m >> 24:
+                m = 0x800000
+                e += 1
+        if unlike and fe > e:
+            t += _A_NORM * (fe - e) + _A_SHIFTED
+        t += path[neg] + _ALIGN7[n]
+        an, ae, am = neg, e, m
         if not _LO < ae < _HI:
             return None
     r = ldexp(am, ae - 24)
