@@ -398,9 +398,12 @@ def report(jobs: list[Job], inproc: dict, args) -> None:
                 verdict = "NO SOLUTIONS"
             elif sols == ref_sol[:len(sols)]:
                 verdict = f"identical ({len(sols)} solutions)"
-            elif all(agree(a, b, 5e-6) for a, b in zip(sols, ref_sol)):
-                verdict = (f"agrees to 6 significant digits ({len(sols)} solutions;"
-                           " this peer prints 7)")
+            elif all(agree(a, b, 1.2e-5) for a, b in zip(sols, ref_sol)):
+                # within a unit of the 6th digit: PC-BASIC prints 7, and BASCOM works
+                # out TRIDENT2's re-ordered lines in its own order (bascomplan.py), whose
+                # last bit the interpreters' order as written can part from
+                verdict = (f"agrees to 6 significant digits, within a unit of the last"
+                           f" ({len(sols)} solutions)")
             else:
                 verdict = "DIFFERS"
                 j.notes.append("trident2 numbers differ from retro's")
