@@ -292,12 +292,14 @@ def address_verdict(ours: str, theirs: str) -> str:
 
     Examples
     --------
-    >>> address_verdict("Overflow at address 4039", "Overflow at address 403C")
-    'differs only in the runtime error's address: 4039 (real: 403C, 3 bytes before)'
+    >>> print(address_verdict("Overflow at address 4039", "Overflow at address 403C"))
+    differs only in the runtime error's address: 4039 (real: 403C, 3 bytes before)
     """
     a = [int(x, 16) for x in _ADDRESS.findall(ours)]
     b = [int(x, 16) for x in _ADDRESS.findall(theirs)]
     off = [(x, y) for x, y in zip(a, b) if x != y]
+    if not off:
+        return "differs only around the runtime error's address"
     x, y = off[0]
     where = f"{y - x} bytes before" if x < y else f"{x - y} bytes after"
     return (f"differs only in the runtime error's address: {x:04X} (real: {y:04X}, "
