@@ -115,9 +115,9 @@ def _command_lines(args) -> tuple[list[str], Path]:
         else:
             name = args.program
         commands.append(" ".join([name, *args.tail]))
-    commands += args.do
+    commands += [c for c in args.do if c.strip()]    # an empty line runs nothing
     if not commands:
-        raise ValueError("retro cpm: nothing to run (give PROGRAM.COM or --do)")
+        raise ValueError("cpm: nothing to run (give PROGRAM.COM or --do)")
     drive = drive if drive is not None else Path(".")
     if not drive.is_dir():
         raise ValueError(f"--drive {drive}: not a folder")
