@@ -156,7 +156,10 @@ def _bascom_int_ops() -> dict:
 
     def INEG(a):
         return ((32768 - a) & 0xFFFF) - 32768
-    return {"IADD": IADD, "ISUB": ISUB, "IMUL": IMUL, "INEG": INEG}
+
+    def idiv(a, b):              # -32768 \ -1 is -32768 (measured: l6_intdiv_wrap)
+        return ((int(mbf.idiv(a, b)) + 32768) & 0xFFFF) - 32768
+    return {"IADD": IADD, "ISUB": ISUB, "IMUL": IMUL, "INEG": INEG, "IDIV": _int2(idiv)}
 
 
 def bascom_checked_int_ops() -> dict:
@@ -179,7 +182,10 @@ def bascom_checked_int_ops() -> dict:
 
     def INEG(a):
         return check(-a)
-    return {"IADD": IADD, "ISUB": ISUB, "IMUL": IMUL, "INEG": INEG}
+
+    def idiv(a, b):              # -32768 \ -1: Overflow (measured: l6_intdiv_wrap_d)
+        return check(int(mbf.idiv(a, b)))
+    return {"IADD": IADD, "ISUB": ISUB, "IMUL": IMUL, "INEG": INEG, "IDIV": _int2(idiv)}
 
 
 def _int2(fn):
