@@ -17,11 +17,9 @@ from __future__ import annotations
 
 import math
 
-import numpy as np
-
 from .config import Config, load_config
-from .flex import load_ratio, models_from_config
 from .hydraulics import Axis, mean_rate, x_of_theta
+from .noise import PotNoise, streams
 from .sensors import LSB, Accelerometer, G, Integrators, Pot, reach, region_of_volts
 
 FE, CC = "fully extended", "close-coupled"
@@ -30,17 +28,32 @@ SAMPLE_BATCH = 4096             # samples computed together by plant/recorder.py
 NOISE_BATCH = 1024              # pot noise draws made together (Arm.voltage)
 
 
+class _Numpy:
+    """numpy, imported at the first use of ``np.anything``: a run that only drives
+    valves and reads pots (plant/noise.py) never imports it."""
+
+    def __getattr__(self, name):
+        import numpy
+        globals()["np"] = numpy
+        return getattr(numpy, name)
+
+
+np = _Numpy()
+
+
 class Arm:
-    def __init__(self, config: Config | None = None, seed: int = 0, record_segments: bool = False):
+    def __init__(self, config: Config | None = None, seed: int = 0, record_segments: bool = False,
+                 cache_dir=None):
         cfg = config if config is not None else load_config()
         self.cfg = cfg
         # Each noise source draws from its own stream, spawned from the one seed, so that
         # reading one sensor more often (a recorder sampling the accelerometer) never
-        # shifts the noise of another (the pots ADC08 reads).
-        tones, acc, *pots = np.random.SeedSequence(seed).spawn(5)
-        self.tone_rng = np.random.default_rng(tones)      # the pump hum's phases
-        self.acc_rng = np.random.default_rng(acc)         # the accelerometer's white noise
-        self.pot_rngs = {a: np.random.default_rng(s) for a, s in zip((1, 2, 3), pots)}
+        # shifts the noise of another (the pots ADC08 reads).  The streams are made when
+        # first drawn from, the pots' from ``cache_dir`` if an earlier run left them there
+        # (plant/noise.py): the same draws, without importing numpy.
+        self.seed = seed
+        self._rngs = None
+        self._pot_noise = {a: PotNoise(seed, a - 1, cache_dir) for a in (1, 2, 3)}
         # the pots' draws, NOISE_BATCH at a time: numpy gives n draws at once exactly as n
         # draws one by one, and one scalar draw cost as much as the rest of a pot read
         self._pot_draws: dict[int, list[float]] = {1: [], 2: [], 3: []}
@@ -70,12 +83,13 @@ class Arm:
         k = "kinematics."
         self._reach = (cfg[k + "r0_m"], cfg[k + "upper_arm_m"], cfg[k + "forearm_m"])
         self.pot_noise = cfg["pots.noise_v_rms"]
-        self.acc = Accelerometer(cfg, self.tone_rng)
+        self.acc = Accelerometer(cfg, lambda: self.tone_rng)
         self.integ = Integrators(cfg, self.acc)
         self.payload_kg = cfg["axis1.payload.mass_kg"]
-        self.models = models_from_config(cfg)
-        if self.payload_kg:
-            self.models = self._loaded_models()
+        self._models = None             # built when first asked for (numpy's eig)
+        self._z = None
+        if self.payload_kg:             # for the load at this reach: now
+            self._models = self._loaded_models()
         self.cmd = {a: 0 for a in range(1, 6)}
         self.enabled = False
         self.pend: dict[int, list] = {a: [] for a in range(1, 6)}     # (t, target) per axis
@@ -86,6 +100,45 @@ class Arm:
         self._got: list = []                  # samples computed, not yet taken
         self._hist = [(-math.inf, False, (0, 0, 0, 0, 0))]   # (t, enabled, directions) commands
         self._reset_flex(0.0)
+
+    # ------------------------------------------------------------------ made when first used
+    @property
+    def tone_rng(self):
+        """The pump hum's phases' stream."""
+        return self._streams()[0]
+
+    @property
+    def acc_rng(self):
+        """The accelerometer's white noise stream."""
+        return self._streams()[1]
+
+    def _streams(self):
+        if self._rngs is None:
+            self._rngs = streams(self.seed)
+        return self._rngs
+
+    @property
+    def models(self):
+        """The flexible axis's model of each region (plant/flex.py), with the payload."""
+        if self._models is None:        # (a payload's are made at once: __init__, place)
+            from .flex import models_from_config
+            self._models = models_from_config(self.cfg)
+        return self._models
+
+    @models.setter
+    def models(self, value) -> None:
+        self._models = value
+
+    @property
+    def z(self):
+        """The flexible axis's state at the commit time ``tf`` (zero at a reset)."""
+        if self._z is None:
+            self._z = np.zeros(self.models[self.reg].n)
+        return self._z
+
+    @z.setter
+    def z(self, value) -> None:
+        self._z = value
 
     # ================================================================== the interface
     def set_drive(self, t: float, axis: int, direction: int) -> None:
@@ -123,7 +176,7 @@ class Arm:
         if self.pot_noise:
             draws = self._pot_draws[channel]
             if not draws:                  # the next batch, popped from the end in order
-                draws += self.pot_rngs[channel].standard_normal(NOISE_BATCH).tolist()[::-1]
+                draws += self._pot_noise[channel].batch(NOISE_BATCH)[::-1]
             v += self.pot_noise * draws.pop()
         return v
 
@@ -167,6 +220,7 @@ class Arm:
         self._sync(t, force=True)
         common = self.models[self.reg].to_common(self.z)
         self.payload_kg = float(mass_kg)
+        from .flex import models_from_config
         self.models = self._loaded_models() if mass_kg else models_from_config(self.cfg)
         self.z = self.models[self.reg].from_common(*common)
 
@@ -219,6 +273,7 @@ class Arm:
 
     def _loaded_models(self):
         """The models with the load's m R^2, R the reach where the arm is now."""
+        from .flex import load_ratio, models_from_config
         r = self._reach_x(self.axes[2].x, self.axes[3].x)
         return models_from_config(self.cfg, load_ratio(self.cfg, self.payload_kg, r))
 
@@ -335,7 +390,7 @@ class Arm:
         self.start = {a: (ax[a].x, ax[a].v, ax[a].flow) for a in range(1, 6)}
         self.anchor = {a: (ax[a].ta, ax[a].xa) for a in range(1, 6)}   # x = xa + v (t - ta)
         self.reg = self._region_xy(ax[2].x, ax[3].x)
-        self.z = np.zeros(self.models[self.reg].n)
+        self._z = None                  # zero, made when first read
         for a in range(1, 6):
             ax[a].knots = []
         self._hist = self._hist[-1:]

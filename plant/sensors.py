@@ -73,16 +73,29 @@ class Accelerometer:
     """Deterministic parts in closed form; ``hum`` is the pump's noise in g."""
 
     def __init__(self, cfg, rng):
+        """``rng``: the hum's phases' stream, or a function giving it when first needed."""
         p = "accelerometer."
         self.S = cfg[p + "volts_per_g"]
         self.bias0 = cfg[p + "bias_v"]
         self.bias_slope = cfg[p + "bias_v_per_m"]
         self.r_ref = cfg[p + "ref_radius_m"]
         self.noise = cfg[p + "noise_g_rms"]
-        self.tones = [(cfg[p + "pump_g"], 2 * math.pi * cfg[p + "pump_hz"],
-                       rng.uniform(0, 2 * math.pi)),
-                      (cfg[p + "ripple_g"], 2 * math.pi * cfg[p + "ripple_hz"],
-                       rng.uniform(0, 2 * math.pi))]
+        self._cfg, self._rng, self._tones = cfg, rng, None
+
+    @property
+    def tones(self) -> list:
+        """(amplitude g, rad/s, phase) of the pump and its ripple; the phases are the
+        stream's first two draws, made at the first use (its own stream: the order of
+        the arm's other draws does not move them)."""
+        if self._tones is None:
+            cfg, rng, p = self._cfg, self._rng, "accelerometer."
+            if callable(rng):
+                rng = rng()
+            self._tones = [(cfg[p + "pump_g"], 2 * math.pi * cfg[p + "pump_hz"],
+                            rng.uniform(0, 2 * math.pi)),
+                           (cfg[p + "ripple_g"], 2 * math.pi * cfg[p + "ripple_hz"],
+                            rng.uniform(0, 2 * math.pi))]
+        return self._tones
 
     def bias(self, r: float) -> float:
         return self.bias0 + self.bias_slope * (r - self.r_ref)

@@ -228,12 +228,16 @@ def build_machine(spec: RunSpec):
 
         def build():
             from plant import Arm
-            return Arm(seed=seed)
+
+            from .usercache import directory
+            return Arm(seed=seed, cache_dir=directory())   # the pots' draws kept there
         arm = LazyArm(build)
     elif arm is None:
         from plant import Arm, PlantConfigError, load_config
+
+        from .usercache import directory
         try:
-            arm = Arm(load_config(spec.plant_config), seed=spec.seed)
+            arm = Arm(load_config(spec.plant_config), seed=spec.seed, cache_dir=directory())
         except (PlantConfigError, OSError) as exc:
             raise UsageError(f"plant: {exc}") from None
     if spec.pose:

@@ -1,10 +1,12 @@
 """Where retro keeps what it derives once and reads back on later runs.
 
 ``$RETRO_CACHE_DIR``, else ``$XDG_CACHE_HOME/retro``, else ``~/.cache/retro``; never
-inside the package.  ``RETRO_CACHE_DIR=off`` (or ``0``, ``none``) turns it off.  Three
-things live there: compiled programs (``retro/basic/cache.py``), the T-states of the
-instructions the Python AXES/ADC08 name (``retro/machine/axes_hle.py``) and the 8080
-core's generated handlers (``retro/machine/i8080_template.py``).  Each entry
+inside the package.  ``RETRO_CACHE_DIR=off`` (or ``0``, ``none``) turns it off.  What
+lives there: compiled programs (``retro/basic/cache.py``), the T-states of the
+instructions the Python AXES/ADC08 name (``retro/machine/axes_hle.py``), the 8080
+core's generated handlers (``retro/machine/i8080_template.py``), the timing profiles'
+costs (``retro/basic/timing.py``) and the arm's pot noise draws (``plant/noise.py``,
+keyed on numpy's files; the plant is handed the folder by ``retro/runspec.py``).  Each entry
 holds a key made from the sizes and times of the files it was derived from
 (``stamp``), so an edited retro never reads a stale one.
 """
