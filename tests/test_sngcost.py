@@ -1,6 +1,7 @@
 """BASCOM's single-precision costs by value (retro/basic/sngcost.py, exprcost.py) against
-the oracle's measured lines (retro/data/measured/bascom_sng_lines.csv and
-bascom_input_lines.csv), and TRIDENT2 against the real program's line trace."""
+the oracle's measured lines (retro/data/measured/bascom_sng_lines.csv,
+bascom_input_lines.csv and bascom_fin_lines.csv), and TRIDENT2 against the real
+program's line trace."""
 
 import csv
 from functools import cache
@@ -12,6 +13,7 @@ from retro.basic import sngcost as sc
 from retro.basic import sngfn as sfn
 from retro.basic import sngio as sio
 from retro.linetrace import _common, read_lines
+from retro.tools import fit_sngcost
 from retro.tools.fit_sngcost import MEASURED, PRINT_LINE, samples
 
 ROWS = samples()
@@ -94,27 +96,25 @@ def test_retro_charges_the_measured_lines_as_modelled(tmp_path):
 
 
 def test_input_lines_by_their_typed_text(tmp_path):
-    """INPUT D,X for every measured typed line: the reading's path (digits as integer
-    or single, the scaling, signs) with its single operations by value, the glue
-    fitted: within 2.5 % of each line (28 of the 40 within 1 %) and within 1 % over all
-    forty; INPUT F (bascom_input1_lines.csv) within 2 % of each of its ten."""
-    with open(MEASURED.parent / "bascom_input_lines.csv", newline="") as f:
-        rows = [(r["typed"], int(r["tstates"])) for r in
-                csv.DictReader(line for line in f if not line.startswith("#"))]
-    source = "".join(f"{100 + 10 * k} INPUT D,X\n" for k in range(len(rows))) + "9999 END\n"
-    got = _run_lines(tmp_path, source, "".join(t + "\n" for t, _ in rows))
-    ours = [got[100 + 10 * k] for k in range(len(rows))]
-    for (typed, measured), t in zip(rows, ours):
-        assert abs(t - measured) <= 0.025 * measured, (typed, t, measured)
-    assert abs(sum(ours) - sum(m for _, m in rows)) <= 0.01 * sum(m for _, m in rows)
-    with open(MEASURED.parent / "bascom_input1_lines.csv", newline="") as f:
-        one = [(r["typed"], int(r["tstates"])) for r in
-               csv.DictReader(line for line in f if not line.startswith("#"))]
-    source = "".join(f"{100 + 10 * k} INPUT F\n" for k in range(len(one))) + "9999 END\n"
-    got = _run_lines(tmp_path, source, "".join(t + "\n" for t, _ in one))
-    assert len(one) == 10
-    for k, (typed, measured) in enumerate(one):
-        assert abs(got[100 + 10 * k] - measured) <= 0.02 * measured, (typed, measured)
+    """INPUT D,X and INPUT F for every measured typed line (bascom_input_lines.csv,
+    bascom_input1_lines.csv and bascom_fin_lines.csv's grid: 207 lines) run as
+    programs: the reading's path (digits as an integer or a single, the point, the
+    exponent, the scaling, signs) with its single operations by value, the glue fitted,
+    each line within 1 % of the real program's.  The four of more than seven
+    digits, which the runtime reads on in double precision, are not modelled: they are
+    said to be so, and stay under the real cost."""
+    rows = fit_sngcost.fin_samples()
+    assert len(rows) == 207 and sum(map(sio.fin_in_double, (r[0] for r in rows))) == 4
+    for types, statement in ((("sng", "sng"), "INPUT D,X"), (("sng",), "INPUT F")):
+        mine = [(s, t) for s, ty, t in rows if ty == types]
+        source = "".join(f"{100 + 10 * k} {statement}\n" for k in range(len(mine)))
+        got = _run_lines(tmp_path, source + "9999 END\n", "".join(s + "\n" for s, _ in mine))
+        for k, (typed, measured) in enumerate(mine):
+            ours = got[100 + 10 * k]
+            if sio.fin_in_double(typed):
+                assert ours < measured, (typed, ours, measured)
+                continue
+            assert abs(ours - measured) <= 0.01 * measured, (statement, typed, ours, measured)
 
 
 TRIDENT2_REAL = REPO / "retro" / "data" / "measured" / "TRIDENT2.bascom.lines.csv"

@@ -53,63 +53,107 @@ def print_number(x: float) -> int:
 # --------------------------------------------------------------------------- INPUT
 def fin_path(text: str, types: tuple = ("sng", "sng")) -> tuple[dict[str, int], int]:
     """The path of reading the typed line ``text`` (INPUT's values, comma separated) into
-    targets of ``types``, as MBASIC's FIN reads a single: (the path's counts, the
-    T-states of its single operations by value).  A whole number below 32768 is read in
-    integer arithmetic (``idigit`` each) and converted when stored into a single ($CSNG,
-    by value); otherwise each digit after the whole part is MUL10 (an FADD of 4x and x,
-    then times 2) and an FADD of the digit, each place of the scaling down a division by
-    ten and each one up a MUL10, by value; the counts carry the glue (``rt.FIN.*``)."""
+    targets of ``types``, as the runtime's FIN reads a number: (the path's counts, the
+    T-states of its single operations by value).
+
+    The digits are packed as an integer (``idigit``) while the value stays below 3277
+    and the next digit does not pass 32767; then (``ovf``), at a decimal point (``dot``)
+    or an exponent (``exp``) the integer is made a single ($CSNG, by value) and each
+    further digit is a multiply by ten (FMULT by 10.0, by value) and an FADD of the
+    digit (by value; ``fshift`` the digit's normalising shifts, ``fzero`` a zero digit,
+    ``zx``/``zz`` a digit into a zero so far); at the end each place of the scaling is
+    a divide by ten (``down``) or a multiply by ten (``up``), by value.  An integer is
+    made a single when stored ($CSNG).  Fitted on 203 typed numbers
+    (retro/data/measured/bascom_fin_lines.csv and bascom_input*_lines.csv); a number
+    of more than seven digits, which the runtime reads in double precision, is not
+    modelled (charged as a single's)."""
     f = {"base": 1}
     dyn = 0
     for n, item in enumerate(text.split(",")):
         item = item.strip().upper()
-        target = types[n] if n < len(types) else "sng"
         f["item"] = f.get("item", 0) + 1
         f["char"] = f.get("char", 0) + len(item)
         neg = item.startswith("-")
-        if neg:
-            f["neg"] = f.get("neg", 0) + 1
-        mant, _, exp = item.lstrip("+-").partition("E")
+        mant, ech, exp = item.lstrip("+-").partition("E")
         whole, dot, frac = mant.partition(".")
         try:
             e = int(exp) if exp else 0
-            v = int(whole or "0")
-            digits = [int(d) for d in frac]
+            digits = [int(d) for d in whole + frac]
         except ValueError:
             continue
-        f["idigit"] = f.get("idigit", 0) + len(whole)
-        if not dot and not exp and v < 32768:
-            if target == "sng":
+        v = 0
+        x = None                                  # the single, once it is one
+        for k, d in enumerate(digits):
+            if k == len(whole):                   # the decimal point: a single now
+                f["dot"] = f.get("dot", 0) + 1
+                if x is None:
+                    dyn += csng(v)
+                    x = float(v)
+            if x is None:
+                if v < 3277 and v * 10 + d < 32768:
+                    f["idigit"] = f.get("idigit", 0) + 1
+                    v = v * 10 + d
+                    continue
+                f["ovf"] = f.get("ovf", 0) + 1
+                dyn += csng(v)
+                x = float(v)
+            x10 = soft_result(mbf.smul, x, 10.0)
+            r = soft_result(mbf.sadd, x10, float(d))
+            if not x:
+                f["zx" if d else "zz"] = f.get("zx" if d else "zz", 0) + 1
+            if d:
+                f["fshift"] = f.get("fshift", 0) + 8 - d.bit_length()
+            else:
+                f["fzero"] = f.get("fzero", 0) + 1
+            f["sdigit"] = f.get("sdigit", 0) + 1
+            dyn += _mul_fast(x, 10.0) + _add_fast(x10, float(d), False, r)
+            x = r
+        if dot and not frac:                      # "5." : the point, no digits after
+            f["dot"] = f.get("dot", 0) + 1
+            if x is None:
+                dyn += csng(v)
+                x = float(v)
+        if ech:
+            f["exp"] = f.get("exp", 0) + 1
+            f["edigit"] = f.get("edigit", 0) + len(exp.lstrip("+-"))
+            if exp[:1] in ("+", "-"):
+                f["esign"] = f.get("esign", 0) + 1
+            if x is None:
+                f["expint"] = f.get("expint", 0) + 1
+                dyn += csng(v)
+                x = float(v)
+        if x is None:                             # an integer, made a single when stored
+            if neg:
+                f["ineg"] = f.get("ineg", 0) + 1
+            if (types[n] if n < len(types) else "sng") == "sng":
                 dyn += csng(-v if neg else v) + LINE1
             continue
         f["single"] = f.get("single", 0) + 1
-        x = float(v)
-        for d in digits:
-            f["fdigit"] = f.get("fdigit", 0) + 1
-            x, c = _mul10(x)
-            r = mbf.sadd(x, float(d))
-            dyn += c + (_add_fast(float(d), x, False, r) if d and x else 0)
-            x = r
         scale = e - len(frac)
-        for _ in range(max(0, -scale)):
+        for _ in range(-scale):
             f["down"] = f.get("down", 0) + 1
             q = soft_result(mbf.sdiv, x, 10.0)
             dyn += _div_fast(x, 10.0, q)
             x = q
-        for _ in range(max(0, scale)):
+        for _ in range(scale):
             f["up"] = f.get("up", 0) + 1
-            x, c = _mul10(x)
-            dyn += c
+            dyn += _mul_fast(x, 10.0)
+            x = soft_result(mbf.smul, x, 10.0)
+        if neg:
+            f["sneg"] = f.get("sneg", 0) + 1
+            if x == 32768.0:                      # -32768: the runtime makes it an integer
+                f["m32768"] = f.get("m32768", 0) + 1
     return f, dyn
 
 
-def _mul10(x: float) -> tuple[float, int]:
-    """MUL10: x times 4 (the exponent), plus x (an FADD, by value), times 2."""
-    if not x:
-        return 0.0, 0
-    q = soft_result(mbf.smul, x, 4.0)
-    t = soft_result(mbf.sadd, q, x)
-    return soft_result(mbf.smul, t, 2.0), _add_fast(x, q, False, t)
+def fin_in_double(text: str) -> bool:
+    """Whether an item of ``text`` has more than seven digits after its leading zeros,
+    which the runtime's FIN goes on reading in double precision (not modelled)."""
+    for item in text.split(","):
+        mant = item.strip().upper().lstrip("+-").partition("E")[0].replace(".", "")
+        if len(mant.lstrip("0")) > 7:
+            return True
+    return False
 
 
 _FIN = _coef("rt.FIN.")

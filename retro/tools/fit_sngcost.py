@@ -130,22 +130,37 @@ def fit(rows):
     sio._FOUT.update(out["rt.FOUT."])
     _report("PRINT A", [(sio.print_number(x) + PRINT_LINE, t) for x, t in prints])
 
-    with open(MEASURED.parent / "bascom_input_lines.csv", newline="") as f:
-        typed = [(r["typed"], int(r["tstates"])) for r in
-                 csv.DictReader(line for line in f if not line.startswith("#"))]
-    with open(MEASURED.parent / "bascom_input1_lines.csv", newline="") as f:
-        one = [(r["typed"], int(r["tstates"])) for r in
-               csv.DictReader(line for line in f if not line.startswith("#"))]
-    # INPUT D,X and INPUT F: the reading's single operations by value, the glue fitted
-    paths = [sio.fin_path(s) for s, _ in typed] + [sio.fin_path(s, ("sng",)) for s, _ in one]
-    ys = [t for _, t in typed] + [t for _, t in one]
-    out["rt.FIN."] = _lstsq([f for f, _ in paths], [t - d for (_, d), t in zip(paths, ys)])
-    sio._FIN.clear()
-    sio._FIN.update(out["rt.FIN."])
-    sio.input_line.cache_clear()
-    _report("INPUT D,X", [(sio.input_line(s), t) for s, t in typed])
-    _report("INPUT F", [(sio.input_line(s, ("sng",)), t) for s, t in one])
+    out["rt.FIN."] = fit_fin()
     return out
+
+
+def fin_samples() -> list[tuple[str, tuple, int]]:
+    """(typed line, the targets' types, tstates) of every measured INPUT of singles:
+    bascom_input_lines.csv (INPUT D,X), bascom_input1_lines.csv (INPUT F) and
+    bascom_fin_lines.csv (both, a grid of typed numbers)."""
+    out = []
+    for name, statement in (("bascom_input_lines.csv", "INPUT D,X"),
+                            ("bascom_input1_lines.csv", "INPUT F"),
+                            ("bascom_fin_lines.csv", None)):
+        with open(MEASURED.parent / name, newline="") as f:
+            for r in csv.DictReader(line for line in f if not line.startswith("#")):
+                st = r.get("statement") or statement
+                out.append((r["typed"], ("sng",) if st == "INPUT F" else ("sng", "sng"),
+                            int(r["tstates"])))
+    return out
+
+
+def fit_fin() -> dict[str, int]:
+    """INPUT of singles: the reading's single operations by value, the glue fitted
+    (the numbers read in double precision left out)."""
+    rows = [r for r in fin_samples() if not sio.fin_in_double(r[0])]
+    paths = [sio.fin_path(s, ty) for s, ty, _ in rows]
+    coef = _lstsq([f for f, _ in paths], [t - d for (_, d), (*_, t) in zip(paths, rows)])
+    sio._FIN.clear()
+    sio._FIN.update(coef)
+    sio.input_line.cache_clear()
+    _report("INPUT of singles", [(sio.input_line(s, ty), t) for s, ty, t in rows])
+    return coef
 
 
 def write(out: dict, path: Path = DATA / "timing.csv") -> None:
@@ -153,21 +168,38 @@ def write(out: dict, path: Path = DATA / "timing.csv") -> None:
            "retro/data/measured/{}")
     head = ("# BASCOM single precision by value (retro/basic/sngcost.py): path-feature "
             "constants, fitted")
-    lines = [ln for ln in path.read_text().splitlines()
+    old = path.read_text().splitlines()
+    if list(out) == ["rt.FIN."]:         # --fin-only: the rows replaced where they stand
+        at = next(k for k, ln in enumerate(old) if ln.startswith("bascom-5.30a,rt.FIN."))
+        keep = [ln for ln in old if not ln.startswith("bascom-5.30a,rt.FIN.")]
+        new = _rows(out, src)
+        path.write_text("\n".join(keep[:at] + new + keep[at:]) + "\n")
+        return
+    lines = [ln for ln in old
              if ln != head and not any(ln.startswith(f"bascom-5.30a,{p}") for p in out)]
     lines.append(head)
+    lines += _rows(out, src)
+    path.write_text("\n".join(lines) + "\n")
+
+
+def _rows(out: dict, src: str) -> list[str]:
+    lines = []
     for prefix, coef in out.items():
         for k, v in sorted(coef.items()):
-            data = "bascom_input_lines.csv" if prefix == "rt.FIN." else "bascom_sng_lines.csv"
+            data = ("bascom_fin_lines.csv, bascom_input_lines.csv and "
+                    "bascom_input1_lines.csv (sngio.fin_path)" if prefix == "rt.FIN."
+                    else "bascom_sng_lines.csv")
             lines.append(f'bascom-5.30a,{prefix}{k},{v},"{src.format(data)}"')
-    path.write_text("\n".join(lines) + "\n")
+    return lines
 
 
 def main(argv=None) -> int:
     p = argparse.ArgumentParser(prog="python -m retro.tools.fit_sngcost")
     p.add_argument("--write", action="store_true", help="write the rows into timing.csv")
+    p.add_argument("--fin-only", action="store_true",
+                   help="fit (and write) only INPUT's reading, the rt.FIN rows")
     args = p.parse_args(argv)
-    out = fit(samples())
+    out = {"rt.FIN.": fit_fin()} if args.fin_only else fit(samples())
     for prefix, coef in out.items():
         print(prefix, coef)
     if args.write:
