@@ -40,7 +40,7 @@ def test_held_out_call_sequences():
     assert ok >= HELD_OUT_FLOOR, bad
 
 
-HELD_OUT_FLOOR = 382
+HELD_OUT_FLOOR = 387
 
 
 def test_the_lead_s_listings():
@@ -94,3 +94,40 @@ def test_values_against_the_real_bits():
     # exprsite's plans of 11587a7)
     old, _, _ = values.compare(exprs, real, values.run_retro(src, False), 4)
     assert old < ok - 100
+
+
+def test_shapes_call_sequences():
+    # 600 expressions weighted to integer terms and constants in sums
+    # (tools/bascom_order_shapes.py --seed 8): 566 before the rules drawn from them
+    # (an integer y - R of (x + y) - R is one integer unit; a constant minus a sum
+    # takes the sum's constants), 577 after; 400 more drawn afterwards (--seed 9):
+    # 383 before, 385 after
+    ok, bad = probe.compare(probe.read_rows(MEASURED / "bascom_order_shapes.csv"))
+    assert ok + len(bad) == 600 and ok >= 577, bad
+    ok, bad = probe.compare(probe.read_rows(MEASURED / "bascom_order_shapes_heldout.csv"))
+    assert ok + len(bad) == 400 and ok >= 385, bad
+
+
+def test_shapes_rules():
+    assert _order("D+1-B%") == "CSNG(1-B%)+D"
+    assert _order("A*B+(A%+I%)-A%") == "(A*B)+CSNG((A%+I%)-A%)"
+    assert _order("3-(20+B)") == "-17.0-B"
+    assert _order(".1-(D-2/.1)") == "20.100000381469727-D"
+    assert _order("7-C/C+7") == "(7-(C/C))+7.0"
+
+
+def test_shapes_values_against_the_real_bits():
+    # 200 expressions of those shapes (tools/bascom_order_shapes.py --values --n 200
+    # --seed 10 --sets 4, drawn after the rules were written) on 4 operand sets, each
+    # result's MKS$/MKD$ bytes as the real BASCOM 5.30a + BRUN printed them: 793 of
+    # 800 agreed before those rules, 795 after
+    sys.path.insert(0, str(REPO / "tools"))
+    import bascom_order_shapes as shapes
+    import bascom_order_values as values
+    data = REPO / "tests" / "data"
+    src = (data / "bascom_order_shapes_values.bas").read_text()
+    real = (data / "bascom_order_shapes_values.bascom.out").read_text()
+    exprs, made = shapes.value_program(200, 10, 4)
+    assert made == src
+    ok, total, bad = values.compare(exprs, real, values.run_retro(src, True), 4)
+    assert total == 800 and ok >= 795, bad

@@ -24,6 +24,12 @@ computes.  The rules, derived from the compiler's listings of random expressions
   ``(x + y) - R`` is read as ``(x - R) + y``, R's own terms then in order (``A+B-C``
   is ``(A-C)+B``; in a double chain this takes a single ``x + y`` apart:
   ``B+C-(A#-B%)`` adds B% to B, then C).
+* ``(x + y) - R`` with y and R both integers is ``x + CSNG(y - R)``, the two merged
+  into integer arithmetic (``D+1-B%`` is ``D+CSNG(1-B%)``); a constant (or constants
+  only) minus a sum takes the sum's constants into it (``3-(20+B)`` is ``-17-B``,
+  ``2.5+D-(A+.1+B*D)`` is ``(2.4-B*D-A)+D``), where ``c - x + k`` keeps k apart
+  (``7-C/C+7``).  Drawn from 600 expressions of those shapes
+  (``retro/data/measured/bascom_order_shapes.csv``, ``tools/bascom_order_shapes.py``).
 * Sums: the computed terms first, in order (a subtracted first one is taken from the
   chain's first variable or constant: ``1-D-A%`` is ``(1-A%)-D``), then the simple
   terms in order, then the constants, folded into one and added last (``2+A+3`` is
@@ -45,10 +51,11 @@ computes.  The rules, derived from the compiler's listings of random expressions
   (``(B+10)/A*3`` is ``(B*3+30)/A``, ``(I-24)/5`` is ``I*(1/5) + (-24)*(1/5)``: the
   folding exprs.py's ``_linear`` measured through MKS$).
 
-What the rules do not cover (the tests' floors count them): integer terms merged into
-integer arithmetic (``D+1-B%`` is ``D+CSNG(1-B%)``), single terms of a double chain
-summed in single first, where the two constants of ``7-C/C+7`` stay apart, and a few
-orders of computed factors; which constant the compiler folds into which is seen only
+What the rules do not cover (the tests' floors count them): integer terms merged in
+other places (``A%+(B#-C)-...``), single terms of a double chain summed in single
+first, which positive term leads a sum whose first term is subtracted when a constant
+comes before it, a constants-only sum ahead of a product, and a few orders of computed
+factors; which constant the compiler folds into which is seen only
 in the values, not in the listings (tools/bascom_order_values.py checks them).
 
 >>> from retro.basic.parser import parse_statements
@@ -185,18 +192,53 @@ class _Order:
             return
         left, right, neg = e.left, e.right, e.op == "-"
         if (neg and isinstance(left, m.Binary) and left.op == "+"
+                and id(left) not in self.keep and self.t(left.right) == "int"
+                and self.t(right) == "int"):
+            # (x + y) - R with y and R integers: y - R is one integer unit
+            # (D+1-B% is D+CSNG(1-B%))
+            self.terms(left.left, t, sign, out)
+            out.append((sign, self.constant(m.Binary("-", left.right, right))))
+            return
+        if (neg and isinstance(left, m.Binary) and left.op == "+"
                 and self.t(left) in RANK and id(left) not in self.keep):
             # (x + y) - R is read as (x - R) + y, R's terms in order
-            self.terms(left.left, t, sign, out)
-            self.terms(right, t, not sign, out, turn=False)
+            if self.lone_constant(left.left):
+                self.minus(left.left, right, t, sign, out, turn=False)
+            else:
+                self.terms(left.left, t, sign, out)
+                self.terms(right, t, not sign, out, turn=False)
             sub: list = []
             self.terms(left.right, t, sign, sub)
             out.extend(reversed(sub))
+            return
+        if neg and self.lone_constant(left):
+            self.minus(left, right, t, sign, out, turn)
             return
         self.terms(left, t, sign, out)
         sub = []
         self.terms(right, t, sign != neg, sub)
         out.extend(reversed(sub) if turn else sub)
+
+    def lone_constant(self, x) -> bool:
+        """Is ``x`` a constant (or constants only, folded as written) of a chain?"""
+        if id(x) in self.keep or not _constants_only(x, True):
+            return False
+        return isinstance(self.constant(x), m.Num)
+
+    def minus(self, c, right, t, sign, out, turn) -> None:
+        """``c - R`` for a constant c: R's constants are folded into c, the rest of R
+        follows (3-(20+B) is -17-B, 2.5+D-(A+.1+B*D) is (2.4-B*D-A)+D)."""
+        sub: list = []
+        self.terms(right, t, not sign, sub)
+        ks = [(s, u) for s, u in sub if isinstance(u, m.Num)]
+        if not ks or any(u.overflow for _, u in ks):
+            out.append((sign, self.constant(c)))
+            out.extend(reversed(sub) if turn else sub)
+            return
+        k = self.fold_sum([(sign, self.constant(c))] + ks, t)
+        rest = [x for x in sub if not isinstance(x[1], m.Num)]
+        out.append((False, k))
+        out.extend(reversed(rest) if turn else rest)
 
     def sum(self, e, t):
         terms: list = []

@@ -82,6 +82,7 @@ class Print(Stmt):
     file: Expr | None = None     # PRINT #n
     qmark: bool = False          # written "?" (BASCOM does not take it)
     before: list = field(default_factory=list)   # items printed before USING
+    cut: bool = False            # the items before an error (parser._print_items_before)
 
 
 @dataclass(slots=True)

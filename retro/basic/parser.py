@@ -586,16 +586,23 @@ def _print_items_before(chunk: list[Tok]) -> list:
             if first_item is None:          # the SEMI after USING's format
                 first_item = j + 1
             elif j > first_item:
-                cuts.append(chunk[:j + 1])
+                cuts.append((chunk[:j + 1], False))
         elif (depth == 0 and first_item is not None and j >= first_item
               and t.type not in _OPERATORS
               and chunk[j + 1].type not in _OPERATORS | {"LPAR", "SEMI", "COMMA"}):
-            cuts.append(chunk[:j + 1] + [semi])     # the item ends where the next fails
-    for head in reversed(cuts):
+            cuts.append((chunk[:j + 1] + [semi], True))   # the item ends where the next fails
+    for head, at_item in reversed(cuts):
         try:
-            return _TRANSFORMER.transform(_lark().parse(head))
+            stmts = _TRANSFORMER.transform(_lark().parse(head))
         except (LarkError, ValueError, ArithmeticError):
             continue
+        for s in stmts:
+            if isinstance(s, m.Print) and at_item:
+                # a USING stops at its last value's field: the error comes before the
+                # format's text after it (measured: PRINT USING "## X";5 TO 6 shows
+                # " 5", tests/corpus/b7_using_cut)
+                s.cut = True
+        return stmts
     return []
 
 

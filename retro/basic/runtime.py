@@ -482,12 +482,14 @@ class Run(Statements):
         from . import chain
         chain.request(self, name, line, all_, merge, delete)
 
-    def _using(self, fmt: str, values: tuple, newline: bool, dest=None) -> None:
-        """PRINT USING: the text, or what came out before its error, then the error."""
+    def _using(self, fmt: str, values: tuple, newline: bool, dest=None,
+               cut: bool = False) -> None:
+        """PRINT USING: the text, or what came out before its error, then the error
+        (``cut``: the statement's items end at a syntax error)."""
         from ..numbers import using  # only a program with PRINT USING
         con = dest if dest is not None else self.con
         try:
-            text = using.print_using(fmt, values, self.dialect == "bascom")
+            text = using.print_using(fmt, values, self.dialect == "bascom", cut)
         except using.UsingError as exc:
             con.write(exc.partial)
             raise BasicError(exc.code) from None

@@ -339,7 +339,8 @@ def _print_using(c, s: m.Print, dest: str = "CON"):
         raise CompileFault("SN")          # BASCOM wants a value after PRINT USING f;
     newline = not (s.items and isinstance(s.items[-1], tuple))
     tup = "".join(v + ", " for v in values)
-    c.em.emit(f"USING({c.exprs.consumed(fmt)}, ({tup}), {newline}, {dest})")
+    cut = ", True" if s.cut else ""
+    c.em.emit(f"USING({c.exprs.consumed(fmt)}, ({tup}), {newline}, {dest}{cut})")
 
 
 def _input(c, s: m.Input):

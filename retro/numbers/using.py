@@ -271,8 +271,9 @@ def _numeric_field(fmt: str, i: int, plus: bool):
     return flags, lead, frac, j
 
 
-def print_using(fmt: str, values, bascom: bool = False) -> str:
-    """The text PRINT USING fmt; values... prints (without the final new line).
+def print_using(fmt: str, values, bascom: bool = False, cut: bool = False) -> str:
+    """The text PRINT USING fmt; values... prints (without the final new line);
+    ``cut``: up to the last value's field only (the statement ends at an error there).
 
     A format with no field for the values: MBASIC prints its text once, then Illegal
     function call; the BASCOM runtime prints it twice, then Type Mismatch (measured:
@@ -311,6 +312,8 @@ def print_using(fmt: str, values, bascom: bool = False) -> str:
                     return "".join(out)
                 s = next_value(False)
                 out.append(s[:width].ljust(width) if width else s)
+                if cut and ended:
+                    return "".join(out)
                 used = True
                 plus = False
                 i = j
@@ -323,6 +326,8 @@ def print_using(fmt: str, values, bascom: bool = False) -> str:
                 if lead + frac > 24:
                     raise UsingError("FC", "".join(out))
                 out.append(format_number(v, flags, lead, frac))
+                if cut and ended:
+                    return "".join(out)
                 used = True
                 plus = False
                 i = j
