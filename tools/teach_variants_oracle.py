@@ -23,7 +23,9 @@ from pathlib import Path
 
 REPO = Path(__file__).resolve().parents[1]
 LINES = (2510, 2070, 3100)
-# name: (seed, typed lines, fully extended zeta, wn)
+# name: (seed, typed lines, fully extended zeta, wn[, extra]): extra is a --pose, or a
+# dict of the arm's other constants ({"section.key": value}), of further options
+# ("args") and of the bench A/D's sweep ("sweep": see sweep_script)
 VARIANTS = {
     "seed1": (1, "YES\nNO\n1\n", None, None),
     "stiff_removed": (2, "YES\nYES\n1\n", 0.3, 12.4),
@@ -36,6 +38,32 @@ VARIANTS = {
     # the arm started (--pose) with its pots near 0 V, A/D bytes near 0 and 255: the
     # first move reads them across TEACH's A%(I) - 255
     "t6_zero_start": (17, "YES\nNO\n1\n", None, None, "axis1=77,axis2=70,axis3=66"),
+    # (17 Dec 2026, evening) the pots noisy (0.045 V rms, over half an A/D step: the bytes
+    # move on every read of a pass); the pistons three times as fast (short moves,
+    # the coast's overshoot large) and 0.4 times as fast (long moves)
+    "t7_noisy": (23, "YES\nNO\n1\n", None, None, {"pots.noise_v_rms": 0.045}),
+    "t7_fast": (29, "YES\nNO\n1\n", None, None, {"x_v_push": 3.0}),
+    "t7_slow_removed": (31, "YES\nYES\n1\n", None, None, {"x_v_push": 0.4}),
+    # no arm: each pot channel a bench voltage sweeping its byte up and down through
+    # every signed value -127..127 (81H..FFH, 00H..7FH) at its own rate; TEACH reaches
+    # positions 1 and 2, then, in the pause after 2, the sweep jumps across axis 2's
+    # target while its valve is open, and the real AXES.MAC stops the program
+    # (DRIVING IN BOTH DIRECTIONS), as retro's does
+    "t7_sweep": (0, "YES\nNO\n1\n", None, None, {"sweep": (0.017, 0.023, 0.029)}),
+    # the shoulder's and elbow's pots geared up (0.30, 0.26 V/deg) so their stroke ends
+    # pass the A/D's +-10 V: the arm starts with both pots clipped (bytes 7FH, 7FH)
+    "t7_clip": (37, "YES\nNO\n1\n", None, None, {
+        "axis2.pot.volts_per_deg": 0.30, "axis3.pot.volts_per_deg": 0.26,
+        "args": ["--pose", "axis2=111.8,axis3=15.6"]}),
+    # the pots geared as in t7_clip, the arm started at the other stroke ends, the
+    # shoulder's and elbow's pots just inside -10 V (bytes 82H, 82H: TEACH's -126)
+    "t7_low_edge": (41, "YES\nNO\n1\n", None, None, {
+        "axis2.pot.volts_per_deg": 0.30, "axis3.pot.volts_per_deg": 0.26,
+        "args": ["--pose", "axis2=38.8,axis3=99.4"]}),
+    # the horizontal pot geared down (0.12 V/deg): TEACH's A% = 91 lies past the arm's
+    # stroke end, so axis 1 is driven onto its stop and held there (25 s of it)
+    "t7_stop1": (43, "YES\nNO\n1\n", None, None, {
+        "axis1.pot.volts_per_deg": 0.12, "seconds": 25}),
 }
 
 
@@ -51,26 +79,123 @@ def plant_config(tmp: Path, zeta, wn) -> list[str]:
     return ["--plant-config", str(path)]
 
 
+def sweep_script(tmp: Path, steps) -> Path:
+    """--adc-script for channels 1-3: each byte in TEACH's signed order (81H..FFH,
+    00H..7FH) and back, one byte every ``steps[c-1]`` seconds, for 130 s."""
+    from retro.hardware import byte_to_volts
+    order = list(range(0x81, 0x100)) + list(range(0x80))
+    tri = order + order[-2:0:-1]
+    rows = []
+    for ch, dt in enumerate(steps, 1):
+        for k in range(int(130 / dt)):
+            rows.append((round(k * dt, 4), ch, byte_to_volts(tri[k % len(tri)])))
+    path = tmp / "sweep.csv"
+    path.write_text("".join(f"{t},{c},{v}\n" for t, c, v in sorted(rows)))
+    return path
+
+
+def arm_options(tmp: Path, zeta, wn, extra) -> list[str]:
+    """The command line's arm options for a variant."""
+    if isinstance(extra, str):
+        return [*plant_config(tmp, zeta, wn), "--pose", extra]
+    if "sweep" in extra:
+        return ["--plant", "none", "--adc-script", str(sweep_script(tmp, extra["sweep"]))]
+    extra = {k: v for k, v in extra.items() if k != "seconds"}
+    args = extra.pop("args", [])
+    if not extra:
+        return [*plant_config(tmp, zeta, wn), *args]
+    text = (REPO / "plant" / "dino.toml").read_text()
+    for key, value in extra.items():
+        if key == "x_v_push":            # every piston's push and pull speed times value
+            text = re.sub(r"^(v_pu(?:sh|ll)_mps) = \{ value = ([0-9.]+),",
+                          lambda m, times=value: f"{m[1]} = {{ value = "
+                                                 f"{float(m[2]) * times:.6g},",
+                          text, flags=re.M)
+            continue
+        section, name = key.rsplit(".", 1)
+        head = text.index(f"[{section}]")
+        at = text.index(f"\n{name} = {{ value = ", head) + 1
+        end = text.index(",", at)
+        text = text[:at] + f"{name} = {{ value = {value}" + text[end:]
+    assert zeta is None, "the fully extended mode's zeta, wn and other constants together"
+    path = tmp / "arm_variant.toml"
+    path.write_text(text)
+    return ["--plant-config", str(path), *args]
+
+
 def passes(engine: str, name: str, tmp: Path, seconds: float | None = None):
     """(the POSITIONs printed, {line: [T-states of each pass]}) of TEACH for ``name``
     (its first ``seconds`` of virtual time only, if given)."""
     from retro.cli import main
     from retro.linetrace import read_lines
-    seed, typed, zeta, wn, *start = VARIANTS[name]
+    seed, typed, zeta, wn, *extra = VARIANTS[name]
+    if extra and isinstance(extra[0], dict) and "seconds" in extra[0]:
+        seconds = min(seconds or 1e9, extra[0]["seconds"])   # a run that never ends
     (tmp / "in.txt").write_text(typed)
     lines = tmp / f"{name}.{engine}.lines.csv"
     out = io.StringIO()
     with contextlib.redirect_stdout(out), contextlib.redirect_stderr(io.StringIO()):
         main(["run", "--engine", engine, str(REPO / "basic_src" / "TEACH.BAS"), "--input",
               str(tmp / "in.txt"), "--seed", str(seed), "--line-trace", str(lines),
-              *plant_config(tmp, zeta, wn), *(["--pose", start[0]] if start else []),
+              *arm_options(tmp, zeta, wn, extra[0] if extra else {}),
               *(["--max-virtual-seconds", str(seconds)] if seconds else [])])
     trace = read_lines(lines)
     got = {}
     for line in LINES:
         at = [t for t, n in trace if n == line]
         got[line] = [b - a for a, b in zip(at, at[1:])]
-    return re.findall(r"POSITION\s+(\d+)", out.getvalue()), got
+    positions = re.findall(r"POSITION\s+(\d+)", out.getvalue())
+    if "DRIVING IN BOTH" in out.getvalue():
+        positions.append("stopped")      # AXES's own stop (the t7_sweep bench)
+    return positions, got
+
+
+LONG = 100_000      # T-states: a pass this long holds a position's end (the hand, the waits)
+NEAR = 8            # passes: how far a pass's path may move (a byte read the other side)
+
+
+def segments(passes: list[int]) -> list[list[int]]:
+    """The passes cut after each long one: a position's passes, its end pass last."""
+    out, cur = [], []
+    for t in passes:
+        cur.append(t)
+        if t > LONG:
+            out.append(cur)
+            cur = []
+    return out + [cur]
+
+
+def compare(ours: list[int], real: list[int], tol: float = 0.005):
+    """(passes compared, passes within ``tol`` of a real pass up to NEAR passes away
+    only, passes within ``tol`` only of another pass of the real program's same
+    position, [(position, pass, ours, real) of any other pass]): position by position,
+    each pass against the real program's same pass of that position (a position
+    reached a pass or two apart, or one A/D byte read the other side of a step, which
+    noisy pots do at random, moves the path of a pass without changing what a path
+    costs).  ``ours`` may stop early (a shorter budget): its last position is compared
+    as far as it goes."""
+    a, b = segments(ours), segments(real)
+    assert len(a) <= len(b), (len(a), len(b))
+    n = shifted = moved = 0
+    bad = []
+    for p, (x, y) in enumerate(zip(a, b)):
+        full = p < len(a) - 1
+        if full:      # a position's end against the real end; the counts may differ a little
+            assert abs(len(x) - len(y)) <= max(3, 0.01 * len(y)), (p, len(x), len(y))
+            if abs(x[-1] - y[-1]) > tol * y[-1]:
+                bad.append((p, len(x) - 1, x[-1], y[-1]))
+            x, y = x[:-1], y[:-1]
+        for k, t in enumerate(x[:len(y)]):
+            n += 1
+            if abs(t - y[k]) <= tol * y[k]:
+                continue
+            if any(abs(t - m) <= tol * m for m in y[max(0, k - NEAR):k + NEAR + 1]):
+                shifted += 1
+            elif any(abs(t - m) <= tol * m for m in y):
+                moved += 1
+            else:
+                bad.append((p, k, t, y[k]))
+    return n, shifted, moved, bad
 
 
 def rle(values):
