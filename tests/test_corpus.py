@@ -42,14 +42,20 @@ KNOWN = {
                                     "leftover mantissa bytes; not modelled",
     ("tiny_quotients", "bascom"): "results near 2^-128 (exponent byte 1 and below) and "
                                   "zeros' leftover bytes; not modelled",
-    ("lm_zero_bytes_more", "mbasic"): "an integer zero made single keeps the FAC's top "
-                                      "mantissa byte, whatever the last operation left "
-                                      "there (MKS$(0) is 0,0,49,0 after 1E-30/1E30; "
-                                      "INT/FIX of a single below 32768 give an integer, "
-                                      "so INT(.5) is 0,0,80,0, UNPACK's byte, and "
-                                      "INT(-.5)+1 a clean integer 0: m6_zprobe*); also "
-                                      "EXP's underflow and VAL(\"0\"); retro keeps no "
-                                      "FAC between operations",
+    ("lm_zero_bytes_more", "mbasic"): "an integer zero made single keeps the FAC's byte 2 "
+                                      "as it was (CONSI floats it, NORMAL finds it zero and "
+                                      "ZERO stores the exponent alone). An integer "
+                                      "constant is copied into the FAC as four bytes from "
+                                      "CONLO (CONFAC, bintrp.mac), so that byte is the "
+                                      "last non-integer constant's (49H of 1E30 in line "
+                                      "280 for MKS$(0) in 300; 0CH of 1.1 in m6_zprobe2); "
+                                      "INT/FIX of a single below 1 leave QINT's UNPACK "
+                                      "byte (INT(.5) 80H, INT(.3) 99H); INT(-.5)+1 is 0 "
+                                      "because the constant 1 brought .5's byte 00H. "
+                                      "Derived from avwohl/mbasic2025 and these outputs; "
+                                      "retro keeps no FAC between operations (a byte that "
+                                      "every single, double and constant would set); also "
+                                      "EXP's underflow and VAL(\"0\") (7AH 0AH below it)",
     ("lm_zero_bytes_more", "bascom"): "zeros' leftover bytes of BASCOM's constant "
                                       "folding (1.5-1.5 keeps 0,0,192); not modelled",
     ("m6_fre", "bascom"): "BASCOM's string space after DIM A$(100) is 10 bytes "
@@ -85,11 +91,13 @@ KNOWN = {
                               "(the compiled program's size, codesize.py's estimate)",
     ("m6_wfprobe2", "bascom"): "BASCOM's string space: FRE(\"\") 38361 real, 38353 "
                                "retro (the compiled program's size)",
-    ("m6_zprobe", "mbasic"): "zeros' leftover FAC bytes (see lm_zero_bytes_more)",
+    ("m6_zprobe", "mbasic"): "zeros' leftover FAC bytes: INT/FIX's UNPACK byte, the last "
+                             "constant's byte 2 through CONLO (see lm_zero_bytes_more)",
     ("m6_zprobe", "bascom"): "zeros' leftover bytes of BASCOM's folding (-1!+1! keeps "
                              "0,0,80; see lm_zero_bytes_more)",
-    ("m6_zprobe2", "mbasic"): "MKS$(0): the FAC's top byte as the last operation left it "
-                              "(0,0,C,0 here; see lm_zero_bytes_more)",
+    ("m6_zprobe2", "mbasic"): "MKS$(0): the integer constant 0 brings CONLO's byte 2, "
+                              "0CH here (1.1's, and at the start what MBASIC's RAM held; "
+                              "see lm_zero_bytes_more)",
     ("m6_zprobe2", "bascom"): "MKS$(0) after X=1.1*3 keeps 0,0,40 in BASCOM; not "
                               "modelled",
 }
@@ -179,6 +187,12 @@ ADDRESS_OFF = {
     "x6_on_goto_negative": "line",  # ours -12 bytes (ON GOTO's code)
     "x6_width_table2": "line",  # ours -3 bytes (WIDTH's code)
     "x6_input_dollar_file": "file",  # ours +7 bytes (INPUT$ of a file)
+    "x7_inventory_seq": "file",  # ours -21 bytes (OPEN "A": Bad File Mode)
+    "x7_lineinput_eof": "file",  # ours +2 bytes (LINE INPUT # past the end)
+    "x7_rnd_numbers": "conv",  # ours +10 bytes (READ of 3.402823E38: Overflow)
+    "x7_rnd_print_overflow": "file",  # ours -6 bytes (PRINT # past a random record)
+    "x7_rnd_write_crlf": "file",  # ours -24 bytes (PRINT # after WRITE # filled it)
+    "x7_seq_append_count": "file",  # ours +1 bytes (OPEN "A": Bad File Mode)
 }
 
 

@@ -117,6 +117,48 @@ class SeqIn:
         return item
 
 
+class _BufferOut:
+    """What PRINT # and WRITE # send to a random file: its buffer, from the position
+    the last PRINT # left (0 after a GET or PUT); a character past the record is a
+    FIELD overflow, the ones before it stay (measured, both: x7_rnd_print_partial)."""
+
+    def __init__(self, files: Files, f: RandomFile):
+        self.files, self.f = files, f
+
+    def write(self, text: str) -> None:
+        f = self.f
+        try:
+            for ch in text.replace("\n", "\r\n"):
+                if f.pos >= f.reclen:
+                    raise BasicError("FO")
+                f.buffer[f.pos] = ord(ch) & 0xFF
+                f.pos += 1
+        finally:
+            self.files._refresh(f)
+
+    def flush(self) -> None:
+        pass
+
+
+class _BufferConsole(Console):
+    """A random file's PRINT #: each write reaches the buffer (and its FIELDs) at once."""
+
+    def __init__(self, sink: _BufferOut):
+        super().__init__(out=sink, lines=iter(()), echo=False, width=255)
+        self.f = sink.f
+
+    def write(self, text: str) -> None:
+        super().write(text)
+        self.flush()
+
+    def write_line(self, text: str) -> None:
+        """WRITE #: the items, then spaces, so that its CR LF ends the record (measured,
+        both: x7_rnd_write_bytes; PRINT #'s CR LF comes right after its items)."""
+        self.write(text)
+        self.write(" " * (self.f.reclen - 2 - self.f.pos))
+        self.newline()
+
+
 class RandomFile:
     def __init__(self, path: Path, reclen: int):
         self.path = path
@@ -133,6 +175,8 @@ class RandomFile:
         self.sector: int | None = None
         self.dirty = False
         self.disk_sectors = -(-len(self.data) // RECORD)
+        self.pos = 0                    # where PRINT # and INPUT # go on in the buffer
+        self.con: Console | None = None
 
     def close(self) -> None:
         self.path.write_bytes(bytes(self.data))
@@ -259,15 +303,46 @@ class Files:
 
     # -- sequential
     def out(self, n) -> Console:
-        return self.get(n, "O").con
+        f = self.get(n, "OR")
+        if f.mode == "R" and f.con is None:
+            f.con = _BufferConsole(_BufferOut(self, f))
+        return f.con
+
+    def _buffer_item(self, f: RandomFile, numeric: bool, line: bool) -> str:
+        """An INPUT # item from a random file's buffer: one not ended (by a comma or
+        a CR) before the record's end is a FIELD overflow (measured, both:
+        x7_rnd_input_past)."""
+        r = SeqIn(None)
+        r.text = t = f.buffer.decode("latin-1")
+        r.pos = f.pos
+        n = len(t)
+        try:
+            item = r.line() if line else r.item(numeric)
+        except BasicError:
+            f.pos = n
+            raise BasicError("FO") from None
+        if line and (r.pos > n or t[r.pos - 1] not in "\r\n"):
+            f.pos = n
+            raise BasicError("FO")
+        if not line and r.pos >= n and t[n - 1] not in ",\r\n":
+            f.pos = n
+            raise BasicError("FO")
+        f.pos = r.pos
+        return item
 
     def input(self, n, types: tuple, line_input: bool) -> tuple:
-        f = self.get(n, "I", "BN" if self.dialect == "bascom" else "BM")
+        f = self.get(n, "IR", "BN" if self.dialect == "bascom" else "BM")
+        if f.mode == "R":
+            def read(numeric, line=False):
+                return self._buffer_item(f, numeric, line)
+        else:
+            def read(numeric, line=False):
+                return f.line() if line else f.item(numeric)
         if line_input:
-            return (f.line(),)
+            return (read(False, True),)
         values = []
         for type_ in types:
-            text = f.item(type_ != "str")
+            text = read(type_ != "str")
             if type_ == "str":
                 values.append(text)
             else:
@@ -384,6 +459,11 @@ class Files:
             f.buffer[:] = bytes(chunk) + bytes(f.reclen - len(chunk))
             self._refresh(f)
         f.loc = rec
+        f.pos = 0
+        if f.con is not None and self.dialect == "mbasic":
+            # MBASIC's GET and PUT set the file's print head to a sector's 128 bytes
+            # (its FIVDPT; measured: x7_rnd_print_col); BASCOM's column goes on
+            f.con.col = RECORD
 
     def lrset(self, key, current: str, value: str, right: bool) -> str:
         """LSET/RSET: the value padded or cut to the field's (or the string's) width."""

@@ -351,6 +351,15 @@ def _input(c, s: m.Input):
         types.append(c.resolve(t.name)[1])
     if s.line_input and types[0] != "str":
         raise CompileFault("TM")
+    if s.file is not None and c.dialect == "mbasic" and len(types) > 1:
+        # MBASIC assigns each item as it reads it: an error later in the list leaves
+        # the ones before it set (BASCOM sets none; measured: x7_rnd_input_past)
+        number = file_number(c, s.file)
+        for t, type_ in zip(s.targets, types):
+            c.em.emit(f"_in = FILES.input({number}, {(type_,)!r}, False)")
+            assign(c, t, lambda _t: "SST(_in[0])" if _t == "str" else "_in[0]",
+                   c.current_line)
+        return
     if s.file is not None:
         c.em.emit(f"_in = FILES.input({file_number(c, s.file)}, {tuple(types)!r}, "
                   f"{s.line_input!r})")

@@ -1,0 +1,13 @@
+10 REM CLEAR closes the files
+20 OPEN "O",#1,"CL.TXT"
+30 PRINT #1,"before clear"
+40 CLEAR
+50 ON ERROR GOTO 100
+60 PRINT #1,"after clear"
+70 PRINT "no error"
+80 GOTO 120
+100 PRINT "error";ERR;"line";ERL
+110 RESUME 120
+120 OPEN "I",#1,"CL.TXT"
+130 LINE INPUT #1,A$: PRINT "[";A$;"]";EOF(1)
+140 CLOSE

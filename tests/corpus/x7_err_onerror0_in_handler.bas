@@ -1,0 +1,9 @@
+10 REM ON ERROR GOTO 0 inside the handler prints the message
+20 ON ERROR GOTO 100
+30 A$="abc"
+40 PRINT MID$(A$,0,1)
+50 PRINT "not here"
+60 END
+100 PRINT "caught";ERR;"at";ERL
+110 IF ERR=5 THEN ON ERROR GOTO 0
+120 RESUME NEXT

@@ -1,0 +1,8 @@
+10 REM INPUT# past the end, trapped
+20 ON ERROR GOTO 100
+30 OPEN "O",#1,"IE.TXT": PRINT #1,1;2;3: CLOSE
+40 OPEN "I",#1,"IE.TXT"
+50 FOR I=1 TO 5: INPUT #1,X: PRINT "got";X: NEXT
+60 PRINT "done": CLOSE: END
+100 PRINT "error";ERR;"in line";ERL;"EOF=";EOF(1)
+110 RESUME 60

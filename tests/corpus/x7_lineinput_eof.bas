@@ -1,0 +1,8 @@
+10 REM LINE INPUT# past the end
+20 OPEN "O",#1,"LI.TXT": PRINT #1,"one": PRINT #1,"two";: CLOSE
+30 OPEN "I",#1,"LI.TXT"
+40 FOR I=1 TO 3
+50 LINE INPUT #1,A$
+60 PRINT I;"[";A$;"]";EOF(1)
+70 NEXT
+80 CLOSE

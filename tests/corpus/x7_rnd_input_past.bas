@@ -1,0 +1,13 @@
+10 REM INPUT# past the end of a random record
+20 ON ERROR GOTO 200
+30 OPEN "R",#1,"IP.DAT",16
+40 FIELD #1,16 AS R$
+50 LSET R$="": PRINT #1,"12,34";: PUT #1,1
+60 GET #1,1: PRINT "[";R$;"]"
+70 INPUT #1,A,B: PRINT A;B
+80 GET #1,1: INPUT #1,A,B,C: PRINT A;B;C
+90 GET #1,1: INPUT #1,A$: PRINT "[";A$;"]"
+100 GET #1,1: LINE INPUT #1,L$: PRINT "[";L$;"]";LEN(L$)
+110 CLOSE: END
+200 PRINT "error";ERR;"line";ERL
+210 RESUME NEXT

@@ -1,0 +1,13 @@
+10 REM WRITE# then INPUT# from the same random buffer
+20 OPEN "R",#1,"IH.DAT",48
+30 FIELD #1,48 AS R$
+40 WRITE #1,"Smith, J",42,3.5
+50 PUT #1,1
+60 WRITE #1,"Lee",7,-1
+70 PUT #1,2
+80 FOR K=1 TO 2
+90 GET #1,K
+100 INPUT #1,N$,A,B
+110 PRINT N$;"/";A;"/";B
+120 NEXT
+130 CLOSE

@@ -1,0 +1,12 @@
+10 REM WRITE# and PRINT# line ends in a random buffer, read as bytes
+20 OPEN "R",#1,"WC.DAT",24
+30 FIELD #1,24 AS R$
+40 LSET R$=""
+50 WRITE #1,"A",1
+60 PRINT #1,"B"
+70 FOR I=1 TO 24: PRINT ASC(MID$(R$,I,1));: NEXT: PRINT
+80 PUT #1,1: CLOSE
+90 OPEN "R",#1,"WC.DAT",24: FIELD #1,24 AS R$
+100 GET #1,1: INPUT #1,A$,N: LINE INPUT #1,B$
+110 PRINT A$;N;"[";B$;"]";LOC(1);EOF(1)
+120 CLOSE

@@ -1,0 +1,14 @@
+10 REM append then count lines
+20 OPEN "O",#1,"LOG.TXT": PRINT #1,"first": CLOSE
+30 FOR I=1 TO 3
+40 OPEN "A",#1,"LOG.TXT"
+50 PRINT #1,"entry";I,"x"
+60 CLOSE #1
+70 NEXT
+80 OPEN "I",#2,"LOG.TXT"
+90 N=0
+100 WHILE NOT EOF(2)
+110 LINE INPUT #2,L$
+120 N=N+1: PRINT N;LEN(L$);"[";L$;"]"
+130 WEND
+140 CLOSE

@@ -1,0 +1,13 @@
+10 REM PRINT USING with odd values
+20 PRINT USING "###.##";-0.005;0.005;999.995;-999.995
+30 PRINT USING "#.#^^^^";0;1E38;-1E-38;123456
+40 PRINT USING "+##";5;-5;0
+50 PRINT USING "##-";5;-5;0
+60 PRINT USING "**$###.##";0.5;-12.34;12345.678
+70 PRINT USING "###,###.#";1234567;-1234.55
+80 PRINT USING "!";"hello";"";"x"
+90 PRINT USING "\  \";"abcdefg";"ab"
+100 PRINT USING "&-";"free";"form"
+110 PRINT USING "##";1E10
+120 PRINT USING ".##";.999
+130 PRINT USING "$$##.##";-1.5
