@@ -66,12 +66,10 @@ KNOWN = {
                           "FRE(\"\")>100, is 25 bytes, retro's model 41, a relation used "
                           "as a value being a guessed shape; the library 152 bytes, the "
                           "model 162), so FRE(\"\") is 26 more",
-    ("b6_comp4", "mbasic"): "MBASIC's INPUT A B prints its '? ' and reads the typed "
-                            "line before it finds the syntax error in its list (the "
-                            "input ran out there); retro says Syntax error at once",
-    ("b6_p_kwtype2", "mbasic"): "MBASIC's INPUT$=\"I\" is an INPUT statement: it "
-                                "prints '? ' and reads the line before its syntax error "
-                                "(as b6_comp4); retro says Syntax error at once",
+    ("m7_runfile2", "mbasic"): "RUN \"file\",R keeps the files open, and the next "
+                               "PRINT # to the one opened for output is Bad file mode "
+                               "in the real MBASIC; what it keeps, and how, is not "
+                               "modelled (retro says so and stops)",
     ("m6_bubbles", "bascom"): "BASCOM's string space: FRE(\"\") 37672 real, 37756 retro "
                               "(the compiled program's size, codesize.py's estimate)",
     ("m6_killopen", "mbasic"): "CLOSE of a file KILLed while open: Disk full on retro's "

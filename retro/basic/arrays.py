@@ -96,8 +96,26 @@ class BasicArray:
                     # MBASIC: a negative subscript is refused as it is made an integer;
                     # BASCOM's /D check calls it out of range too (measured: b6_dimneg)
                     raise BasicError("FC" if s < 0 and self.checked == "mbasic" else "BS")
-                return None
+                return self._alias(subs)
             flat += s * k
+        return flat
+
+    def _alias(self, subs: tuple[int, ...]) -> int | None:
+        """Unchecked code's element for subscripts out of their bounds: BASCOM lays an
+        array out first subscript fastest, so an offset still inside the array is the
+        element there (measured: T%(3,0,0) of DIM T%(2,3,4) is T%(0,1,0), m7_matrix3);
+        None past either end (kept in ``stray``)."""
+        offset, size = 0, 1
+        for s, b in zip(subs, self.bounds):
+            offset += (s - self.lo) * size
+            size *= b + 1 - self.lo
+        if not 0 <= offset < size:
+            return None
+        flat = 0
+        for b, k in zip(self.bounds, self.strides):
+            n = b + 1 - self.lo
+            flat += (offset % n + self.lo) * k
+            offset //= n
         return flat
 
     # one subscript: the common case, kept short

@@ -17,6 +17,11 @@ BRUN, the other program on the same disk; ``tests/corpus/chain_*``):
   text order, as one block of bytes (an integer 2, a single 4, a double 8); blocks of
   different sizes print ``COMMON mismatch`` and end the run.  The files stay open.
 
+RUN "file" (m7_runfile*) loads the program as CHAIN does and runs it with nothing
+carried over and the files closed, in both dialects (BASCOM's runtime loads NAME.COM;
+a missing one is File not found / File Not Found).  RUN "file",R, which keeps the files
+open, is MBASIC's only (BASCOM: SN); what it keeps is not modelled.
+
 Not measured: what CHAIN costs in T-states (the new program's BRUN start-up is
 charged, MBASIC's loading is not), RND's sequence after it (it goes on here).
 """
@@ -37,9 +42,14 @@ _SIZE = {tag: SIZE[t] for tag, t in TAG_TYPE.items()}
 _TYPE = TAG_TYPE
 
 
-def request(run, name: str, line, all_: bool, merge: bool, delete) -> None:
-    """CHAIN_: find the program (File not found when it is not there) and raise."""
+def request(run, name: str, line, all_: bool, merge: bool, delete, fresh=False) -> None:
+    """CHAIN_: find the program (File not found when it is not there) and raise.
+    ``fresh``: RUN "file" (``"keep"``: RUN "file",R)."""
     bascom = run.dialect == "bascom"
+    if fresh == "keep":
+        raise NotModelled("RUN \"file\",R: which open files MBASIC keeps, and how, is "
+                          "not modelled (measured: the next PRINT # is Bad file mode, "
+                          "m7_runfile2)")
     up = name.strip().upper()
     if "." not in up:
         up += ".COM" if bascom else ".BAS"
@@ -61,7 +71,9 @@ def request(run, name: str, line, all_: bool, merge: bool, delete) -> None:
         raise NotModelled(f"CHAIN to {path.name}: a program MBASIC saved tokenized; "
                           "retro reads ASCII listings (SAVE ...,A)")
     text = data.split(b"\x1a", 1)[0].decode("latin-1").replace("\r\n", "\n")
-    raise ChainRequest(text, path.name, line, all_, merge, delete)
+    req = ChainRequest(text, path.name, line, all_, merge, delete)
+    req.fresh = bool(fresh)
+    raise req
 
 
 def merged(old: str, new: str, delete) -> str:
@@ -86,7 +98,7 @@ def _numbered(text: str) -> dict[int, str]:
 def carried(run, req: ChainRequest) -> dict:
     """MBASIC: the globals that go on, by name."""
     ns = run.ns
-    if req.restart:
+    if req.restart or req.fresh:
         return {}                       # RUN: nothing goes on
     if req.all:
         return {k: v for k, v in ns.items() if re.match(_VAR, k)}
@@ -154,7 +166,7 @@ def go_on(run, req) -> None:
     compiled = run.compiled if req.restart else compile_chained(run, text, req.name,
                                                                 req.line)
     old_ns, files, clock, budget = run.ns, run.files, run.ns[CLOCK], run.ns[BUDGET]
-    if req.restart:                   # RUN: the manual's "closes all open files"
+    if req.restart or req.fresh:      # RUN: the manual's "closes all open files"
         values = {}
         files.close_all()
         files = None

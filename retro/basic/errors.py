@@ -179,6 +179,7 @@ class ChainRequest(Exception):
         self.text, self.name, self.line = text, name, line
         self.all, self.merge, self.delete = all_, merge, delete
         self.restart = False             # RUN: the same program, nothing carried
+        self.fresh = False               # RUN "file": another program, nothing carried
 
 
 class CommonMismatch(Exception):

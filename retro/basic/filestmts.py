@@ -41,11 +41,16 @@ def _chain(c, s: m.Chain):
     """CHAIN [MERGE] name [,line][,ALL][,DELETE a-b]: the run goes on in another program
     (retro/basic/chain.py).  BASCOM's compiler takes only CHAIN name (measured: a line,
     ALL and MERGE are SN)."""
-    if c.dialect == "bascom" and (s.merge or s.line is not None or s.all or s.delete):
-        raise CompileFault("SN")
+    if c.dialect == "bascom" and (s.merge or s.line is not None or s.all or s.delete
+                                  or s.keep):
+        raise CompileFault("SN")        # measured too: RUN "file",R (m7_runfile2)
     charge(c, "FILE.open", s.name, s.line)
     line = _int(c, s.line) if s.line is not None else "None"
-    c.em.emit(f"CHAIN_({_str(c, s.name)}, {line}, {s.all!r}, {s.merge!r}, {s.delete!r})")
+    run = ("keep" if s.keep else True) if s.run else False
+    c.em.emit(f"CHAIN_({_str(c, s.name)}, {line}, {s.all!r}, {s.merge!r}, {s.delete!r}, "
+              f"{run!r})")
+    if s.run and c.em.indent == 1:
+        c.em.reachable = False
 
 
 def _common(c, s: m.Common):

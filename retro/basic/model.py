@@ -331,6 +331,8 @@ class Chain(Stmt):
     line: Expr | None = None         # where the new program starts (MBASIC)
     all: bool = False                # ALL: every variable goes on
     delete: tuple | None = None      # DELETE a-b: (a, b), lines dropped before a MERGE
+    run: bool = False                # RUN "file": nothing goes on, the files close
+    keep: bool = False               # RUN "file",R: the files stay open
 
 
 @dataclass(slots=True)

@@ -402,6 +402,11 @@ class _ToModel(Transformer):
     def run_stmt(self, _r, line):
         return m.Command("RUN", int(line.value) if line is not None else -1)
 
+    def run_file_stmt(self, _r, name, _c, keep):
+        if keep is not None and keep.value != "R":
+            raise ValueError("RUN's only option is R")
+        return m.Chain(name, run=True, keep=keep is not None)
+
     def command_stmt(self, word, *_args):
         return m.Command(str(word.type))
 
@@ -550,7 +555,7 @@ def _salvage_tokens(toks: list[Tok]) -> list:
             good += _TRANSFORMER.transform(_lark().parse(chunk))
             code = "SN"
         except (LarkError, ValueError, ArithmeticError):
-            good += _print_items_before(chunk)
+            good += _print_items_before(chunk) + _input_before(chunk)
             if (len(chunk) > 1 and chunk[0].type == "LET" and chunk[1].type == "EQ"
                     or chunk and chunk[0].type in _NOT_STATEMENTS):
                 # BASCOM: no statement begins so (measured: LET = 5, b6_comp4; LEN%=3,
@@ -604,6 +609,37 @@ def _print_items_before(chunk: list[Tok]) -> list:
                 s.cut = True
         return stmts
     return []
+
+
+def _input_before(chunk: list[Tok]) -> list:
+    """The asking of an INPUT whose list of variables is bad, which MBASIC does first.
+
+    MBASIC's INPUT (and LINE INPUT) prints its prompt and ``? `` and reads the typed
+    line before it looks at the variables: ``INPUT A B`` shows ``? 5`` (the line typed)
+    and then ``Syntax error``, with no variable set, whatever was typed (measured:
+    m7_inab*; ``INPUT$="I"`` too, b6_p_kwtype2).  A prompt string must be followed by
+    its ``;`` or ``,``: ``INPUT "P" A`` is a Syntax error at once.  A file's INPUT #
+    is left out.
+    """
+    types = [t.type for t in chunk]
+    if types[:2] == ["LINE", "INPUT"]:
+        line_input, at = True, 2
+    elif types[:1] in (["INPUT"], ["INPUT_S"]):
+        line_input, at = False, 1
+    else:
+        return []
+    if types[at:at + 1] == ["HASH"]:
+        return []
+    keep = types[at:at + 1] == ["SEMI"]
+    at += keep
+    prompt = sep = None
+    if types[at:at + 1] == ["STRING"]:
+        if types[at + 1:at + 2] not in (["SEMI"], ["COMMA"]):
+            return []
+        prompt, sep = chunk[at].value, chunk[at + 1].value
+    # the line is read as LINE INPUT reads it (no item is converted), into nothing
+    return [m.Input(prompt, not line_input and _question(prompt, sep), [], line_input=True,
+                    keep_line=keep)]
 
 
 def parse_program(source: str, name: str = "<program>") -> m.Program:

@@ -477,10 +477,10 @@ class Run(Statements):
     def _err(self, code: str, line: int | None = None):
         raise BasicError(code, line)
 
-    def _chain(self, name: str, line, all_: bool, merge: bool, delete) -> None:
-        """CHAIN (chain.py, imported only by a program that chains)."""
+    def _chain(self, name: str, line, all_: bool, merge: bool, delete, run=False) -> None:
+        """CHAIN, and RUN "file" (chain.py, imported only by a program that chains)."""
         from . import chain
-        chain.request(self, name, line, all_, merge, delete)
+        chain.request(self, name, line, all_, merge, delete, run)
 
     def _using(self, fmt: str, values: tuple, newline: bool, dest=None,
                cut: bool = False) -> None:

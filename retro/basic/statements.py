@@ -349,7 +349,7 @@ def _input(c, s: m.Input):
     types = []
     for t in s.targets:
         types.append(c.resolve(t.name)[1])
-    if s.line_input and types[0] != "str":
+    if s.line_input and types and types[0] != "str":
         raise CompileFault("TM")
     if s.file is not None and c.dialect == "mbasic" and len(types) > 1:
         # MBASIC assigns each item as it reads it: an error later in the list leaves
