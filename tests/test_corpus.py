@@ -114,10 +114,8 @@ ADDRESS_WHY = {
     "line": "which call of the line stops, or a size codesize guesses (an HL reused)",
 }
 ADDRESS_OFF = {
-    "b6_errfnarg": "deffn",  # ours -4 bytes (LOG(0) inside a DEF FN)
     "b6_intdivs": "line",  # ours +26 bytes (A%\B% by zero after C\D, C MOD D)
     "b6_dblpow": "pow",  # ours +15 bytes ((-8#)^(1/3), a double power)
-    "b6_fndbl": "deffn",  # ours +5 bytes
     "x6_checkbook": "file",  # ours +6 bytes
     "x6_kill_open_missing": "file",  # ours +1 byte
     "b6_midassign": "line",  # ours +1 byte (MID$(A$,9)= past the end)
@@ -136,14 +134,11 @@ ADDRESS_OFF = {
     "lm_hexneg": "conv",  # ours +44 bytes
     "m6_hexoct": "conv",  # ours +3 bytes
     "m6_chrbig": "line",  # ours +3 bytes
-    "m6_fnerr": "deffn",  # ours +38 bytes
     "m6_sci": "line",  # ours +3 bytes (EXP's overflow)
     "m6_tronerr": "line",  # ours +6 bytes
-    "m6_clock": "line",  # ours +3 bytes
     "m6_omstrarr": "line",  # ours -16 bytes
     "chain_files_closed": "chain",  # ours +6 bytes
     "err_fc_sqr_neg_print": "line",  # ours +3 bytes
-    "err_tm_runtime": "deffn",  # ours -12 bytes
     "exp_log_print": "pow",  # ours +3 bytes
     "file_append": "file",  # ours +7 bytes
     "file_append_mode": "file",  # ours +7 bytes

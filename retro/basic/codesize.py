@@ -99,6 +99,7 @@ class Sizer(FileSizer, ExprSizer):
         self.cached: set = set()                   # ... already in T:01/T:02
         self.shared: set = set()                   # subscripts of two integer elements
         self.pushed: set = set()                   # ... already computed and pushed
+        self.fn_params: dict = {}                  # DEF FN name -> its parameters' types
 
     # ---- types
     # ---- statements
@@ -117,14 +118,17 @@ class Sizer(FileSizer, ExprSizer):
             return 6
 
     def s_DefFn(self, s: m.DefFn) -> int:
-        # JMP over the body, FNI: its value, RET (a probe's DEF FNI(X)=1/X); only a
-        # single's body was measured
+        # JMP over the body, FNI: its value in the function's type, RET (a probe's
+        # DEF FNI(X)=1/X; b6_fndbl's DEF FND#(X)=X/3: the single X/3, CALL $CDPB)
         t = self.vtype(s.name)
-        if t == "sng":
-            return 3 + self.fac(s.expr) + 1
-        self.guessed += 1
-        return 3 + (self.str_hl(s.expr) if t == "str" else self.int_hl(s.expr)
-                    if t == "int" else self.fac(s.expr)) + 1
+        self.fn_params[s.name.upper()] = [self.vtype(p) for p in s.params]
+        et = self.etype(s.expr)
+        if t == "str":
+            return 3 + self.str_hl(s.expr) + 1
+        if t == "int":
+            return 3 + self.int_hl(s.expr) + 1
+        conv = 3 if et in ("sng", "dbl") and et != t else 0     # $CDPB / $CSPB
+        return 3 + self.fac(s.expr) + conv + 1
 
     def s_Rem(self, s): return 0
     def s_Data(self, s):

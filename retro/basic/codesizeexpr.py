@@ -173,6 +173,8 @@ class ExprSizer:
                 return self.int_hl(e.right) + 5
             self.guessed += 1
             return self.int_hl(e.left) + 1 + self.int_hl(e.right) + 3       # XCHG, CALL
+        if isinstance(e, m.FnCall):                # an integer function: its value in HL
+            return self.fn_call(e) + (3 if t in ("sng", "dbl") else 0)    # CALL $CINC
         if isinstance(e, m.Func):
             n = e.name.upper()
             if n in ("PEEK", "INP") and e.args:
@@ -257,21 +259,34 @@ class ExprSizer:
             self.guessed += 1
             return sum(self.fac(a) for a in e.args) + 3
         if isinstance(e, m.FnCall):
-            # each argument into its parameter: CALL $FASA DW X DW 2 (a memory operand)
-            # or CALL $FASO DW X after its value; then CALL FNI! (a probe's FNI(2))
-            if t != "sng" or any(self.etype(a) not in ("sng", "int") for a in e.args):
-                self.guessed += 1
-            n = 3
-            for a in e.args:
-                a = fold(a)
-                if self._fmem(a, self.etype(a)):
-                    self.mem_const(a, "sng")
-                    n += 7
-                else:
-                    n += self.fac(a) + 5
-            return n
+            return self.fn_call(e) + (3 if t == "int" else 0)     # CALL $CISA
         self.guessed += 1
         return 5
+
+    def fn_call(self, e: m.FnCall) -> int:
+        """A user function's call: each argument into its parameter (``CALL $FASA DW
+        X DW 2`` for a memory operand, ``CALL $FASO DW X`` after a value; an integer
+        parameter ``SHLD X%``), then ``CALL FNI!`` (a probe's FNI(2), b6_fndbl's
+        FNI%(1.5)); its value in the FAC, HL for an integer function."""
+        params = self.fn_params.get(e.name.upper())
+        if params is None or len(params) != len(e.args):
+            self.guessed += 1
+            params = ["sng"] * len(e.args)
+        n = 3
+        for a, pt in zip(e.args, params):
+            a = fold(a)
+            at = self.etype(a)
+            if pt == "str":
+                n += (3 if self.is_mem(a) else self.str_hl(a)) + 6   # LXI D,X$ CALL $SASA
+                self.const(a)
+            elif pt == "int":
+                n += self.int_hl(a) + 3            # SHLD X%
+            elif self._fmem(a, at):
+                self.mem_const(a, pt)
+                n += 7
+            else:
+                n += self.fac(a) + (3 if at in ("sng", "dbl") and at != pt else 0) + 5
+        return n
 
     def fac_binary(self, e: m.Binary, t: str) -> int:
         left, right = fold(e.left), fold(e.right)
@@ -339,6 +354,8 @@ class ExprSizer:
             self.const(a)
             self.const(b)
             return n + 3                           # LXI D,a LXI H,b CALL $AD$A
+        if isinstance(e, m.FnCall):
+            return self.fn_call(e)
         if isinstance(e, m.Func):
             n = e.name.upper()
             if n in ("HEX$", "OCT$", "INKEY$"):

@@ -266,14 +266,13 @@ class ProgramCompiler:
             from .erraddr import layout_with_errors
             from .startup import bascom_startup
             data = self.static_bytes + sum(SIZE[t] for t in self.scalars.values())
-            # a DEF FN's parameters are variables of the data area too (err_in_def_fn:
-            # DEF FNI(X) alone puts X! there, 4 bytes, before the code)
-            params = {}
+            # each DEF FN's parameters are its own variables in the data area, apart
+            # from a scalar of the same name and from another function's (probes:
+            # DEF FNA(X) 4 bytes; with X=5 too 8; DEF FNA(X) and DEF FNB(X) 8)
             for ln in program.lines:
                 for st in ln.statements:
                     if isinstance(st, m.DefFn):
-                        params.update(self.resolve(p) for p in st.params)
-            data += sum(SIZE[t] for key, t in params.items() if "v" + key not in self.scalars)
+                        data += sum(SIZE[self.resolve(p)[1]] for p in st.params)
             # the memory the linked program takes (retro/basic/codesize.py)
             # ... and where the runtime's error messages say each line's errors happen
             compiled.layout = layout_with_errors(program, data, self.switches)

@@ -152,7 +152,7 @@ class _Recorder(Sizer):
     def __init__(self, switches=frozenset()):
         super().__init__(switches)
         self.frames: list = [[0, 0]]               # [start, bytes counted so far]
-        self.ends: list = []                       # (node, end offset) in the statement
+        self.ends: list = []                       # (node, end offset, how) in the statement
         self.fn_sites: dict = {}                   # DEF FN name -> its body's sites
         self.line_at = 0                           # the line's offset in the module
 
@@ -203,7 +203,7 @@ def _wrap(name: str):
         finally:
             self.frames.pop()
         frame[1] += n
-        self.ends.append((e, start + n))
+        self.ends.append((e, start + n, name))
         return n
     sized.__name__ = name
     return sized
@@ -241,7 +241,14 @@ def _statement_sites(rec: _Recorder, base: int, out: dict) -> None:
     """Note in ``out`` (code -> address offset) the first site of each code; any other
     code (a file function's: EOF(1) of no file is Out of Memory at $EOF's return, as
     x6_fn_eof_first measured) at the first function's CALL."""
-    for e, end in rec.ends:
+    for e, end, how in rec.ends:
+        if ("OV" not in out and how == "int_hl" and rec.etype(fold(e)) in ("sng", "dbl")
+                and not _cannot_fail(fold(e), "OV")):
+            # a single made an integer (CALL $CINC / $CINA) overflows at 32768, long
+            # before a single's arithmetic does: its return is the site (b6_fndbl's
+            # FNI%(40) of DEF FNI%(X)=X*1000)
+            out["OV"] = base + end
+    for e, end, _how in rec.ends:
         e = fold(e)
         if isinstance(e, m.Func) and "" not in out:
             out[""] = base + end
