@@ -35,8 +35,13 @@ RUNS = {
 # that is not entered (the real TEACH's last two gaps, issue 19); INPUT of a single read
 # with its single operations by value (CONTROL's and SQBODE's logs moved; TEACH's not);
 # ca968d4: INPUT X$ by the variable's old string, IF X$ = "YES" by the characters the
-# compare finds equal (TEACH's INPUT R$ and IF R$ lines, bascom_string2_lines.csv)
-TEACH_EVENTS_SHA256 = "1ef54c8c1b042c8636d4f09dcfa12dfeac25a50cb84c540d7b26266e8b04c684"
+# compare finds equal (TEACH's INPUT R$ and IF R$ lines, bascom_string2_lines.csv);
+# the run's first string into string space 124 T less (rt.INSTR.fresh: the real TEACH's
+# INPUT R2$ at 506 and the string probe's first INPUT, 9941 T; TEACH's log 124 T earlier
+# from 506 on, test_teach_real_vs_retro passing); d12cee9, INPUT of singles by FIN's own
+# path (bascom_fin_lines.csv): CONTROL's log 215 T earlier from its INPUTs on, SQBODE's
+# likewise by its own (golden files made again), TEACH's not (no single typed)
+TEACH_EVENTS_SHA256 = "8f6a25e606ecf7a84515b5e8a2142e06636b2ef50645d8ea7de1507642d246fb"
 
 
 @pytest.mark.parametrize("name", sorted(RUNS))

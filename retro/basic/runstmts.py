@@ -409,6 +409,10 @@ class Statements:
             if self.dialect == "bascom":     # the runtime reads the line by its text
                 from . import sngio
                 self.ns[CLOCK] += sngio.input_line(text, types)
+                if types == ("str",) and text and not getattr(self, "_strings_in", False):
+                    # the first string a run's INPUT puts in string space (measured)
+                    self._strings_in = True
+                    self.ns[CLOCK] += sngio.FIRST_STRING
             try:
                 return parse_input(text, types, self.dialect == "bascom")
             except ValueError:

@@ -160,6 +160,7 @@ _FIN = _coef("rt.FIN.")
 
 
 _INSTR, _ININT, _STRCMP = _coef("rt.INSTR."), _coef("rt.ININT."), _coef("rt.STRCMP.")
+FIRST_STRING = _INSTR.pop("fresh")      # the run's first string into string space
 
 
 @lru_cache(maxsize=1024)
