@@ -270,10 +270,30 @@ class ExprCompiler:
         if (t == "sng" and old and b.type == "sng"
                 and op in ("+", "*") and a.const is not NOCONST and b.const is NOCONST):
             return self._linear(op, b, ops.to_s(a.const))    # 24+I, 3*I: as I+24, I*3
+        if t == "sng" and op == "*" and self.prog.dialect == "bascom":
+            shift = self._shift(a, b)
+            if shift is not None:
+                return shift
         prefix = {"int": "I", "sng": "S", "dbl": "D"}[t]
         name = prefix + {"+": "ADD", "-": "SUB", "*": "MUL", "/": "DIV"}[op]
         return self._arith(name, self.prog.ns_fn(name), [self.convert(a, t),
                                                           self.convert(b, t)], t)
+
+    def _shift(self, a: Compiled, b: Compiled):
+        """BASCOM's single ``X*K``, K a constant +-2^n (n >= 1), is a shift of X's
+        exponent ($FSLA, its listing), not FMULT: the product is kept when it fits,
+        where FMULT (any other product, ``A*A`` as much as ``A*2`` with A=2 a
+        variable) calls an exponent sum past 255 an overflow before normalising
+        (measured: 1E19*1E19 Overflow, 4.25353E+37*2 8.50706E+37; tests/corpus
+        l7_fmul_ovf, loop_doubling)."""
+        for x, k in ((a, b), (b, a)):
+            if k.const is NOCONST or x.const is not NOCONST or x.type == "dbl":
+                continue
+            v = ops.to_s(k.const)
+            num, den = abs(v).as_integer_ratio()
+            if den == 1 and num >= 2 and num & (num - 1) == 0:
+                return Compiled(f"SSHL({self.convert(x, 'sng').code}, {v!r})", "sng")
+        return None
 
     def _times_reciprocal(self, e: m.Binary, a: Compiled, b: Compiled):
         """BASCOM compiles the single ``X*(k/Y)`` (and ``(k/Y)*X``), k a constant, as

@@ -398,9 +398,10 @@ def _whole(x) -> int:
 
 
 def smul_bascom(a: float, b: float) -> float:
-    """BASCOM's single multiply: MBASIC's FMULT calls some products near the top of the
-    range an overflow before normalising (4.25353E+37 * 2); the BASCOM runtime gives
-    the product when it fits (tests/corpus/loop_doubling)."""
+    """BASCOM's shift of a single's exponent by a constant power of two ($FSLA: X*2,
+    exprs._shift): MBASIC's FMULT calls some products near the top of the range an
+    overflow before normalising (4.25353E+37 * 2); the shift gives the product when it
+    fits (tests/corpus/loop_doubling)."""
     try:
         return mbf.smul(a, b)
     except Overflow:

@@ -183,9 +183,10 @@ class Run(Statements):
             ns.update({"D" + k: partial(fn, doubles) for k, fn in dmathb.FUNCTIONS.items()})
             ns["DPOW"] = partial(dmathb.dpow, doubles)
             ns.update(ops.bascom_double_effects(doubles))
-            # the raw multiply stays MBASIC's (the fast path); on its overflow the
-            # guarded code redoes the statement with SMUL, which gives BASCOM's product
-            ns.update(SMUL=ops.Arith(self._soft_fault, dialect).soft2(ops.smul_bascom))
+            # a multiply is MBASIC's FMULT; a shift by a constant power of two
+            # (exprs._shift) keeps the product when it fits
+            ns.update(SSHL=ops.Arith(self._soft_fault, dialect).soft2(ops.smul_bascom),
+                      RSSHL=ops.smul_bascom)
             ns.update(SDIV=ops.Arith(self._soft_fault, dialect).soft2(mathb.sdiv_bascom),
                       RSDIV=mathb.sdiv_bascom)
             ns.update(IMOD=ops.imod_bascom, RIMOD=ops.imod_bascom,

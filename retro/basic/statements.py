@@ -183,7 +183,7 @@ def charge(c, key: str, *exprs) -> None:
 
 # ---------------------------------------------------------------- helpers
 _TIMED_DBL = re.compile(r"D(ADD|SUB|DIV)\(")
-_SOFT_OPS = re.compile(r"\b(SADD|SSUB|SMUL|SDIV|DADD|DSUB|DMUL|DDIV|POW|SQR|SIN|COS|TAN|ATN"
+_SOFT_OPS = re.compile(r"\b(SADD|SSUB|SMUL|SSHL|SDIV|DADD|DSUB|DMUL|DDIV|POW|SQR|SIN|COS|TAN|ATN"
                        r"|EXP|LOG|IADD|ISUB|IMUL)\(")
 
 
