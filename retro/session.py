@@ -246,7 +246,8 @@ class Session:
     def _parse(self, text: str):
         spec = self.spec
         try:
-            return basic.parse_program(text, spec.name)
+            return basic.parse_program(text, spec.name, lex451=spec.dialect == "bascom"
+                                       and "4" in spec.bascom_switches)
         except basic.ParseError as exc:
             raise UsageError(f"{spec.name}: {exc}") from None
 

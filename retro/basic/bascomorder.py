@@ -114,6 +114,8 @@ class _Typer:
         if isinstance(e, m.Func):
             if e.name in ("CSNG", "CDBL", "CINT"):
                 return {"CSNG": "sng", "CDBL": "dbl", "CINT": "int"}[e.name]
+            if e.name == "SGN":
+                return "int"
             if e.name in ("ABS", "INT", "FIX"):
                 return self(e.args[0])
             if e.name in ("SQR", "SIN", "COS", "TAN", "ATN", "EXP", "LOG"):

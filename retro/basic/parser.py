@@ -642,8 +642,14 @@ def _input_before(chunk: list[Tok]) -> list:
                     keep_line=keep)]
 
 
-def parse_program(source: str, name: str = "<program>") -> m.Program:
-    """Parse a whole program text (LF or CRLF, optional ^Z end)."""
+def parse_program(source: str, name: str = "<program>", lex451: bool = False) -> m.Program:
+    """Parse a whole program text (LF or CRLF, optional ^Z end); ``lex451``: with
+    BASIC-80 4.51's lexical conventions (BASCOM's /4: lex451.py)."""
+    if lex451:
+        from .lex451 import respell
+    else:
+        def respell(text):
+            return text
     source = source.split("\x1a", 1)[0]
     lines: dict[int, m.Line] = {}
     out_of_order: list[m.Line] = []
@@ -658,7 +664,8 @@ def parse_program(source: str, name: str = "<program>") -> m.Program:
         if number > 65529:
             raise ParseError(f"line {index + 1}: line number {number} is above 65529", index)
         # Typed in again, a line number replaces the earlier line (MBASIC does so).
-        lines[number] = m.Line(number, text.rstrip("\r"), parse_statements(text.rstrip("\r")))
+        lines[number] = m.Line(number, text.rstrip("\r"),
+                               parse_statements(respell(text.rstrip("\r"))))
         if number <= last:
             out_of_order.append(lines[number])      # BASCOM: a sequence error (SQ)
         last = max(last, number)

@@ -1,0 +1,15 @@
+10 REM PRINT USING OF DOUBLES
+20 X#=1234.56789012345#
+30 PRINT USING "#####.##";X#
+40 PRINT USING "##.##^^^^";X#
+50 PRINT USING "+####.######";X#;-X#
+60 PRINT USING "####.##-";-X#
+70 PRINT USING "###,###.##";X#*1000
+80 Y#=2#/3#:PRINT USING "#.###############";Y#
+90 PRINT USING "##.##";99.995#;-0.005#;100.5#
+100 PRINT USING "#.##^^^^";1.5D-30
+110 PRINT USING "**$####.##";1234.5#
+120 PRINT USING "###.#";1D20
+130 PRINT USING "##.####";-.00005#
+140 PRINT USING "#,###.##";-9999999#
+150 END
