@@ -34,22 +34,30 @@ INF = math.inf
 
 def c_after(c: float, g: int, dt: float, r_open: float, r_close: float, r_rev: float) -> float:
     """The lag state ``dt`` seconds on, target ``g`` held (piecewise linear)."""
+    # every pot read comes here: the clamps are written out, as max and min would give
+    # them (min(1, v) is v only if v < 1), without two builtin calls of 0.4 us each
     if dt <= 0.0:
         return c
     if g == 0:
         if c > 0.0:
-            return max(0.0, c - r_close * dt)
-        return min(0.0, c + r_close * dt)
+            v = c - r_close * dt
+            return v if v > 0.0 else 0.0
+        v = c + r_close * dt
+        return v if v < 0.0 else 0.0
     if c * g < 0.0:                                   # reversal: driving the other side out first
         tz = abs(c) / r_rev
         if dt <= tz:
             return c + g * r_rev * dt
-        return g * min(1.0, r_open * (dt - tz))
-    return g * min(1.0, abs(c) + r_open * dt)
+        v = r_open * (dt - tz)
+        return g * (v if v < 1.0 else 1.0)
+    v = abs(c) + r_open * dt
+    return g * (v if v < 1.0 else 1.0)
 
 
 def theta_of_x(A: float, B: float, x: float) -> float:
-    return math.acos(max(-1.0, min(1.0, (A * A + B * B - x * x) / (2.0 * A * B))))
+    v = (A * A + B * B - x * x) / (2.0 * A * B)
+    v = v if v < 1.0 else 1.0                         # max(-1, min(1, v)), written out
+    return math.acos(v if v > -1.0 else -1.0)
 
 
 def mean_rate(A: float, B: float, x: float, v: float, tau: float, th0: float, th1: float) -> float:

@@ -69,7 +69,7 @@ ADC_LSB = ADC_FULL_SCALE / ADC_STEPS   # volts per count
 
 def volts_to_byte(v: float) -> int:
     """Two's complement code of a voltage: 128 steps per 10 V, clipped to the range."""
-    code = int(round(v * ADC_STEPS / ADC_FULL_SCALE))
+    code = round(v * ADC_STEPS / ADC_FULL_SCALE)        # a float's round() is already an int
     if code < -ADC_STEPS:                # every A/D read comes here: no max/min calls
         code = -ADC_STEPS
     elif code > ADC_STEPS - 1:

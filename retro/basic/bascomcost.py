@@ -46,7 +46,8 @@ def cina(v: float) -> int:
     """$CINA (CALL and RET included): single ``v`` to integer."""
     if v == 0:
         return CINA_ZERO
-    return CINA_ONE + CINA_BIT * max(0, math.frexp(abs(v))[1] - 1)
+    e = math.frexp(abs(v))[1] - 1                      # max(0, e) without the builtin's call
+    return CINA_ONE + CINA_BIT * (e if e > 0 else 0)
 
 
 def abi(v: int) -> int:

@@ -544,6 +544,9 @@ def bascom_double_effects(doubles) -> dict:
     def half_add(x):
         doubles.dadd(x, half)
 
+    # int(x) of a float costs three times math.trunc(x): a type call
+    from math import trunc
+
     cint_s = mbf.cint_s
 
     def to_i_bascom(x):
@@ -552,7 +555,7 @@ def bascom_double_effects(doubles) -> dict:
         t = type(x)
         if t is float or t is SZero:
             if -32768.0 <= x < 32768.0:
-                n = int(x)
+                n = trunc(x)
                 if n == x:
                     return n
             return cint_s(x)
