@@ -70,6 +70,14 @@ KNOWN = {
                                "PRINT # to the one opened for output is Bad file mode "
                                "in the real MBASIC; what it keeps, and how, is not "
                                "modelled (retro says so and stops)",
+    ("m7_divzero", "mbasic"): "0/0's Division by zero gives the machine's largest "
+                              "number with the sign the FAC held before (-, after "
+                              "B=-5/0; + in m6_divzero): the integer 0 made single "
+                              "keeps that sign byte; retro keeps no FAC between "
+                              "operations (see lm_zero_bytes_more)",
+    ("m7_retwithout", "bascom"): "BASCOM's RETURN with no GOSUB after one that "
+                                 "returned ends the run quietly (the return into "
+                                 "CP/M); retro reports RETURN without GOSUB",
     ("m6_bubbles", "bascom"): "BASCOM's string space: FRE(\"\") 37672 real, 37756 retro "
                               "(the compiled program's size, codesize.py's estimate)",
     ("m6_killopen", "mbasic"): "CLOSE of a file KILLed while open: Disk full on retro's "
@@ -180,6 +188,7 @@ ADDRESS_OFF = {
     "x6_width_lprint_small": "line",  # ours -12 bytes (WIDTH LPRINT's code)
     "x6_on_goto_negative": "line",  # ours -12 bytes (ON GOTO's code)
     "x6_width_table2": "line",  # ours -3 bytes (WIDTH's code)
+    "m7_readrest": "line",  # ours +16 bytes (RESTORE 100, READ past the DATA)
     "x6_input_dollar_file": "file",  # ours +7 bytes (INPUT$ of a file)
     "x7_inventory_seq": "file",  # ours -21 bytes (OPEN "A": Bad File Mode)
     "x7_lineinput_eof": "file",  # ours +2 bytes (LINE INPUT # past the end)

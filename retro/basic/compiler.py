@@ -77,9 +77,10 @@ class ProgramCompiler:
         self.traps = _uses(program, m.OnError)
         self.uses_tron = _uses(program, m.Trace)
         # MBASIC makes a variable when the run first stores into it; a program that
-        # asks FRE keeps count of which it has made (MADE_)
+        # asks FRE (or VARPTR, an Illegal function call for one not made) keeps count
+        # of which it has made (MADE_)
         self.track_made = dialect == "mbasic" and any(
-            "FRE" in ln.text.upper() for ln in program.lines)
+            "FRE" in ln.text.upper() or "VARPTR" in ln.text.upper() for ln in program.lines)
         self.stmt_entries: list[tuple[int, int]] = []
         self.option_base = 0
         self.handlers = HANDLERS                   # model class -> handler (handlers.py)

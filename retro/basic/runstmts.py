@@ -162,6 +162,8 @@ class Statements:
         from ..numbers.values import SIZE, to_bytes
         if self.machine is None or name is None:
             raise BasicError("FC")
+        if self.dialect == "mbasic" and name not in self.ns.get("MADE_", (name,)):
+            raise BasicError("FC")      # not made yet (measured: VARPTR(X) first, m7_peekpoke)
         addr = self.machine.address(name, type_, self)
         if type_ != "str":
             self.machine.memory[addr:addr + SIZE[type_]] = to_bytes(self.ns[name], type_)
