@@ -122,6 +122,7 @@ ADDRESS_WHY = {
     "line": "which call of the line stops, or a size codesize guesses (an HL reused)",
 }
 ADDRESS_OFF = {
+    "b7_cint": "conv",  # ours +22 bytes (I%=X of 32767.5 in a FOR with a single STEP)
     "b7_pow": "pow",  # ours -4 bytes (A^(1/3) of A=-8 after PRINTs of powers)
     "b7_errtxt5n": "line",  # ours +5 bytes (Y=LOG(X-10) of 0, no /E)
     "b6_intdivs": "line",  # ours +26 bytes (A%\B% by zero after C\D, C MOD D)

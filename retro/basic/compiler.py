@@ -21,7 +21,7 @@ from .errors import CompileError, LinkError
 from .exprs import CompileFault, ExprCompiler
 from .handlers import HANDLERS
 from .program import CompiledProgram, UserFunction  # noqa: F401 -- kept apart, light to unpickle
-from .tokens import keyword_dollar
+from .tokens import bascom_reserved, keyword_dollar
 
 SUFFIX_TYPE = {"%": "int", "!": "sng", "#": "dbl", "$": "str"}
 TYPE_TAG, TAG_TYPE = names.TYPE_TAG, names.TAG_TYPE
@@ -104,6 +104,8 @@ class ProgramCompiler:
     # ---------------------------------------------------------------- names and types
     def resolve(self, name: str) -> tuple[str, str]:
         """(key, type) of a variable name as written: 'A%' -> ('i_A', 'int')."""
+        if self.dialect == "bascom" and bascom_reserved(name):
+            raise CompileFault("SN")        # BASCOM: a reserved word of its own (AS)
         if name[-1] in SUFFIX_TYPE:
             if self.dialect == "mbasic" and keyword_dollar(name):
                 raise CompileFault("SN")    # MBASIC: NAME$ is the keyword NAME, then $

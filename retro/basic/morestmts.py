@@ -90,9 +90,12 @@ def _command(c, s: m.Command):
 
 def _trace(c, s: m.Trace):
     charge(c, "TRACE")
-    if c.dialect == "mbasic":
+    if c.dialect == "mbasic" or "D" in c.switches:
         c.em.emit(f"TRACE_({s.on!r})")
-    # compiled code has no line numbers to trace without /D: BASCOM ignores TRON
+    else:
+        # compiled code has no line numbers to trace without /D: BASCOM ignores TRON,
+        # with a warning SI its listing shows when there are errors (b7_kw_bascom2)
+        c.warn("SI")
 
 
 def _write(c, s: m.Write):

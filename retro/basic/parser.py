@@ -521,7 +521,7 @@ _NOT_STATEMENTS = {terminal_name(w) for w in (
     "EOF", "FRE", "FIX", "HEX$", "INPUT$", "INSTR", "INT", "INP", "LEFT$", "LEN", "LOG",
     "LOC", "LOF", "MKI$", "MKS$", "MKD$", "OCT$", "PEEK", "POS", "RIGHT$", "RND", "SGN",
     "SIN", "SQR", "SPACE$", "STR$", "STRING$", "TAN", "USR", "VAL", "VARPTR", "STEP",
-    "TO")}
+    "TO", "LPOS", "MERGE")}
 
 
 def _salvage_tokens(toks: list[Tok]) -> list:

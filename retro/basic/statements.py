@@ -16,6 +16,7 @@ from . import bascomcost, exprcost, exprsite
 from . import model as m
 from .exprs import RANK, STOPS, CompileFault
 from .names import CLOCK, END, STACK
+from .tokens import bascom_reserved
 
 
 # ---------------------------------------------------------------- driver
@@ -48,7 +49,9 @@ def line_targets(program: m.Program) -> set[int]:
 
 
 def compile_line(c, line: m.Line) -> None:
-    if c.uses_tron and c.dialect == "mbasic":
+    if c.uses_tron and (c.dialect == "mbasic" or "D" in c.switches):
+        # BASCOM's /D code knows its line numbers: TRON traces them as MBASIC does
+        # (measured: tests/corpus/b7_tron_d)
         c.em.flush()
         c.em.emit(f"if TRON_: CON.write('[{line.number}]')")
     compile_statements(c, line.statements, line)
@@ -243,6 +246,8 @@ def jump_to_line(c, number: int) -> None:
 
 # ---------------------------------------------------------------- assignment, output
 def _let(c, s: m.Let):
+    if c.dialect == "bascom" and bascom_reserved(s.target.name):
+        raise CompileFault("UC")            # AS=1: no statement BASCOM knows
     key, type_ = c.resolve(s.target.name)
     if isinstance(s.target, m.Var):
         c.scalar(key)           # MBASIC makes the variable before it works out the value

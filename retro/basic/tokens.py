@@ -76,6 +76,18 @@ def keyword_dollar(name: str) -> bool:
     return name[-1:] == "$" and name[:-1] in _WORDS
 
 
+# Words BASCOM 5.30's compiler reserves that MBASIC 5.21's table lacks (measured: AS=1,
+# BASE=1, SUB=1 and AS%=1 are UC, PRINT AS is SN; ASX, AS1, BASE$ are names:
+# tests/corpus/b7_kw_bascom)
+BASCOM_WORDS = {"AS", "BASE", "SUB"}
+
+
+def bascom_reserved(name: str) -> bool:
+    """Is the name ``name`` (as written, with its type character) a word BASCOM
+    reserves?"""
+    return (name[:-1] if name[-1:] in "%!#" else name) in BASCOM_WORDS
+
+
 def terminal_name(word: str) -> str:
     """Terminal name of a keyword: ``CHR$`` -> ``CHR_S``, ``TAB(`` -> ``TAB``."""
     if word == "NAME":

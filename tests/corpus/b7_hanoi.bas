@@ -1,0 +1,13 @@
+10 REM TOWERS OF HANOI WITH AN EXPLICIT STACK
+20 DIM S%(60,3)
+30 N%=4:SP%=1:S%(1,0)=N%:S%(1,1)=1:S%(1,2)=3:S%(1,3)=2:M%=0
+40 WHILE SP%>0
+50 N%=S%(SP%,0):F%=S%(SP%,1):T%=S%(SP%,2):U%=S%(SP%,3):SP%=SP%-1
+60 IF N%=1 THEN M%=M%+1:IF M%<=8 THEN PRINT "MOVE";F%;"TO";T%
+70 IF N%=1 THEN 110
+80 SP%=SP%+1:S%(SP%,0)=N%-1:S%(SP%,1)=U%:S%(SP%,2)=T%:S%(SP%,3)=F%
+90 SP%=SP%+1:S%(SP%,0)=1:S%(SP%,1)=F%:S%(SP%,2)=T%:S%(SP%,3)=U%
+100 SP%=SP%+1:S%(SP%,0)=N%-1:S%(SP%,1)=F%:S%(SP%,2)=U%:S%(SP%,3)=T%
+110 WEND
+120 PRINT "MOVES";M%
+130 END
