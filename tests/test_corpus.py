@@ -57,7 +57,13 @@ KNOWN = {
                                       "every single, double and constant would set); also "
                                       "EXP's underflow and VAL(\"0\") (7AH 0AH below it)",
     ("lm_zero_bytes_more", "bascom"): "zeros' leftover bytes of BASCOM's constant "
-                                      "folding (1.5-1.5 keeps 0,0,192); not modelled",
+                                      "folding: the compiler's own FADD/FMULT/FDIV "
+                                      "leave MBASIC's bytes (1.5-1.5 keeps 0,0,C0H; "
+                                      "1E-30*1E-30 60H,42H,22H as MBASIC) while its "
+                                      "compiled code's zeros are clean; an integer 0 "
+                                      "made single at compile time (MKS$(0), Y=0) keeps "
+                                      "the compiler's FAC byte 2 (49H after 1E30); "
+                                      "0^2's 48H unexplained; not modelled",
     ("m6_fre", "bascom"): "BASCOM's string space after DIM A$(100) is 10 bytes "
                           "smaller than retro's (FRE(\"\") 32539 real, 32529 retro): "
                           "the compiled program's size, codesize.py's estimate",
@@ -100,12 +106,16 @@ KNOWN = {
     ("m6_zprobe", "mbasic"): "zeros' leftover FAC bytes: INT/FIX's UNPACK byte, the last "
                              "constant's byte 2 through CONLO (see lm_zero_bytes_more)",
     ("m6_zprobe", "bascom"): "zeros' leftover bytes of BASCOM's folding (-1!+1! keeps "
-                             "0,0,80; see lm_zero_bytes_more)",
+                             "0,0,80H; 3-3 made single 0,0,20H, 2.5's byte 2 from "
+                             "later in its line: the compiler's FAC after scanning the "
+                             "line's constants; see lm_zero_bytes_more)",
     ("m6_zprobe2", "mbasic"): "MKS$(0): the integer constant 0 brings CONLO's byte 2, "
                               "0CH here (1.1's, and at the start what MBASIC's RAM held; "
                               "see lm_zero_bytes_more)",
-    ("m6_zprobe2", "bascom"): "MKS$(0) after X=1.1*3 keeps 0,0,40 in BASCOM; not "
-                              "modelled",
+    ("m6_zprobe2", "bascom"): "MKS$(0) and Y=0 after X=1.1*3 keep 0,0,40H in BASCOM: "
+                              "the integer made single at compile time keeps the "
+                              "compiler's FAC byte 2 (3.0's, as 1.1*3 was folded); "
+                              "see lm_zero_bytes_more; not modelled",
 }
 
 
@@ -198,6 +208,9 @@ ADDRESS_OFF = {
     "x7_rnd_print_overflow": "file",  # ours -6 bytes (PRINT # past a random record)
     "x7_rnd_write_crlf": "file",  # ours -24 bytes (PRINT # after WRITE # filled it)
     "x7_seq_append_count": "file",  # ours +1 bytes (OPEN "A": Bad File Mode)
+    "x7_rnd_input_nums": "file",  # ours -25 bytes (INPUT # past a random record)
+    "x7_data_restore_lines": "line",  # ours -2 bytes (READ of a string as a number)
+    "x7_eof_empty_file": "file",  # ours +1 bytes (INPUT # of an empty file)
 }
 
 

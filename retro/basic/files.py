@@ -309,26 +309,52 @@ class Files:
         return f.con
 
     def _buffer_item(self, f: RandomFile, numeric: bool, line: bool) -> str:
-        """An INPUT # item from a random file's buffer: one not ended (by a comma or
-        a CR) before the record's end is a FIELD overflow (measured, both:
-        x7_rnd_input_past)."""
-        r = SeqIn(None)
-        r.text = t = f.buffer.decode("latin-1")
-        r.pos = f.pos
-        n = len(t)
-        try:
-            item = r.line() if line else r.item(numeric)
-        except BasicError:
-            f.pos = n
-            raise BasicError("FO") from None
-        if line and (r.pos > n or t[r.pos - 1] not in "\r\n"):
-            f.pos = n
-            raise BasicError("FO")
-        if not line and r.pos >= n and t[n - 1] not in ",\r\n":
-            f.pos = n
-            raise BasicError("FO")
-        f.pos = r.pos
-        return item
+        """An INPUT # (or LINE INPUT #) item from a random file's buffer, read as MBASIC's
+        INPDOR reads a file (dskcom.mac): leading blanks skipped (not by LINE INPUT), a
+        quoted string to its quote, a number to a blank or comma, a string to a comma,
+        CR LF ending any of them; after a blank or a closing quote, more blanks and one
+        comma or CR LF are skipped.  Two things differ from a sequential file (measured,
+        both: x7_rnd_input_past, x7_rnd_input_nums2): a character read past the record
+        is a FIELD overflow, and the character INPDOR "backs up" over (the start of the
+        next item, after blanks) is lost, since the back-up moves a sequential file's
+        count and not the random buffer's position."""
+        buf, n = f.buffer, f.reclen
+
+        def get() -> int:
+            if f.pos >= n:
+                raise BasicError("FO")
+            f.pos += 1
+            return buf[f.pos - 1]
+
+        def skip_line_feed() -> None:
+            get()                       # a LF is skipped; anything else is lost too
+
+        d, e = (0, 0) if line else ((32, 44) if numeric else (44, 44))
+        c = get()
+        while c == 32 and d:
+            c = get()
+        quoted = c == 34 and e == 44
+        if quoted:
+            d = e = 34
+            c = get()
+        out = []
+        while True:
+            if not quoted and c == 13:
+                skip_line_feed()
+                return bytes(out).decode("latin-1").rstrip(" " if e == 44 else "")
+            if c and c in (d, e):
+                break
+            if c:
+                out.append(c)
+            c = get()
+        if c in (32, 34):
+            c = get()
+            while c == 32:
+                c = get()
+            if c == 13:
+                skip_line_feed()
+        text = bytes(out).decode("latin-1")
+        return text.rstrip(" ") if e == 44 else text
 
     def input(self, n, types: tuple, line_input: bool) -> tuple:
         f = self.get(n, "IR", "BN" if self.dialect == "bascom" else "BM")

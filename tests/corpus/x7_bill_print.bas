@@ -1,0 +1,14 @@
+10 REM an invoice with PRINT USING and TAB
+20 PRINT TAB(10);"INVOICE";TAB(30);"No. 1043"
+30 PRINT STRING$(40,"-")
+40 T=0
+50 FOR I=1 TO 4
+60 READ D$,Q,U
+70 PRINT D$;TAB(20);: PRINT USING "### @ ##.## = ###.##";Q;U;Q*U
+80 T=T+Q*U
+90 NEXT
+100 PRINT STRING$(40,"-")
+110 PRINT "Subtotal";TAB(32);: PRINT USING "####.##";T
+120 PRINT "Tax 6%";TAB(32);: PRINT USING "####.##";T*.06
+130 PRINT "Total";TAB(31);: PRINT USING "$####.##";T*1.06
+140 DATA Paper,10,2.5,Pens,24,.35,Stapler,1,12.99,Ink,3,19.95

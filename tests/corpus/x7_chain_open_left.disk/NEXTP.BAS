@@ -1,0 +1,5 @@
+10 PRINT "in NEXTP"
+20 OPEN "I",#2,"LEFT.TXT"
+30 IF EOF(2) THEN PRINT "empty file" ELSE LINE INPUT #2,A$: PRINT "[";A$;"]"
+40 CLOSE
+50 PRINT "done"

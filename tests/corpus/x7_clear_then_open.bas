@@ -1,0 +1,8 @@
+10 REM CLEAR between writing and reading a file
+20 OPEN "O",#1,"CLR.TXT"
+30 FOR I=1 TO 3: PRINT #1,"rec";I: NEXT
+40 CLEAR
+50 PRINT "I after CLEAR:";I
+60 OPEN "I",#1,"CLR.TXT"
+70 WHILE NOT EOF(1): LINE INPUT #1,L$: PRINT L$: WEND
+80 CLOSE

@@ -1,0 +1,8 @@
+10 REM integer overflow trapped
+20 ON ERROR GOTO 100
+30 A%=32000
+40 FOR I=1 TO 5: A%=A%+300: PRINT A%: NEXT
+50 B%=-32768: C%=-B%: PRINT C%
+60 D%=1E5: PRINT D%
+70 END
+100 PRINT "err";ERR;"at";ERL: RESUME NEXT

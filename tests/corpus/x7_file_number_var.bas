@@ -1,0 +1,11 @@
+10 REM file numbers in variables
+20 FOR F=1 TO 3
+30 OPEN "O",F,"F"+CHR$(48+F)+".TXT"
+40 PRINT #F,"file";F
+50 NEXT
+60 CLOSE
+70 FOR F=3 TO 1 STEP -1
+80 OPEN "I",#F,"F"+MID$(STR$(F),2)+".TXT"
+90 LINE INPUT #F,A$: PRINT A$
+100 CLOSE F
+110 NEXT

@@ -1,0 +1,10 @@
+10 REM a histogram of dice throws
+20 DIM H(12)
+30 X=RND(-7)
+40 FOR I=1 TO 200
+50 D=INT(RND(1)*6)+1+INT(RND(1)*6)+1
+60 H(D)=H(D)+1
+70 NEXT
+80 FOR D=2 TO 12
+90 PRINT USING "## ### ";D;H(D);: PRINT STRING$(H(D)/2,"#")
+100 NEXT

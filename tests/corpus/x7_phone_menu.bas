@@ -1,0 +1,20 @@
+10 REM phone book with a menu and a random file
+20 OPEN "R",#1,"TEL.DAT",24
+30 FIELD #1,16 AS N$,8 AS T$
+40 N=LOF(1)
+50 PRINT "A)dd L)ist F)ind Q)uit";
+60 INPUT C$
+70 IF C$="A" THEN 110
+80 IF C$="L" THEN 150
+90 IF C$="F" THEN 190
+100 IF C$="Q" THEN CLOSE: END ELSE PRINT "What?": GOTO 50
+110 INPUT "Name, number";A$,B$
+120 N=N+1: LSET N$=A$: LSET T$=B$: PUT #1,N
+130 PRINT "Record";N;"saved"
+140 GOTO 50
+150 FOR I=1 TO N: GET #1,I: PRINT I;N$;T$: NEXT
+160 GOTO 50
+190 INPUT "Find";F$
+200 FOR I=1 TO N: GET #1,I
+210 IF INSTR(N$,F$) THEN PRINT "->";N$;T$
+220 NEXT: GOTO 50

@@ -1,0 +1,9 @@
+10 REM PRINT# USING to a file, read back
+20 OPEN "O",#1,"PU.TXT"
+30 FOR I=1 TO 4: READ N$,V
+40 PRINT #1,USING "\       \###.##";N$;V
+50 NEXT: CLOSE
+60 DATA Alpha,1.5,Beta,-22.25,Gamma,333.333,Delta,4444
+70 OPEN "I",#1,"PU.TXT"
+80 WHILE NOT EOF(1): LINE INPUT #1,L$: PRINT "[";L$;"]": WEND
+90 CLOSE

@@ -1,0 +1,14 @@
+10 REM quiz: scores saved to a file
+20 OPEN "O",#1,"SCORES.TXT"
+30 FOR P=1 TO 3
+40 READ N$: S=0
+50 FOR Q=1 TO 4: READ A: IF A=Q*Q THEN S=S+1
+60 NEXT Q
+70 WRITE #1,N$,S
+80 NEXT P
+90 CLOSE
+100 OPEN "I",#1,"SCORES.TXT"
+110 PRINT "Player   Score"
+120 FOR P=1 TO 3: INPUT #1,N$,S: PRINT USING "\      \ #/4 ";N$;S;: PRINT STRING$(S,"*"): NEXT
+130 CLOSE
+140 DATA Ann,1,4,9,16,Bob,1,4,8,15,Cy,0,0,0,16

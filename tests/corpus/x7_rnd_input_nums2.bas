@@ -1,0 +1,13 @@
+10 REM the bytes PRINT# leaves in a record, then INPUT# of them
+20 ON ERROR GOTO 200
+30 OPEN "R",#1,"NB.DAT",30
+40 FIELD #1,30 AS R$
+50 LSET R$="": PRINT #1,1;1,1
+60 FOR I=1 TO 30: PRINT ASC(MID$(R$,I,1));: NEXT: PRINT
+70 PUT #1,1: GET #1,1
+80 INPUT #1,A: PRINT "A";A
+90 INPUT #1,B: PRINT "B";B
+100 INPUT #1,C: PRINT "C";C
+110 GET #1,1: INPUT #1,X$,Y$: PRINT "[";X$;"][";Y$;"]"
+120 CLOSE: END
+200 PRINT "error";ERR;"line";ERL: RESUME NEXT

@@ -1,0 +1,10 @@
+10 REM PRINT# into a random file's buffer, then PUT
+20 OPEN "R",#1,"PH.DAT",32
+30 FIELD #1,32 AS R$
+40 FOR I=1 TO 3
+45 LSET R$=""
+50 PRINT #1,"ITEM";I;"QTY";I*7
+60 PUT #1,I
+70 NEXT
+80 FOR I=1 TO 3: GET #1,I: PRINT "[";R$;"]": NEXT
+90 CLOSE

@@ -1,0 +1,15 @@
+10 REM a report written to a file with PRINT# USING, shown with LINE INPUT#
+20 OPEN "O",#1,"REPORT.TXT"
+30 PRINT #1,"Monthly report"
+40 PRINT #1,STRING$(30,"=")
+50 FOR M=1 TO 6
+60 READ M$,S
+70 PRINT #1,USING "\ \  ######.##";M$;S
+80 T=T+S
+90 NEXT
+100 PRINT #1,USING "Sum  ######.##";T
+110 CLOSE
+120 OPEN "I",#1,"REPORT.TXT"
+130 WHILE NOT EOF(1): LINE INPUT #1,L$: PRINT L$: WEND
+140 CLOSE
+150 DATA Jan,1200.5,Feb,980,Mar,1500.25,Apr,0,May,2200,Jun,1750.75

@@ -1,0 +1,7 @@
+10 REM POS as the line fills at WIDTH 20
+20 WIDTH 20
+30 FOR I=1 TO 30
+40 PRINT "*";
+50 IF POS(0)=1 THEN PRINT "<";I;">";
+60 NEXT
+70 PRINT: PRINT "end at";POS(0)
