@@ -192,6 +192,7 @@ class Files:
         self.open_files: dict[int, object] = {}
         self.field_keys: dict[str, tuple[RandomFile, int, int]] = {}
         self.closed_fields: dict[int, list] = {}    # the FIELDs of a closed number
+        self.closed_buffers: dict[int, bytes] = {}  # MBASIC: its random buffer's bytes
 
     # -- names
     def path(self, name: str) -> Path:
@@ -260,6 +261,12 @@ class Files:
             if not 1 <= size <= 32767:
                 raise BasicError("FC")
             f = RandomFile(path, size)
+            old = self.closed_buffers.pop(n, b"")
+            if self.dialect == "mbasic":
+                # MBASIC's buffer of file n is one block of its memory: the next random
+                # OPEN of n finds the bytes there (measured: x7_rnd_print_after_reopen;
+                # BASCOM's is a new, zeroed one)
+                f.buffer[:len(old[:size])] = old[:size]
             # a FIELD's variables point into file n's buffer, which the next random
             # OPEN of n uses again: they see its GETs without a new FIELD (measured,
             # both: tests/corpus/x6_lof_big)
@@ -283,6 +290,8 @@ class Files:
                 del self.field_keys[key]
             if f.mode == "R" and f.fields:
                 self.closed_fields[n] = f.fields
+            if f.mode == "R":
+                self.closed_buffers[n] = bytes(f.buffer)
 
     def kill(self, name: str) -> None:
         path = self.path(name)

@@ -1,0 +1,10 @@
+10 REM a number typed with letters: INPUT's own Redo, then a trapped check
+20 ON ERROR GOTO 200
+30 INPUT "Age";A
+40 IF A<0 OR A>150 THEN ERROR 250
+50 PRINT "Age ok:";A
+60 INPUT "Again";A: IF A<0 OR A>150 THEN ERROR 250
+70 PRINT "ok";A
+80 END
+200 IF ERR=250 THEN PRINT "age out of range": IF ERL=60 THEN RESUME 60 ELSE RESUME 30
+210 ON ERROR GOTO 0
