@@ -132,6 +132,8 @@ ADDRESS_WHY = {
     "line": "which call of the line stops, or a size codesize guesses (an HL reused)",
 }
 ADDRESS_OFF = {
+    "b7_log": "line",  # ours +44 bytes (LOG(0) after a line of double LOGs)
+    "b7_read": "line",  # ours -2 bytes (READ of a quoted string into a number)
     "b7_cint": "conv",  # ours +22 bytes (I%=X of 32767.5 in a FOR with a single STEP)
     "b7_pow": "pow",  # ours -4 bytes (A^(1/3) of A=-8 after PRINTs of powers)
     "b7_errtxt5n": "line",  # ours +5 bytes (Y=LOG(X-10) of 0, no /E)
