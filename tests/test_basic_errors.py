@@ -139,3 +139,23 @@ def test_mbasic_wend_with_a_for_left_open(tmp_path):
     status, out = run_basic(path, "mbasic")
     assert out == "S\n 1 \nWEND without WHILE in 20\n"
     assert status == 1
+
+
+def test_mbasic_expression_wants_stack_room_after_a_for(tmp_path):
+    """A GOSUB recursion with a FOR per level: the real MBASIC 5.21 says Out of memory
+    in the IF after the FOR that just fitted (measured with the oracle; the BASCOM run
+    of the same program, 19,000 levels deep, is too slow for a corpus case)."""
+    path = tmp_path / "fornest.bas"
+    path.write_text(textwrap.dedent("""\
+        10 REM FOR NESTED BY RECURSION
+        20 D=0
+        30 GOSUB 100
+        40 END
+        100 D=D+1
+        110 FOR I=1 TO 2
+        120 IF D MOD 500=0 THEN PRINT D;
+        130 GOSUB 100
+        140 NEXT I
+        150 RETURN
+        """))
+    assert run_basic(path, "mbasic") == (1, "Out of memory in 120\n")

@@ -76,6 +76,7 @@ class ProgramCompiler:
         self.current_line = 0
         self.traps = _uses(program, m.OnError)
         self.uses_tron = _uses(program, m.Trace)
+        self.stack_users = _uses(program, m.Gosub) or _uses(program, m.OnGoto)
         # MBASIC makes a variable when the run first stores into it; a program that
         # asks FRE (or VARPTR, an Illegal function call for one not made) keeps count
         # of which it has made (MADE_)

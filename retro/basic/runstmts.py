@@ -46,7 +46,10 @@ STACK_BYTES = {"mbasic": (7, 26, 600), "bascom": (1, 0, 19334)}
 # real 5.21 says in tests/corpus: mem_gosub_deep (85th level), mem_for_deep and
 # gosub_deep_recursion_small ("in" the line gone to), mem_for_gosub_deep (18th level)
 # and lm_deepfor (a FOR per level: "in" the GOSUB's own line); only the differences
-# with the total (600, our own origin) mean anything.
+# with the total (600, our own origin) mean anything.  The expression's 12 is asked by
+# every LET, IF and PRINT too (FRMEVL's GETSTK as it starts: m7_fornest's IF after the
+# FOR of its level is Out of memory; the deeper needs of longer expressions, a GETSTK
+# per pending operator, are not modelled).
 MBASIC_NEED = {"gosub": 10, "for": 26, "expr": 12}
 
 # BASCOM: the stack's bottom after CLEAR, the start-up's return into CP/M (an entry
@@ -302,6 +305,13 @@ class Statements:
             return
         if used + (g if more is None else more) > total:
             raise BasicError(0, line)
+
+    def _expr_room(self) -> None:
+        """MBASIC: room on the stack for a statement's expression (MBASIC_NEED)."""
+        g, f, _ = STACK_BYTES[self.dialect]
+        used = sum(g if type(e) is int else f for e in self.ns[STACK])
+        if self.stack_total - used < MBASIC_NEED["expr"]:
+            raise BasicError("OM")
 
     def _while_at(self, k: int) -> None:
         self.while_depth[k] = len(self.ns[STACK])

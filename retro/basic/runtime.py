@@ -129,7 +129,7 @@ class Run(Statements):
             WIDTH_=self._width, VARPTR_=self._varptr, F_USR=self._usr,
             CLEAR_=self._clear, LIST_=self._list, RUN_=self._run_again, NULLS_=self._nulls,
             SLIM=self._stack_levels(compiled),
-            STACKFULL=self._stack_full, CHAIN_=self._chain,
+            STACKFULL=self._stack_full, EXPRROOM=self._expr_room, CHAIN_=self._chain,
             F_LPOS=lambda _x=0: 1,
             WHILEAT_=self._while_at, WENDAT_=self._wend_at,
             ONK=self._onk, FORPUSH=self._forpush, NEXTSLOW=self._nextslow, CALL=self._caller(),

@@ -77,6 +77,12 @@ def compile_statements(c, stmts: list, line: m.Line, in_branch: bool = False) ->
             c.em.place(label)
         handler = c.handlers.get(type(s))
         indent = c.em.indent
+        if c.dialect == "mbasic" and isinstance(s, _EVALUATES) and c.stack_users:
+            # MBASIC's FRMEVL asks for stack room (GETSTK) as it starts: a statement
+            # after a FOR or GOSUB that just fitted can be Out of memory itself
+            # (measured: IF D MOD 500=0 after the FOR of the level, m7_fornest)
+            c.em.flush()
+            c.em.emit(f"if len({STACK}) >= SLIM: EXPRROOM()")
         try:
             if handler is None:
                 raise CompileFault("SN")
@@ -92,6 +98,9 @@ def compile_statements(c, stmts: list, line: m.Line, in_branch: bool = False) ->
             # it, BASCOM compiles it all the same and refuses what it refuses (measured:
             # `100 PRINT ERL: RESUME NEXT` after END needs /X; tests/corpus/dead_resume)
             return
+
+
+_EVALUATES = (m.Let, m.If, m.Print)
 
 
 def function_source(c) -> str:
