@@ -1,0 +1,10 @@
+10 REM STRING FUNCTION CORNERS
+20 A$="ABCDEFG"
+30 PRINT LEFT$(A$,3);"|";RIGHT$(A$,3);"|";MID$(A$,3,2);"|";MID$(A$,6);"|";MID$(A$,9);"|"
+40 PRINT LEN(A$+A$);INSTR(A$,"DE");INSTR(4,A$,"C");INSTR(A$,"");INSTR("","A")
+50 B$=A$:MID$(B$,2,3)="xyz123":PRINT B$
+60 MID$(B$,6)="!!":PRINT B$
+70 PRINT STRING$(5,"*");STRING$(3,42);SPACE$(4);"|"
+80 PRINT ASC(A$);CHR$(ASC(A$)+1);STR$(3.5);VAL("3.5E2");VAL("  -12ab")
+90 C$=STR$(12345):PRINT LEN(C$);"["+C$+"]"
+100 PRINT A$<"ABD";A$="ABCDEFG";"a">"A";""<"A"
