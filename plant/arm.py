@@ -18,7 +18,7 @@ from __future__ import annotations
 import math
 
 from .config import Config, load_config
-from .hydraulics import Axis, mean_rate, x_of_theta
+from .hydraulics import Axis, mean_rate, theta_of_x, x_of_theta
 from .noise import PotNoise, streams
 from .sensors import LSB, Accelerometer, G, Integrators, Pot, reach, region_of_volts
 
@@ -44,7 +44,7 @@ np = _Numpy()
 class Arm:
     def __init__(self, config: Config | None = None, seed: int = 0, record_segments: bool = False,
                  cache_dir=None):
-        cfg = config if config is not None else load_config()
+        cfg = config if config is not None else load_config(cache_dir=cache_dir)
         self.cfg = cfg
         # Each noise source draws from its own stream, spawned from the one seed, so that
         # reading one sensor more often (a recorder sampling the accelerometer) never
@@ -170,9 +170,20 @@ class Arm:
         """A/D source protocol: channels 1-3 are the pots of axes 1-3, the rest 0 V."""
         if channel not in (1, 2, 3):
             return 0.0
-        self._axis_to(channel, t)
+        # _axis_to, Axis.theta and Pot.volts written out (the same expressions): every
+        # ADC08 of TEACH comes here, 25,419 times
+        if t < self.t_last:
+            raise ValueError(f"time went backwards: {t} < {self.t_last}")
+        self.t_last = t
+        p = self.pend[channel]
         ax = self.axes[channel]
-        v = self.pots[channel].volts(ax.theta(ax.x))
+        ax.run(p, t)
+        if p:
+            p.clear()
+        if len(ax.knots) > QUEUE_LIMIT:
+            self._axis_to(channel, t)                  # bounds the memory, moves nothing
+        pot = self.pots[channel]
+        v = pot.sense * pot.gain * (theta_of_x(ax.A, ax.B, ax.x) - pot.theta_mid)
         if self.pot_noise:
             draws = self._pot_draws[channel]
             if not draws:                  # the next batch, popped from the end in order

@@ -11,7 +11,7 @@ raises ``PlantConfigError`` with a message that names the field.
 from __future__ import annotations
 
 import math
-import tomllib
+import os
 from pathlib import Path
 
 DEFAULT_PATH = Path(__file__).with_name("dino.toml")
@@ -139,16 +139,71 @@ def _flatten(table: dict, prefix: str, out: dict, where) -> None:
             out[name] = item
 
 
-def load_config(path=None) -> Config:
+def load_config(path=None, cache_dir=None) -> Config:
+    """The checked constants of ``path`` (default: plant/dino.toml).  With ``cache_dir``
+    (retro passes the user's cache) the parsed file is kept there as ``marshal`` under
+    the file's path, size and mtime, and read back while they are the same: importing
+    tomllib and parsing dino.toml cost 35 M instructions of every ``retro run`` on the
+    arm.  What is read back is checked as a freshly parsed file is."""
     p = Path(path) if path is not None else DEFAULT_PATH
-    try:
-        with open(p, "rb") as f:
-            data = tomllib.load(f)
-    except FileNotFoundError:
-        raise PlantConfigError(f"{p}: no such parameter file") from None
-    except tomllib.TOMLDecodeError as e:
-        raise PlantConfigError(f"{p}: not valid TOML: {e}") from None
+    data = _cached(p, cache_dir) if cache_dir is not None else None
+    if data is None:
+        import tomllib
+        try:
+            with open(p, "rb") as f:
+                data = tomllib.load(f)
+        except FileNotFoundError:
+            raise PlantConfigError(f"{p}: no such parameter file") from None
+        except tomllib.TOMLDecodeError as e:
+            raise PlantConfigError(f"{p}: not valid TOML: {e}") from None
+        if cache_dir is not None:
+            _keep(p, cache_dir, data)
     return config_from_dict(data, p)
+
+
+_FORMAT = "plant-config-1"
+
+
+def _cache_key(p: Path, cache_dir):
+    """(the file in ``cache_dir``, the key it must hold), or None if ``p`` cannot be stat'ed."""
+    import zlib
+    try:
+        st = os.stat(p)
+    except OSError:
+        return None
+    where = os.path.abspath(p)
+    key = (_FORMAT, where, st.st_size, st.st_mtime_ns)
+    name = f"plant-config-{zlib.crc32(where.encode('utf-8', 'surrogatepass')):08x}.marshal"
+    return os.path.join(os.fspath(cache_dir), name), key
+
+
+def _cached(p: Path, cache_dir) -> dict | None:
+    import marshal
+    found = _cache_key(p, cache_dir)
+    if found is None:
+        return None
+    try:
+        with open(found[0], "rb") as f:
+            key, data = marshal.loads(f.read())
+    except (OSError, ValueError, EOFError, TypeError):
+        return None
+    return data if key == found[1] and isinstance(data, dict) else None
+
+
+def _keep(p: Path, cache_dir, data: dict) -> None:
+    import marshal
+    found = _cache_key(p, cache_dir)
+    if found is None:
+        return
+    try:
+        blob = marshal.dumps((found[1], data))
+        os.makedirs(os.fspath(cache_dir), exist_ok=True)
+        tmp = f"{found[0]}.{os.getpid()}.tmp"
+        with open(tmp, "wb") as f:
+            f.write(blob)
+        os.replace(tmp, found[0])
+    except (OSError, ValueError):       # a value marshal cannot hold: no cache
+        pass
 
 
 def config_from_dict(data: dict, path: Path | None = None) -> Config:

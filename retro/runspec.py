@@ -237,7 +237,8 @@ def build_machine(spec: RunSpec):
 
         from .usercache import directory
         try:
-            arm = Arm(load_config(spec.plant_config), seed=spec.seed, cache_dir=directory())
+            arm = Arm(load_config(spec.plant_config, cache_dir=directory()), seed=spec.seed,
+                      cache_dir=directory())
         except (PlantConfigError, OSError) as exc:
             raise UsageError(f"plant: {exc}") from None
     if spec.pose:

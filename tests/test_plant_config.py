@@ -95,3 +95,36 @@ def test_file_errors(tmp_path):
 def test_replace_is_checked_too():
     with pytest.raises(PlantConfigError, match="axis1.fully_extended.zeta"):
         load_config().replace(axis1__fully_extended__zeta=1.2)
+
+
+def test_the_parsed_file_kept_in_a_cache_is_the_file(tmp_path):
+    import os
+    import shutil
+
+    import plant.config as config
+    cache = tmp_path / "cache"
+    toml = tmp_path / "arm.toml"
+    shutil.copy(DEFAULT_PATH, toml)
+    plain = load_config(toml)
+    first = load_config(toml, cache_dir=cache)           # parsed, then kept
+    assert len(list(cache.iterdir())) == 1
+    again = load_config(toml, cache_dir=cache)           # read back
+    for cfg in (first, again):
+        assert [(f, cfg[f], cfg.source(f)) for f in cfg.fields()] == \
+            [(f, plain[f], plain.source(f)) for f in plain.fields()]
+    # an edited file (another size or time) is parsed again, never the stale entry
+    text = toml.read_text().replace("value = 0.005", "value = 0.006", 1)
+    assert text != toml.read_text()
+    toml.write_text(text)
+    st = os.stat(toml)
+    os.utime(toml, ns=(st.st_atime_ns, st.st_mtime_ns + 1_000_000))
+    assert [load_config(toml, cache_dir=cache)[f] for f in plain.fields()] == \
+        [load_config(toml)[f] for f in plain.fields()]
+    # a corrupt entry is a miss; a refused file is refused with a cache too
+    (entry,) = cache.iterdir()
+    entry.write_bytes(b"not marshal")
+    assert load_config(toml, cache_dir=cache)["timing.loop_seconds"] == \
+        load_config(toml)["timing.loop_seconds"]
+    with pytest.raises(PlantConfigError):
+        load_config(tmp_path / "none.toml", cache_dir=cache)
+    assert config._cached(toml, tmp_path / "no such folder") is None

@@ -63,15 +63,16 @@ class ScriptedSource:
 class D7A:
     """The A/D side of the board on the bus: IN from BASE+n reads channel n."""
 
-    def __init__(self, source, seconds_of):
+    def __init__(self, source, clock):
         self.source = source
-        self.seconds_of = seconds_of      # T-states -> seconds, from the machine's clock
+        self.clock = clock                # the machine's Clock: T-states -> seconds
 
     def read(self, port: int, tstates: int) -> int:
         channel = port - BASE
         if channel not in CHANNELS:
             return 0x00                   # BASE itself: the board's digital input, idle
-        return volts_to_byte(self.source.voltage(channel, self.seconds_of(tstates)))
+        # Clock.seconds(tstates) written out (every ADC08 comes here)
+        return volts_to_byte(self.source.voltage(channel, tstates / self.clock.hz))
 
     def write(self, port: int, value: int, tstates: int) -> None:
         pass                              # the D/A outputs are not wired to DINO

@@ -40,7 +40,7 @@ class Machine:
         self.bus = IOBus()
         self.pio = PIO8255()
         self.bus.attach(self.pio, range(PIO_BASE, PIO_BASE + 4))
-        self.adc = D7A(source if source is not None else ConstantSource(), self.clock.seconds)
+        self.adc = D7A(source if source is not None else ConstantSource(), self.clock)
         self.bus.attach(self.adc, range(ADC_BASE, ADC_BASE + 8))
         self.kind = kind
         self._addresses: dict = {}
