@@ -132,49 +132,17 @@ ADDRESS_WHY = {
     "line": "which call of the line stops, or a size codesize guesses (an HL reused)",
 }
 ADDRESS_OFF = {
-    "b7_log": "line",  # ours +44 bytes (LOG(0) after a line of double LOGs)
     "b7_read": "line",  # ours -2 bytes (READ of a quoted string into a number)
-    "b7_cint": "conv",  # ours +22 bytes (I%=X of 32767.5 in a FOR with a single STEP)
-    "b7_pow": "pow",  # ours -4 bytes (A^(1/3) of A=-8 after PRINTs of powers)
     "b7_errtxt5n": "line",  # ours +5 bytes (Y=LOG(X-10) of 0, no /E)
     "b6_intdivs": "line",  # ours +26 bytes (A%\B% by zero after C\D, C MOD D)
-    "b6_dblpow": "pow",  # ours +15 bytes ((-8#)^(1/3), a double power)
     "x6_checkbook": "file",  # ours +6 bytes
-    "x6_kill_open_missing": "file",  # ours +1 byte
-    "b6_midassign": "line",  # ours +1 byte (MID$(A$,9)= past the end)
-    "b6_notneg": "conv",  # ours +12 bytes (-A% of -32768)
-    "a6_arr_div": "line",  # ours +3 bytes
     "x6_chr_bytes": "line",  # ours -6 bytes
     "x6_using_sales": "line",  # ours +6 bytes (PRINT USING's code)
-    "x6_width_pos": "line",  # ours -9 bytes (WIDTH's code)
-    "b6_ongosub": "line",  # ours +1 byte (ON K GOSUB with K=-1)
     "b6_powint": "pow",  # ours +46 bytes
-    "b6_powtab": "pow",  # ours +48 bytes
-    "b6_strbuild": "line",  # ours +42 bytes (a chain of string additions)
-    "b6_logtab": "line",  # ours +44 bytes (a FOR STEP, LOG's doubles)
     "b6_mathbits": "line",  # ours -10 bytes
-    "b6_powneg": "pow",  # ours +55 bytes
-    "lm_hexneg": "conv",  # ours +44 bytes
-    "m6_hexoct": "conv",  # ours +3 bytes
-    "m6_chrbig": "line",  # ours +3 bytes
     "m6_sci": "line",  # ours +3 bytes (EXP's overflow)
-    "m6_tronerr": "line",  # ours +6 bytes
     "m6_omstrarr": "line",  # ours -16 bytes
-    "chain_files_closed": "chain",  # ours +6 bytes
-    "err_fc_sqr_neg_print": "line",  # ours +3 bytes
-    "exp_log_print": "pow",  # ours +3 bytes
-    "file_append": "file",  # ours +7 bytes
-    "file_append_mode": "file",  # ours +7 bytes
-    "file_close_twice": "file",  # ours +2 bytes
-    "file_eof_err": "file",  # ours +1 bytes
-    "file_input_past_end": "file",  # ours +1 bytes
-    "file_kill_name": "file",  # ours +2 bytes
-    "file_name_exists": "file",  # ours +4 bytes
     "file_rand2": "file",  # ours -34 bytes
-    "fn_input_s_file": "file",  # ours +8 bytes
-    "hex_neg": "conv",  # ours -30 bytes
-    "lm_fileapp": "file",  # ours +8 bytes
-    "lm_fileerr2": "file",  # ours +1 bytes
     "lm_omstr": "line",  # ours +5 bytes
     "lm_valstr": "conv",  # ours +16 bytes
     "m6_ascchr": "line",  # ours +48 bytes
@@ -186,13 +154,7 @@ ADDRESS_OFF = {
     "mid_assign2": "line",  # ours -16 bytes
     "mks_cvs_roundtrip": "conv",  # ours +39 bytes
     "nb_runtime_tm": "conv",  # ours -3 bytes
-    "nc_file_append_count": "file",  # ours -8 bytes
-    "nc_input_past_end": "file",  # ours +1 bytes
     "nc_sng_bits_ops": "deffn",  # ours -35 bytes
-    "nd_file_name_kill": "file",  # ours +2 bytes
-    "nf_exp_log": "line",  # ours +3 bytes
-    "nu_chain": "chain",  # ours +6 bytes
-    "nu_file_input_past": "file",  # ours +2 bytes
     "nu_pow_neg_whole": "pow",  # ours +23 bytes
     "nu_pow_table": "pow",  # ours +16 bytes
     "pow_cases": "pow",  # ours +26 bytes
@@ -201,18 +163,12 @@ ADDRESS_OFF = {
     "usr_call": "usr",  # ours -19 bytes
     "x6_width_lprint_small": "line",  # ours -12 bytes (WIDTH LPRINT's code)
     "x6_on_goto_negative": "line",  # ours -12 bytes (ON GOTO's code)
-    "x6_width_table2": "line",  # ours -3 bytes (WIDTH's code)
     "m7_readrest": "line",  # ours +16 bytes (RESTORE 100, READ past the DATA)
-    "x6_input_dollar_file": "file",  # ours +7 bytes (INPUT$ of a file)
-    "x7_inventory_seq": "file",  # ours -21 bytes (OPEN "A": Bad File Mode)
-    "x7_lineinput_eof": "file",  # ours +2 bytes (LINE INPUT # past the end)
     "x7_rnd_numbers": "conv",  # ours +10 bytes (READ of 3.402823E38: Overflow)
     "x7_rnd_print_overflow": "file",  # ours -6 bytes (PRINT # past a random record)
     "x7_rnd_write_crlf": "file",  # ours -24 bytes (PRINT # after WRITE # filled it)
-    "x7_seq_append_count": "file",  # ours +1 bytes (OPEN "A": Bad File Mode)
     "x7_rnd_input_nums": "file",  # ours -25 bytes (INPUT # past a random record)
     "x7_data_restore_lines": "line",  # ours -2 bytes (READ of a string as a number)
-    "x7_eof_empty_file": "file",  # ours +1 bytes (INPUT # of an empty file)
 }
 
 

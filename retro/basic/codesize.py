@@ -100,6 +100,9 @@ class Sizer(FileSizer, ExprSizer):
         self.shared: set = set()                   # subscripts of two integer elements
         self.pushed: set = set()                   # ... already computed and pushed
         self.fn_params: dict = {}                  # DEF FN name -> its parameters' types
+        self.hl = None                             # what HL holds (codesizeexpr.lxi_h)
+        self.bc = self.bc_next = None              # a file number BC holds (codesizefiles)
+        self.hl_frames: list = []
 
     # ---- types
     # ---- statements
@@ -166,6 +169,21 @@ class Sizer(FileSizer, ExprSizer):
             return 3                       # CALL $RETA (its size not measured)
         return 1                           # RET
 
+    def s_While(self, s: m.While) -> int:
+        return self.condition(s.cond)      # its test, JZ past the WEND (file_append_mode)
+
+    def s_Wend(self, s) -> int:
+        return 3                           # JMP to the WHILE's test
+
+    def s_Trace(self, s) -> int:
+        if "D" in self.switches:           # /D's line trace: not measured
+            self.guessed += 1
+            return 3
+        return 0                           # without /D, no code (m6_tronerr's TRON)
+
+    def s_Common(self, s) -> int: return 0     # noqa: E704  (chain_files_closed)
+    def s_OptionBase(self, s) -> int: return 0  # noqa: E704
+
     def s_OnError(self, s):
         self.libs.add("OEGA")
         return 5                           # CALL $OEGA DW Lnnnnn
@@ -202,6 +220,9 @@ class Sizer(FileSizer, ExprSizer):
                 return self.address(tgt) + 1 + (n - 3) + 2 + 3   # PUSH H .. XCHG POP H
             return n + 3                           # CALL $SASA
         conv = 3 if self.etype(e) not in (t, "int") and not self.is_mem(e) else 0
+        if not self.is_mem(tgt) and self._fmem(e, self.etype(e)):
+            self.mem_const(e, t)                   # the element's address, CALL $FASI
+            return self.address(tgt) + 5           # DW src (a6_arr_div's A(I)=I)
         if self.is_mem(tgt):
             if self._fmem(e, self.etype(e)):
                 self.mem_const(e, t)
@@ -219,7 +240,12 @@ class Sizer(FileSizer, ExprSizer):
             n = (3 if isinstance(s.using, m.Str) else self.str_hl(s.using)) + 3
             self.const(s.using)
         if s.file is not None:                     # LXI H,f CALL $PR0C (codesizefiles)
-            n += self._reg(s.file)
+            n += self._file(s.file)
+            if all(self.is_mem(it[1] if isinstance(it, tuple) else it) for it in s.items
+                   if not isinstance(it, tuple) or it[0] == "expr"):
+                self.bc_next = self.bc             # lm_fileapp: PRINT #1,"A": PRINT #1
+            else:
+                self.bc_next = None
         items = [it if isinstance(it, tuple) else ("expr", it) for it in s.items]
         items = [it for it in items if it[0] in ("expr", "tab", "spc")]
         if not items:
@@ -237,21 +263,36 @@ class Sizer(FileSizer, ExprSizer):
             if isinstance(e, (m.Var, m.Str)) or (isinstance(e, m.Num) and t == "int"):
                 self.mem_const(e, t) if t != "int" else None
                 self.const(e)
-                n += 6                             # LXI H,x CALL $PV1A
+                n += 3 + self.lxi_h(e)             # LXI H,x CALL $PV1A: HL kept
+                self.hl = self.hl_key(e)
+                continue
             elif isinstance(e, m.Num):
                 self.mem_const(e, t)
-                n += 6
+                n += 3 + self.lxi_h(e)
+                self.hl = self.hl_key(e)
+                continue
             elif t == "str":
                 n += self.str_hl(e) + 3
             elif t == "int":
                 n += self.int_hl(e) + 3            # CALL $PV1C
             else:
                 n += self.fac(e) + 6               # LXI H,$AC% CALL $PV1A
+                self.hl = None                     # ($AC% is loaded each time)
         return n
+
+    def s_Write(self, s: m.Write) -> int:
+        # CALL $WRI, then a PRINT's code: LXI H,f CALL $PR0C (x6_checkbook's WRITE #1)
+        # or CALL $PR0A (not measured), the items
+        items: list = []
+        for e in s.items:
+            items += [e, ("comma",)]
+        if s.file is None:
+            self.guessed += 1
+        return 3 + self.s_Print(m.Print(items[:-1], None, s.file))
 
     def s_Input(self, s: m.Input) -> int:
         if s.file is not None:                     # LXI H,f CALL $IN0B (codesizefiles)
-            n = self._reg(s.file) + 3
+            n = self._file(s.file) + 3
             if s.line_input:                       # LXI H,v CALL $LIPA
                 return n + sum((3 if self.is_mem(t) else self.address(t)) + 3
                                for t in s.targets)
@@ -279,39 +320,35 @@ class Sizer(FileSizer, ExprSizer):
             self.guessed += 1
             return self.int_hl(s.start) + 3 + (0 if isinstance(s.end, m.Num) else
                                                self.int_hl(s.end) + 3) + 3
+        # BASCOM keeps in nnF! a limit or a STEP that is not a constant as written:
+        # -5 (a negation of 5) is kept, as N is (probes: FOR I=1 TO -5, STEP -1,
+        # STEP S, TO N STEP 2; b6_errfnarg's TO -1 STEP -1); a STEP so kept makes NEXT
+        # test its sign, a constant STEP (2, .5) makes the NEXT of no STEP
         n = 0
-        if s.step is not None:
-            # a STEP: the limit and the step kept in nnF! (CALL $FASA DW nnF! DW c each,
-            # a probe's FOR X=2 TO -2 STEP -2); NEXT tests the step's sign
-            for x in (fold(s.end), fold(s.step)):
-                self.temps += NUM_CONST[t]
-                if self.is_mem(x) and (self.etype(x) != "int" or isinstance(x, m.Num)):
-                    self.mem_const(x, t, "for")
-                    n += 7
-                else:
-                    self.guessed += 1
-                    n += self.fac(x) + 5
-            n += self._for_start(s, t)
-            self.libs.add("JA")
-            self.loops.append((t, True))
-            return n + 3
-        if not isinstance(fold(s.end), m.Num):     # the limit kept in nnF!
+        kept_step = s.step is not None and not isinstance(s.step, m.Num)
+        kept = [s.end] if not isinstance(s.end, m.Num) else []
+        kept += [s.step] if kept_step else []
+        for x in map(fold, kept):
             self.temps += NUM_CONST[t]
-            if self.is_mem(s.end) and self.etype(s.end) != "int":
-                n += 7                             # CALL $FASA DW nnF! DW N
+            if self.is_mem(x) and (self.etype(x) != "int" or isinstance(x, m.Num)):
+                self.mem_const(x, t, "for")
+                n += 7                             # CALL $FASA DW nnF! DW x
             else:
-                n += self.fac(s.end) + 5           # ... CALL $FASO DW nnF!
-        else:
+                n += self.fac(x) + 5               # ... CALL $FASO DW nnF!
+        if isinstance(s.end, m.Num):
             self.mem_const(s.end, t, "for")
-        self.add_const((t, repr(1.0)), "for")
+        if not kept_step:
+            self.mem_const(s.step if s.step is not None else m.Num(1, "int"), t, "for")
         n += self._for_start(s, t)
         self.libs.add("JA")
-        self.loops.append((t, False))
+        if kept_step:
+            self.libs.add("JG")
+        self.loops.append((t, kept_step))
         return n + 3                               # JMP to the test in NEXT's code
 
     def _for_start(self, s: m.For, t: str) -> int:
-        if isinstance(s.start, m.Num):
-            self.mem_const(s.start, t, "for")
+        if isinstance(fold(s.start), m.Num):       # -3 too: converted when compiled
+            self.mem_const(fold(s.start), t, "for")
             return 5                               # CALL $LFMA DW start
         return self.fac(s.start)
 
@@ -424,7 +461,11 @@ def line_bytes(sizer: Sizer, line: m.Line, after=None) -> int:
     """The line's bytes; ``after(statement, its offset in the line, its bytes)`` is
     called after each statement (erraddr.py's walk)."""
     n = 0
+    sizer.hl = sizer.bc_next = None        # a line is a jump's target
     for s in line.statements:
+        sizer.bc, sizer.bc_next = sizer.bc_next, None
+        if not isinstance(s, m.Print):     # a PRINT's calls keep HL (h1: PRINT X;:
+            sizer.hl = None                # PRINT SIN(X)); other statements' unknown
         if not isinstance(s, m.Dim):
             _arrays(s, sizer)
         # BASCOM keeps an integer element used twice in a statement in temporaries

@@ -136,7 +136,7 @@ class ExprSizer:
         if t in ("sng", "dbl"):
             if isinstance(e, m.Var):
                 self.mem_const(e, t)
-                return 6                           # LXI H,X! CALL $CINA
+                return 3 + self.lxi_h(e)           # LXI H,X! CALL $CINA
             return self.fac(e) + 3                 # CALL $CINC (lm_fre1's SPACE$(I*5))
         if isinstance(e, (m.Num, m.Var)):
             return 3                               # LXI H,n / LHLD V%
@@ -194,8 +194,8 @@ class ExprSizer:
             if n == "ERR":
                 self.libs.add("ERN")
                 return 3                           # CALL $ERN
-            if n == "ERL":
-                return 3
+            if n in ("ERL", "POS"):
+                return 3                           # CALL $POSA: no argument (x6_width_pos)
             self.guessed += 1
             return sum(self.int_hl(a) for a in e.args) + 3
         self.guessed += 1
@@ -254,7 +254,9 @@ class ExprSizer:
                         self.libs.add(n)
                     if isinstance(a, m.Var) or (isinstance(a, m.Num)):
                         self.mem_const(a, t)
-                        return 6                   # LXI H,X! CALL $SIN
+                        n = 3 + self.lxi_h(a)      # LXI H,X! CALL $SIN: HL kept
+                        self.hl_frames[-1] = self.hl_key(a)
+                        return n
                     return self.fac(a) + 6         # LXI H,$AC% CALL $SIN
             self.guessed += 1
             return sum(self.fac(a) for a in e.args) + 3
@@ -349,8 +351,13 @@ class ExprSizer:
             return self.address(e)
         if isinstance(e, m.Binary) and e.op == "+":
             a, b = e.left, e.right
-            n = (3 if self.is_mem(a) else self.str_hl(a) + 1) + \
-                (3 if self.is_mem(b) else self.str_hl(b) + 1)
+            if self.is_mem(a) and not self.is_mem(b):
+                # the right side into HL, then LXI D,a CALL $AD$A (b6_strbuild's
+                # A$=A$+CHR$(64+I), x6_chr_bytes)
+                n = self.str_hl(b) + 3
+            else:
+                n = (3 if self.is_mem(a) else self.str_hl(a) + 1) + \
+                    (3 if self.is_mem(b) else self.str_hl(b) + 1)
             self.const(a)
             self.const(b)
             return n + 3                           # LXI D,a LXI H,b CALL $AD$A
@@ -395,8 +402,27 @@ class ExprSizer:
             return 3
         if isinstance(e, m.Var):
             self.const(e)
-            return 3                               # LXI H,X!
+            return self.lxi_h(e)                   # LXI H,X!
         return self.fac(e) + 3
+
+    # ---- HL: BASCOM leaves out an LXI H,X! when HL holds X! already (h1's probe:
+    # PRINT X;SIN(X) is LXI H,X! CALL $PV1A CALL $SIN; PRINT X;X, X;INT(X), X;STR$(X),
+    # X;MID$("ABC",X) and SIN(X)*COS(X) ($STMA between) likewise; the FAC's $AC% is
+    # loaded again each time, and a CALL that returns a value in HL ($CINA, $CHR)
+    # ends it).  Each sizing method's HL on return is its frame's (None: unknown).
+    def hl_key(self, e):
+        """What ``LXI H,e`` leaves in HL: a single's or double's address, a constant."""
+        e = fold(e)
+        if isinstance(e, m.Num):
+            return ("k", e.kind, repr(e.value))
+        if isinstance(e, m.Var) and self.vtype(e.name) in ("sng", "dbl"):
+            return ("v", e.name.upper())
+        return None
+
+    def lxi_h(self, e) -> int:
+        """The bytes of ``LXI H,e``: none when HL holds it."""
+        key = self.hl_key(e)
+        return 0 if key is not None and key == self.hl else 3
 
     # ---- conditions: the jump to ``target_bytes`` (a DW or a JMP's operand)
     def condition(self, e, target: int = 2) -> int:
@@ -484,10 +510,14 @@ def fold(e):
         a = fold(e.operand)
         if isinstance(a, m.Num):
             return m.Num(-a.value if e.op == "-" else a.value, a.kind)
+    if isinstance(e, m.Unary) and e.op == "NOT":   # NOT 0 is LXI H,FFFF (b6_notneg)
+        a = fold(e.operand)
+        if isinstance(a, m.Num) and a.kind == "int":
+            return m.Num(~int(a.value), "int")
     if isinstance(e, m.Binary) and e.op in _FOLD:
         a, b = fold(e.left), fold(e.right)
-        if isinstance(a, m.Num) and isinstance(b, m.Num) and a.kind != "int" or (
-                isinstance(a, m.Num) and isinstance(b, m.Num) and e.op != "/"):
+        if isinstance(a, m.Num) and isinstance(b, m.Num):     # 1/3 too (b6_powneg's
+            # 27^(1/3) is $BEXA DW 27 DW .333333)
             try:
                 value = _FOLD[e.op](float(a.value), float(b.value))
             except (ZeroDivisionError, OverflowError, TypeError, ValueError):
@@ -569,3 +599,20 @@ def planned_bytes(sizer, e) -> int | None:
                 pass
     sizer.fac_temps = max(sizer.fac_temps, temps)
     return n
+
+
+def _hl_frame(f):
+    def sized(self, *args):
+        self.hl_frames.append(None)        # HL after this code: unknown unless f says
+        try:
+            return f(self, *args)
+        finally:
+            self.hl = self.hl_frames.pop()
+    sized.__name__ = f.__name__
+    sized.__doc__ = f.__doc__
+    return sized
+
+
+for _name in ("fac", "int_hl", "str_hl", "int_de", "condition", "fac_or_hl", "str_or_int",
+              "address", "compare_value", "fn_call"):
+    setattr(ExprSizer, _name, _hl_frame(getattr(ExprSizer, _name)))

@@ -7,6 +7,8 @@ scalar), then one runtime call::
 
     OPEN m,#f,n,r   LXI H,n CALL $DKN LXI B,f LXI D,m LXI H,r CALL $DKM     18
     CLOSE #f        LXI H,f CALL $DKC (each file; CLOSE alone: LXI H,0)       6
+    (after an OPEN of #f or a CLOSE #f, the next statement's f into HL is
+    MOV H,B MOV L,C: 2 bytes)
     FIELD #f,w AS v LXI H,f CALL $FLDA, each field LXI D,v [LXI H,w] CALL $FLDB
                     (the width left out when it is the one before)
     GET/PUT #f,r    LXI D,f LXI H,r CALL $RGT / $RPT                          9
@@ -37,16 +39,32 @@ class FileSizer:
         self.guessed += 1
         return self.str_or_int(e) + 1
 
+    def _file(self, e) -> int:
+        """The file number into HL: ``MOV H,B MOV L,C`` when BC holds it, as it does
+        after an OPEN's ``LXI B,f`` and a CLOSE of it, to the next statement
+        (file_append: OPEN ... : PRINT #1; file_close_twice: CLOSE #1: CLOSE #1)."""
+        if isinstance(e, m.Num) and self.bc == e.value:
+            return 2
+        return self._reg(e)
+
     def s_Open(self, s: m.Open) -> int:
         self.add_const(("str", s.mode.text)) if isinstance(s.mode, m.Str) else None
         regs = [s.name, s.number, s.mode] + ([s.reclen] if s.reclen is not None else [])
-        return sum(self._reg(e) for e in regs) + 3 + 3 + 3 * (s.reclen is None)
+        n = sum(self._reg(e) for e in regs) + 3 + 3 + 3 * (s.reclen is None)
+        self.bc_next = s.number.value if isinstance(s.number, m.Num) else None
+        return n
 
     def s_Close(self, s: m.Close) -> int:
-        return sum(self._reg(e) + 3 for e in s.numbers) if s.numbers else 6
+        if not s.numbers:
+            return 6                       # LXI H,0 CALL $DKC
+        n = 0
+        for e in s.numbers:
+            n += self._file(e) + 3
+        self.bc_next = self.bc
+        return n
 
     def s_Field(self, s: m.Field) -> int:
-        n = self._reg(s.number) + 3
+        n = self._file(s.number) + 3
         width = None
         for w, target in s.fields:
             n += (3 if self.is_mem(target) else self.address(target)) + 3
@@ -72,4 +90,8 @@ class FileSizer:
         self.const(s.expr)
         tgt = 3 if self.is_mem(s.target) else self.address(s.target)
         length = 3 if s.length is None else self._reg(s.length)
-        return src + 1 + tgt + length + self._reg(s.start) + 3
+        start = self._reg(s.start)
+        if (isinstance(s.length, m.Num) and isinstance(s.start, m.Num)
+                and s.length.value == s.start.value):
+            start = 2                      # MOV H,D MOV L,E (b6_midassign's MID$(A$,1,1))
+        return src + 1 + tgt + length + start + 3

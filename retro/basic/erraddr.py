@@ -99,7 +99,10 @@ def _cannot_fail(e, code: str) -> bool:
         return False
     n, x = e.name.upper(), args[0]
     if code == "OV":
-        rules_ov = {"VAL": lambda: abs(_val(x)) < 1.7e38, "EXP": lambda: x <= 88.0}
+        rules_ov = {"VAL": lambda: abs(_val(x)) < 1.7e38, "EXP": lambda: x <= 88.0,
+                    "HEX$": lambda: -32768 <= x <= 65535,   # hex_neg: HEX$(-32769)'s
+                    "OCT$": lambda: -32768 <= x <= 65535,   # overflow, past -32768's
+                    "CINT": lambda: -32768.5 < x < 32767.5}
         try:
             return n in rules_ov and bool(rules_ov[n]())
         except TypeError:
@@ -116,14 +119,13 @@ def _cannot_fail(e, code: str) -> bool:
         return False
 
 
-def _before(e, code: str) -> int:
-    """^'s Illegal Function Call names the CALL itself, not its return (measured:
-    (-8)^(1/3) in nb_pow_neg, pow_corner, pow_negative, pow_precedence)."""
-    return 3 if code == "FC" and isinstance(e, m.Binary) and e.op == "^" else 0
-
-
 def _tail(sizer: Sizer, e) -> int:
     """The bytes of a node's code after its last CALL (DW and DB operands)."""
+    if isinstance(e, m.Binary) and e.op == "^":
+        return 0    # the $BEX routines take their DW operands before they fail:
+                    # (-8)^(1/3), $BEXA DW DW, is Illegal Function Call at the DWs' end
+                    # (nb_pow_neg, pow_corner, pow_negative, pow_precedence, b6_powneg),
+                    # 2^128 Overflow there too (b6_powtab)
     if isinstance(e, m.Binary):
         e = m.Binary(e.op, fold(e.left), fold(e.right))
         t = sizer.etype(e)
@@ -218,6 +220,16 @@ _STMT_CODES = {
 }
 
 
+def _open_sites(s: m.Open, n: int) -> dict:
+    """OPEN's errors are at its end, $DKM's return (file_append: OPEN "A" is Bad File
+    Mode there); a mode written as O, I or R cannot be a bad one."""
+    sites = {c: n for c in ("AO", "FF", "NM", "TF", "BN", "OM", "")}
+    mode = s.mode.text.strip().upper() if isinstance(s.mode, m.Str) else ""
+    if mode[:1] not in ("O", "I", "R") or len(mode) != 1:
+        sites["BM"] = n
+    return sites
+
+
 def _file_sites(s) -> dict:
     """A PRINT #'s or INPUT #'s errors of the file: at its first call (``LXI H,f
     CALL $PR0C`` / ``$IN0B``; x6_fn_close_then7: PRINT #7 of no file is Out of Memory
@@ -257,7 +269,7 @@ def _statement_sites(rec: _Recorder, base: int, out: dict) -> None:
                 out.setdefault(code, at - rec.line_at)      # line (err_in_def_fn)
         for code in ("/0", "OV", "FC", "TM", "LS"):
             if code not in out and _can_raise(rec, e, code) and not _cannot_fail(e, code):
-                out[code] = base + end - _tail(rec, e) - _before(e, code)
+                out[code] = base + end - _tail(rec, e)
 
 
 def layout_with_errors(program: m.Program, data_bytes: int, switches=frozenset()) -> dict:
@@ -291,7 +303,8 @@ def layout_with_errors(program: m.Program, data_bytes: int, switches=frozenset()
             _statement_sites(rec, at, table)
             for code in _STMT_CODES.get(type(s), ()):
                 table.setdefault(code, at + n)
-            for code, off in _file_sites(s).items():
+            sites = _open_sites(s, n) if isinstance(s, m.Open) else _file_sites(s)
+            for code, off in sites.items():
                 table.setdefault(code, at + off)
             table.setdefault("", at + n)           # any other: the first statement's end
         rec.frames = [[0, 0]]
