@@ -152,6 +152,11 @@ class Statements:
         """WAIT: read the port until a bit comes up; a port nothing drives never does."""
         ns = self.ns
         while not ((self._inp(port) ^ xor) & mask):
+            if self.machine is None or not self.machine.driven(ops.to_i(port)):
+                # an open bus reads FFH for ever: the loop never ends, so the clock
+                # goes to the budget at once (one IN in the log, not one per pass:
+                # 2.8 MB a virtual second, 10 GB by the default budget)
+                ns[CLOCK] = max(ns[CLOCK], ns[BUDGET]) + 100
             ns[CLOCK] += 100
             if ns[CLOCK] > ns[BUDGET]:
                 raise BudgetExceeded(line)

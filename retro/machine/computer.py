@@ -178,6 +178,10 @@ class Machine:
     def out(self, port: int, value: int, run) -> None:
         self.bus.write(port, value, self.clock.tstates)
 
+    def driven(self, port: int) -> bool:
+        """Whether a device answers at ``port`` (else an IN reads the open bus, FFH)."""
+        return port in self.bus.devices
+
     def inp(self, port: int, run) -> int:
         return self.bus.read(port, self.clock.tstates)
 
