@@ -158,7 +158,12 @@ class Console:
             self.newline()
 
     def comma(self) -> None:
-        if self.col >= self.last_zone:
+        last = self.last_zone
+        if self.mbasic:
+            # MBASIC keeps the last zone as a byte (CLMLST): below WIDTH 14 it wraps to
+            # 242 and the comma pads (measured: x7_width_numbers_edge, x7_width_255_comma)
+            last &= 255
+        if self.col >= last:
             self.newline()
         else:
             self.write(" " * (ZONE - self.col % ZONE))

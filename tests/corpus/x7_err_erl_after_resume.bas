@@ -1,0 +1,9 @@
+10 REM ERR and ERL kept after RESUME, reset by a new trap
+20 ON ERROR GOTO 100
+30 Z=0: X=1/Z
+40 PRINT "after:";ERR;ERL
+50 A$=MID$("x",0)
+60 PRINT "after:";ERR;ERL
+70 ON ERROR GOTO 0: PRINT ERR;ERL
+80 END
+100 PRINT "trap";ERR;ERL: RESUME NEXT

@@ -1,0 +1,9 @@
+10 REM an error trapped inside a subroutine, RESUME NEXT then RETURN
+20 ON ERROR GOTO 900
+30 FOR I=1 TO 3: GOSUB 100: PRINT "back";I: NEXT
+40 END
+100 PRINT "in sub";I;
+110 A(I*5)=1
+120 PRINT "assigned"
+130 RETURN
+900 PRINT "(";ERR;ERL;")";: RESUME NEXT

@@ -1,0 +1,12 @@
+10 REM one name opened for output, input and again for output
+20 OPEN "O",#1,"M.TXT": PRINT #1,"v1": CLOSE
+30 OPEN "I",#1,"M.TXT": LINE INPUT #1,A$: PRINT A$: CLOSE
+40 OPEN "O",#2,"M.TXT": PRINT #2,"v2": PRINT #2,"more": CLOSE #2
+50 OPEN "I",#3,"M.TXT"
+60 WHILE NOT EOF(3): LINE INPUT #3,A$: PRINT A$: WEND
+70 CLOSE
+80 KILL "M.TXT"
+90 ON ERROR GOTO 200
+100 OPEN "I",#1,"M.TXT"
+110 END
+200 PRINT "gone: error";ERR: RESUME 110

@@ -1,0 +1,9 @@
+10 REM PRINT USING of big and integer values
+20 PRINT USING "#########";123456789
+30 PRINT USING "###,###,###";123456789
+40 PRINT USING "##.##";32767
+50 A%=-32768: PRINT USING "######";A%
+60 PRINT USING "#.#";1E38
+70 PRINT USING "##########.##";1.23456789D9
+80 PRINT USING "##^^^^";12345
+90 PRINT USING "**$##,###.##";1234.5

@@ -1,0 +1,8 @@
+10 REM numbers that exactly fill a line of WIDTH 12
+20 WIDTH 12
+30 PRINT 1234;5678
+40 PRINT 123;45678
+50 PRINT "abcdefgh";123
+60 PRINT "abcdefghijk";1
+70 PRINT 12345678901#
+80 PRINT "x",1
