@@ -95,6 +95,16 @@ class Emitter:
             where.append(0)
             if not body:
                 body = [(f"    return {END}()", 0)]
+            elif _loops_on_itself(body, label):
+                # a block that jumps to its own start (an empty FOR's NEXT, a delay
+                # loop) loops in place: ``return label`` -> ``continue``, without a
+                # round trip through the runner per pass (the same code runs)
+                out.append("    while True:")
+                where.append(0)
+                back = f"return {label}"
+                body = [("    " + (text[:len(text) - len(back)] + "continue"
+                                   if text.strip() == back else text), line)
+                        for text, line in body]
             for text, line in body:
                 out.append(text)
                 where.append(line)
@@ -102,3 +112,17 @@ class Emitter:
                    + "]")
         where.append(0)
         return "\n".join(out) + "\n", where
+
+
+def _loops_on_itself(body: list[tuple[str, int]], label: int) -> bool:
+    """Whether block ``label`` has a ``return label`` and no Python loop of its own
+    (inside one, ``continue`` would mean that loop)."""
+    back = f"return {label}"
+    found = False
+    for text, _ in body:
+        code = text.strip()
+        if code == back:
+            found = True
+        elif code.startswith(("for ", "while ", "async ")):
+            return False
+    return found

@@ -251,7 +251,7 @@ def _next(c, s: m.Next):
             step = entry["step"]
             em.emit(f"if {STACK} and {STACK}[-1] is {entry['id']}:")
             em.emit(f"    {CLOCK} += {_next_cost_code(c, entry, type_, var)}")
-            em.emit(f"    {var} = {_int_store(c, type_, f'{add}({var}, {step})')}")
+            _emit_step(em, c, type_, var, add, step)
             em.emit(f"    if not ({_done(entry, var)}):")
             em.emit(f"        if {CLOCK} > {BUDGET}: {BREAK}({c.current_line})")
             em.emit(f"        return {entry['body']}")
@@ -262,7 +262,7 @@ def _next(c, s: m.Next):
                 # not begun leaves it with the index past the limit, lm_nf_8; a GOTO
                 # back into a finished loop runs it again, goto_into_loop hangs)
                 em.emit(f"elif not any(_e is {entry['id']} for _e in {STACK}):")
-                em.emit(f"    {var} = {_int_store(c, type_, f'{add}({var}, {step})')}")
+                _emit_step(em, c, type_, var, add, step)
                 em.emit(f"    if not ({_done(entry, var)}):")
                 em.emit(f"        if {CLOCK} > {BUDGET}: {BREAK}({c.current_line})")
                 em.emit(f"        return {entry['body']}")
@@ -280,6 +280,19 @@ def _next(c, s: m.Next):
         if f is not None and entry is not None and entry.get("exit") is not None \
                 and em.indent == 1:
             em.place(entry["exit"])
+
+
+def _emit_step(em, c, type_: str, var: str, add: str, step: str) -> None:
+    """The NEXT's add, one level in.  A single's is the raw add, redone soft only on a
+    fault (as the compiled expressions do): the soft wrapper's Python call was a fifth
+    of an empty loop's pass."""
+    if type_ == "sng":
+        em.emit("    try:")
+        em.emit(f"        {var} = R{add}({var}, {step})")
+        em.emit("    except MathError:")
+        em.emit(f"        {var} = {add}({var}, {step})")
+    else:
+        em.emit(f"    {var} = {_int_store(c, type_, f'{add}({var}, {step})')}")
 
 
 def _next_cost_code(c, entry: dict, type_: str, var: str) -> str:
