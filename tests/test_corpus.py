@@ -81,9 +81,20 @@ KNOWN = {
                               "B=-5/0; + in m6_divzero): the integer 0 made single "
                               "keeps that sign byte; retro keeps no FAC between "
                               "operations (see lm_zero_bytes_more)",
-    ("m7_retwithout", "bascom"): "BASCOM's RETURN with no GOSUB after one that "
-                                 "returned ends the run quietly (the return into "
-                                 "CP/M); retro reports RETURN without GOSUB",
+    ("m7_pu1", "mbasic"): "PRINT USING with an empty format prints the 256 bytes of "
+                          "memory from the string's address (the crunched program "
+                          "text after the literal, its end, the variables), then "
+                          "Illegal function call; retro has no byte image of "
+                          "MBASIC's program text",
+    ("m7_pu3", "mbasic"): "PRINT USING \"\" prints 256 bytes of MBASIC's memory "
+                          "before its trapped error (see m7_pu1)",
+    ("m7_peekpoke2", "bascom"): "VARPTR of a BASCOM variable is its address in the "
+                                "compiled program's data, whose layout is not "
+                                "modelled (16428 real, 24593 retro)",
+    ("m7_troff2", "bascom"): "without /D BASCOM compiles TRON and TROFF to nothing, "
+                             "and IF I=2 THEN TRON ELSE TROFF then makes a program "
+                             "that prints nothing and ends at once (56,427 T-states "
+                             "in all); not modelled",
     ("m6_bubbles", "bascom"): "BASCOM's string space: FRE(\"\") 37672 real, 37756 retro "
                               "(the compiled program's size, codesize.py's estimate)",
     ("m6_killopen", "mbasic"): "CLOSE of a file KILLed while open: Disk full on retro's "
@@ -164,6 +175,10 @@ ADDRESS_OFF = {
     "x6_width_lprint_small": "line",  # ours -12 bytes (WIDTH LPRINT's code)
     "x6_on_goto_negative": "line",  # ours -12 bytes (ON GOTO's code)
     "m7_readrest": "line",  # ours +16 bytes (RESTORE 100, READ past the DATA)
+    "m7_strlong": "line",  # ours +1 byte (a string over 255 characters)
+    "m7_sqrneg": "line",  # ours +3 bytes (SQR of a negative in a PRINT)
+    "m7_strnum": "conv",  # ours -6 bytes (STR$/VAL, 3.4E38)
+    "m7_pu1": "line",  # ours +6 bytes (PRINT USING "")
     "x7_rnd_numbers": "conv",  # ours +10 bytes (READ of 3.402823E38: Overflow)
     "x7_rnd_print_overflow": "file",  # ours -6 bytes (PRINT # past a random record)
     "x7_rnd_write_crlf": "file",  # ours -24 bytes (PRINT # after WRITE # filled it)

@@ -89,6 +89,7 @@ class Print(Stmt):
 class Write(Stmt):
     items: list            # expressions
     file: Expr | None = None     # WRITE #n
+    partial: str | None = None   # the items before a bad one: what follows them, no CR LF
 
 
 @dataclass(slots=True)

@@ -111,6 +111,9 @@ def _write(c, s: m.Write):
         parts.append(f"WQ({c.exprs.consumed(x)})" if x.type == "str" else f"WN({x.code})")
     dest = "CON" if s.file is None else f"FOUT_({file_number(c, s.file)})"
     joined = ' + "," + '.join(parts) if parts else "''"
+    if s.partial is not None:       # MBASIC: the items before its Syntax error
+        c.em.emit(f"{dest}.write({joined} + {s.partial!r})")
+        return
     c.em.emit(f"{dest}.write_line({joined})")
 
 

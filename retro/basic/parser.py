@@ -555,12 +555,16 @@ def _salvage_tokens(toks: list[Tok]) -> list:
             good += _TRANSFORMER.transform(_lark().parse(chunk))
             code = "SN"
         except (LarkError, ValueError, ArithmeticError):
-            good += _print_items_before(chunk) + _input_before(chunk)
+            good += (_print_items_before(chunk) + _input_before(chunk)
+                     + _write_items_before(chunk))
             if (len(chunk) > 1 and chunk[0].type == "LET" and chunk[1].type == "EQ"
                     or chunk and chunk[0].type in _NOT_STATEMENTS):
                 # BASCOM: no statement begins so (measured: LET = 5, b6_comp4; LEN%=3,
                 # STEP%=4, INPUT$="I", b6_p_kwtype*; END!=2.5 and NAME=5 are SN)
                 code = "UC"
+            elif ([t.type for t in chunk[:3]] == ["LINE", "INPUT", "NAME"]
+                  and len(chunk) > 3 and chunk[3].type == "NAME"):
+                code = "TC"      # BASCOM (measured: LINE INPUT A$ B$, m7_inab12)
             break
         start = i + 1
     return good + [m.Bad(code, "")]
@@ -608,6 +612,39 @@ def _print_items_before(chunk: list[Tok]) -> list:
                 # " 5", tests/corpus/b7_using_cut)
                 s.cut = True
         return stmts
+    return []
+
+
+def _write_items_before(chunk: list[Tok]) -> list:
+    """The WRITE of the items before a bad one, which MBASIC writes before its SN.
+
+    Like PRINT (``_print_items_before``) MBASIC's WRITE writes each item, and the comma
+    after it, as it goes: ``WRITE "QUOTE ""IN"" HERE"`` shows ``"QUOTE "`` before
+    ``Syntax error`` (measured: m7_write).  A file's WRITE # is left out.
+    """
+    if not chunk or chunk[0].type != "WRITE" or (len(chunk) > 1 and chunk[1].type == "HASH"):
+        return []
+    depth, cuts = 0, []
+    for j, t in enumerate(chunk[:-1]):
+        if t.type == "LPAR":
+            depth += 1
+        elif t.type == "RPAR":
+            depth -= 1
+        if j == 0 or depth:
+            continue
+        if t.type == "COMMA":
+            cuts.append((chunk[:j], ","))       # the item, and its comma, written
+        elif (t.type not in _OPERATORS and t.type != "COMMA"
+              and chunk[j + 1].type not in _OPERATORS | {"LPAR", "SEMI", "COMMA"}):
+            cuts.append((chunk[:j + 1], ""))    # the item ends where the next fails
+    for head, after in reversed(cuts):
+        try:
+            stmts = _TRANSFORMER.transform(_lark().parse(head))
+        except (LarkError, ValueError, ArithmeticError):
+            continue
+        if len(stmts) == 1 and isinstance(stmts[0], m.Write) and stmts[0].items:
+            stmts[0].partial = after
+            return stmts
     return []
 
 

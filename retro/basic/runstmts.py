@@ -201,6 +201,11 @@ class Statements:
         while stack and type(stack[-1]) is not int:
             stack.pop()                 # loops begun in the subroutine end with it
         if not stack:
+            if self.dialect == "bascom" and "D" not in self.compiled.switches:
+                # no check without /D: the RET takes the start-up's return into CP/M
+                # and the run ends there, quietly (measured on retro's CP/M: m7_rg*,
+                # m7_retwithout; under cpm80 it crashed, err_rg_none)
+                raise ProgramEnd(quiet=True)
             raise BasicError("RG")
         if stack[-1] == _CP_M_RETURN:
             raise ProgramEnd(quiet=True)

@@ -559,7 +559,7 @@ def _bad(c, s: m.Bad):
         raise CompileFault("SN" if s.code == "MO" else s.code)
     if s.code == "EL":
         return              # MBASIC: a stray ELSE skips the rest of the line (parser)
-    raise CompileFault("SN" if s.code == "UC" else s.code)
+    raise CompileFault("SN" if s.code in ("UC", "TC") else s.code)
 
 
 # The statements this module compiles (retro/basic/handlers.py gathers the tables).

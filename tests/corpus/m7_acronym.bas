@@ -1,0 +1,14 @@
+10 REM ACRONYMS AND INITIAL CAPITALS
+20 FOR T=1 TO 4:READ P$
+30 A$="":C$="":U=1
+40 FOR I=1 TO LEN(P$)
+50 X$=MID$(P$,I,1)
+60 IF X$=" " THEN U=1:C$=C$+X$:GOTO 100
+70 IF U THEN A$=A$+X$:IF X$>="a" THEN X$=CHR$(ASC(X$)-32)
+80 IF NOT U AND X$<"a" AND X$>="A" THEN X$=CHR$(ASC(X$)+32)
+90 C$=C$+X$:U=0
+100 NEXT I
+110 PRINT A$;" : ";C$
+120 NEXT T
+130 DATA "united states naval academy","TRIDENT SCHOLAR REPORT","basic eighty","x"
+140 END

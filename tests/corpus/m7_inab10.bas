@@ -1,0 +1,2 @@
+10 INPUT A(1 B
+20 PRINT "A=";A(1)

@@ -1,0 +1,2 @@
+10 LINE INPUT A$ B$
+20 PRINT "A=";A$

@@ -1,0 +1,2 @@
+10 INPUT "P" A
+20 PRINT "A=";A
