@@ -175,8 +175,6 @@ ADDRESS_OFF = {
     "x6_width_lprint_small": "line",  # ours -12 bytes (WIDTH LPRINT's code)
     "x6_on_goto_negative": "line",  # ours -12 bytes (ON GOTO's code)
     "m7_readrest": "line",  # ours +16 bytes (RESTORE 100, READ past the DATA)
-    "m7_strlong": "line",  # ours +1 byte (a string over 255 characters)
-    "m7_sqrneg": "line",  # ours +3 bytes (SQR of a negative in a PRINT)
     "m7_strnum": "conv",  # ours -6 bytes (STR$/VAL, 3.4E38)
     "m7_pu1": "line",  # ours +6 bytes (PRINT USING "")
     "x7_rnd_numbers": "conv",  # ours +10 bytes (READ of 3.402823E38: Overflow)
