@@ -143,6 +143,12 @@ ADDRESS_WHY = {
     "line": "which call of the line stops, or a size codesize guesses (an HL reused)",
 }
 ADDRESS_OFF = {
+    "l7_bits": "line",  # ours +48 bytes (255 AND 15 folded to LXI H,000F; FOR A%=-2's LXI H JMP)
+    "l7_prec": "line",  # ours +77 bytes (relations and NOT/AND of constants folded)
+    "l7_menu": "line",  # ours +29 bytes (IF C<1 OR C>4 OR C<>INT(C): relations as values)
+    "l7_e17": "line",  # ours +13 bytes (EXP(89)'s Overflow in PRINT EXP(88);EXP(89))
+    "l7_e9": "line",  # ours -3 bytes (CHR$(256) after STRING$(3,B$);STRING$(2,65))
+    "l7_usr1": "usr",  # ours -24 bytes (X=USR(5))
     "b7_read": "line",  # ours -2 bytes (READ of a quoted string into a number)
     "b7_errtxt5n": "line",  # ours +5 bytes (Y=LOG(X-10) of 0, no /E)
     "b6_intdivs": "line",  # ours +26 bytes (A%\B% by zero after C\D, C MOD D)
@@ -166,14 +172,12 @@ ADDRESS_OFF = {
     "mks_cvs_roundtrip": "conv",  # ours +39 bytes
     "nb_runtime_tm": "conv",  # ours -3 bytes
     "nc_sng_bits_ops": "deffn",  # ours -35 bytes
-    "nu_pow_neg_whole": "pow",  # ours +23 bytes
     "nu_pow_table": "pow",  # ours +16 bytes
     "pow_cases": "pow",  # ours +26 bytes
     "pow_negative_more": "pow",  # ours +2 bytes
     "string_space_out": "line",  # ours -25 bytes
     "usr_call": "usr",  # ours -19 bytes
     "x6_width_lprint_small": "line",  # ours -12 bytes (WIDTH LPRINT's code)
-    "x6_on_goto_negative": "line",  # ours -12 bytes (ON GOTO's code)
     "m7_readrest": "line",  # ours +16 bytes (RESTORE 100, READ past the DATA)
     "m7_strnum": "conv",  # ours -6 bytes (STR$/VAL, 3.4E38)
     "m7_pu1": "line",  # ours +6 bytes (PRINT USING "")

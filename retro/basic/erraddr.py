@@ -90,7 +90,8 @@ def _cannot_fail(e, code: str) -> bool:
         if code == "/0" and e.op in ("/", "\\", "MOD"):
             return isinstance(b, float) and b != 0
         if code == "FC" and e.op == "^":
-            return isinstance(a, float) and isinstance(b, float) and (a >= 0 or b == int(b))
+            # a whole exponent takes any base (X^3 of X=-8 is -512: l7_e12)
+            return isinstance(b, float) and (b == int(b) or isinstance(a, float) and a >= 0)
         return False
     if not isinstance(e, m.Func) or not e.args:
         return False
@@ -217,6 +218,9 @@ for _name in ("fac", "int_hl", "str_hl", "int_de", "condition", "fac_or_hl", "st
 # the errors a statement's own runtime call raises (at the statement's end)
 _STMT_CODES = {
     m.Read: ("OD", "SN"), m.Return: ("RG",), m.StopStmt: ("STOP",),
+    # $OGTA / $OGSA read their count and table (DB n, DW ...) before they refuse a
+    # number past 255 or below 0 (l7_e19: ON A GOTO 100 with A=-1, at the table's end)
+    m.OnGoto: ("FC",),
 }
 
 

@@ -1,0 +1,3 @@
+10 X=-8
+20 PRINT X^2;X^3;X^.5
+30 PRINT "NEXT"
