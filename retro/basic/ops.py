@@ -227,8 +227,10 @@ def l_not(a):
 # ------------------------------------------------------------------ numeric functions
 def f_abs_bascom(x):
     """BASCOM: ABS of the integer -32768 is an Overflow (measured), not 32768."""
-    if type(x) is int and x == -32768:
-        raise BasicError("OV")
+    if type(x) is int:                  # f_abs's integer case, without its call
+        if x == -32768:
+            raise BasicError("OV")
+        return x if x >= 0 else -x
     return f_abs(x)
 
 
