@@ -1,0 +1,15 @@
+10 REM PRINT USING: A RECEIPT
+20 DIM I$(4),P(4),Q(4)
+30 FOR K=1 TO 4:READ I$(K),Q(K),P(K):NEXT
+40 DATA COFFEE,2,1.25,DOUGHNUT,12,.45,NEWSPAPER,1,.35,"GUM, MINT",3,.1
+50 PRINT USING "&";"    CORNER STORE"
+60 FOR K=1 TO 4
+70 PRINT USING "\            \ ## @ #.## = ##.##";I$(K),Q(K),P(K),Q(K)*P(K)
+80 T=T+Q(K)*P(K)
+90 NEXT
+100 PRINT USING "SUBTOTAL             $$##.##";T
+110 PRINT USING "TAX 5%                 #.##";T*.05
+120 PRINT USING "TOTAL                **$#.##";T*1.05
+130 PRINT USING "!!!";"ABC","DEF","GHI"
+140 PRINT USING "##.##";1E10
+150 END
