@@ -72,7 +72,7 @@ def expected_status(text: str, dialect: str) -> int:
     if dialect == "bascom":          # the message may wrap (WIDTH): join the lines
         hits = len(re.findall(r" at (address [0-9A-F]{4}|line \d+)| - No Line Number",
                               text.replace("\n", "")))
-        stops = len(re.findall(r"^STOP at address", text, re.M))
+        stops = len(re.findall(r"^STOP at (address|line)", text, re.M))
         return 1 if hits > stops else 0
     if any(not m.group(0).startswith("Break in") for m in MBASIC_ERROR.finditer(text)):
         return 1

@@ -149,6 +149,7 @@ ADDRESS_OFF = {
     "l7_e17": "line",  # ours +13 bytes (EXP(89)'s Overflow in PRINT EXP(88);EXP(89))
     "l7_e9": "line",  # ours -3 bytes (CHR$(256) after STRING$(3,B$);STRING$(2,65))
     "l7_usr1": "usr",  # ours -24 bytes (X=USR(5))
+    "b7_using3": "line",  # ours +6 bytes (PRINT USING of a string into a # field)
     "b7_read": "line",  # ours -2 bytes (READ of a quoted string into a number)
     "b7_errtxt5n": "line",  # ours +5 bytes (Y=LOG(X-10) of 0, no /E)
     "b6_intdivs": "line",  # ours +26 bytes (A%\B% by zero after C\D, C MOD D)

@@ -333,7 +333,11 @@ class Run(Statements):
             self.con.newline()
         else:
             self.con.newline()
-            self.con.write(f"STOP at address {self.address_of(line, 'STOP'):04X}")
+            if self.compiled.switches & {"D", "E", "X"} and line is not None:
+                # the code keeps its line numbers: STOP at line 40 (b7_stope, b7_stopd)
+                self.con.write(f"STOP at line {line}")
+            else:
+                self.con.write(f"STOP at address {self.address_of(line, 'STOP'):04X}")
             self.con.newline()
             self.con.newline()
         self.con.flush()
