@@ -194,6 +194,8 @@ ADDRESS_OFF = {
 # provides): retro's status 4 (README).  A BASCOM program's END is a jump there too, so
 # its stripped output cannot tell; the list says it.
 WARM_BOOTS = {"call_zero", "call_args_unlinked"}
+# Cases whose typed input holds a ^C: the run ends as interrupted, status 130 (README)
+INTERRUPTED = {"b7_ctrlc_e"}
 
 
 def _switches(case: str) -> str:
@@ -248,7 +250,8 @@ def test_case(case, dialect, tmp_path, capsys, request):
         # the runtime error's address too: a new case whose address the model gets
         # wrong goes into ADDRESS_OFF, with why
         assert out == expected, "the 'at address' differs (see ADDRESS_OFF)"
-    assert status == (4 if case in WARM_BOOTS else expected_status(expected, dialect)), err
+    assert status == (4 if case in WARM_BOOTS else 130 if case in INTERRUPTED
+                      else expected_status(expected, dialect)), err
 
 
 def test_the_corpus_is_big_enough():
