@@ -187,6 +187,7 @@ ADDRESS_OFF = {
     "x7_rnd_write_crlf": "file",  # ours -24 bytes (PRINT # after WRITE # filled it)
     "x7_rnd_input_nums": "file",  # ours -25 bytes (INPUT # past a random record)
     "x7_data_restore_lines": "line",  # ours -2 bytes (READ of a string as a number)
+    "x7_rnd_customer_update": "file",  # ours +2 bytes (WRITE # after INPUT # read all)
 }
 
 

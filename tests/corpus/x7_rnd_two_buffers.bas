@@ -1,0 +1,10 @@
+10 REM two random files, copying records with PRINT# and LINE INPUT#
+20 OPEN "R",#1,"S1.DAT",20: FIELD #1,20 AS A$
+30 OPEN "R",#2,"S2.DAT",20: FIELD #2,20 AS B$
+40 FOR I=1 TO 3: LSET A$="": PRINT #1,"rec";I: PUT #1,I: NEXT
+50 FOR I=3 TO 1 STEP -1
+60 GET #1,I: LINE INPUT #1,L$
+70 LSET B$="": PRINT #2,L$;"!": PUT #2,4-I
+80 NEXT
+90 FOR I=1 TO 3: GET #2,I: PRINT "[";LEFT$(B$,10);"]": NEXT
+100 CLOSE
