@@ -143,6 +143,9 @@ ADDRESS_WHY = {
     "line": "which call of the line stops, or a size codesize guesses (an HL reused)",
 }
 ADDRESS_OFF = {
+    "l7_h17": "line",  # ours -16 bytes (T(I)=I*1.5: the value kept by $STMA DB 81 while the
+                       # element's address is made, $LTMA then; its temporary in the data)
+    "l7_h4": "line",  # ours +12 bytes (READ V(I):T=T+V(I): PUSH H keeps V(I)'s address)
     "l7_bits": "line",  # ours +48 bytes (255 AND 15 folded to LXI H,000F; FOR A%=-2's LXI H JMP)
     "l7_prec": "line",  # ours +77 bytes (relations and NOT/AND of constants folded)
     "l7_menu": "line",  # ours +29 bytes (IF C<1 OR C>4 OR C<>INT(C): relations as values)

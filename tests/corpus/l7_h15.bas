@@ -1,0 +1,2 @@
+10 A$="ABC"
+20 PRINT STRING$(300,"*")
