@@ -68,20 +68,20 @@ def form(step) -> str | None:
 
 def counts(statement: str) -> Counter:
     """The forms' counts in the plan of ``statement`` (``C = expr``)."""
-    got: list = []
+    got: dict = {}
     orig = bascomplan.plan
 
     def spy(tree, leaves):
         s = orig(tree, leaves)
         if s is not None and not bascomplan.as_written(s):
-            got.append(s)
+            got[repr(tree)] = s         # the compiler plans an expression more than once
         return s
     bascomplan.plan = spy
     try:
         compile_program(parse_program(f"10 {statement}\n"), "bascom")
     finally:
         bascomplan.plan = orig
-    return Counter(f for s in got for f in map(form, s) if f)
+    return Counter(f for s in got.values() for f in map(form, s) if f)
 
 
 def run_lines(rs) -> list[int]:
