@@ -84,3 +84,36 @@ def test_a_cancellation_and_far_exponents_leave_the_one_pass():
     # floats of more than 24 bits (no single holds them) take the two steps too
     assert sngfast.add(1.0 + 2.0 ** -30, 1.0) is None
     assert sngfast.poly(1.0 + 2.0 ** -30, mathfn._SINCON) is None
+
+
+def _generic(name: str, x: float):
+    """fn_value_cost's run of ``name`` under sngfn._Costed (no one-pass routine)."""
+    saved = sfn._FAST_FN
+    sfn._FAST_FN = {}
+    try:
+        return sfn.fn_value_cost.__wrapped__(name, x)
+    finally:
+        sfn._FAST_FN = saved
+
+
+def test_the_one_pass_sin_cos_exp_are_the_costed_runs():
+    """SIN, COS and EXP on triples (sngfn._sin_fast, _exp_fast) give the value and the
+    T-states of the routine run operation by operation (sngfn._Costed); each way off
+    their common path (a zero, SIN's tiny arguments, EXP's ends, a whole turn, far
+    exponents) runs the routine under _Costed, the same as before."""
+    r = random.Random(31)
+    odd = [0.0, 1e-30, -1e-30, 1e30, 88.0, 88.7, -88.7, 87.9, -90.0, 127.0, 0.25, 0.5,
+           1.0, -1.0, 1e-7, 3e-7, 1e-8, 6.2831853, 1e6, 12345.678, 2.0 ** -24, -2.0 ** -25]
+    hits = 0
+    for k in range(6000):
+        name = ("SIN", "COS", "EXP")[k % 3]
+        x = (odd[k // 3] if k // 3 < len(odd) else
+             r.uniform(-10, 10) if k % 2 else r.uniform(-1, 1) * 10 ** r.uniform(-12, 3))
+        x = mbf.s_from_float(x) if x == x else x
+        fast = sfn._FAST_FN[name](x)
+        want = _generic(name, x)
+        if fast is not None:
+            hits += 1
+            assert fast == want, (name, x)
+        assert sfn.fn_value_cost.__wrapped__(name, x) == want, (name, x)
+    assert hits > 4000

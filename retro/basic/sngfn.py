@@ -13,9 +13,10 @@ sngcost's (``python -m retro.tools.fit_sngcost``).
 from __future__ import annotations
 
 from functools import lru_cache
+from math import floor, frexp, ldexp
 
 from ..numbers import errors, mathb, mathfn, mbf
-from . import sngfast
+from . import sngcost, sngfast
 from .sngcost import _P, LINE1, LINE2, _add_fast, _coef, _div_fast, _mul_fast
 
 _sadd, _ssub, _smul, _sdiv = mbf.sadd, mbf.ssub, mbf.smul, mbf.sdiv
@@ -181,6 +182,11 @@ def fn_value_cost(name: str, *args: float) -> tuple[float, int]:
     """(the value, T-states of the function as the profile charges it: the line
     ``C=F(A)`` less ``LINE1``).  Memoised: a program meets the same arguments again
     (TRIDENT2's lines 180 and 190 make the same six calls)."""
+    fast = _FAST_FN.get(name)
+    if fast is not None:
+        got = fast(*args)
+        if got is not None:
+            return got
     try:
         value, run = fn_path(name, *args)
     except errors.MathError as e:
@@ -197,6 +203,199 @@ def fn_value_cost(name: str, *args: float) -> tuple[float, int]:
 
 
 _GLUE_OF: dict = {}         # (name, the operations' counts) -> _glue (a few dozen paths)
+
+
+# ------------------------------------------------------------------ SIN, COS, EXP fast
+# The same runs as mathb._sin/_cos and mathfn._exp under _Costed, for the common case
+# only, on (sign, exponent, 24-bit mantissa) triples from the argument to the result:
+# each operation is sngfast.fadd's or fmul's walk (the one implementation), so the
+# value and its T-states come from one pass, with no float conversion between the
+# operations and the routine's constants split once.  Anything off the common path (a
+# zero operand or result, a cancellation, NORMAL's byte-wise finish, an exponent near
+# the range's ends, SIN's tiny argument, EXP's ends) returns None and the routine runs
+# under _Costed as before.  tests/test_sngfast.py compares the two on random arguments.
+
+def _split(x: float):
+    """``x`` as (sign, exponent, mantissa), or None (zero, not a single, near the
+    range's ends)."""
+    f, e = frexp(x)
+    if not f or not _LO < e < _HI:
+        return None
+    neg = f < 0
+    xx = (-f if neg else f) * 16777216.0
+    m = int(xx)
+    return (neg, e, m) if m == xx else None
+
+
+def _k(x: float):
+    got = _split(x)
+    assert got is not None
+    return got
+
+
+_fadd, _fmul, _LO, _HI = sngfast.fadd, sngfast.fmul, sngfast._LO, sngfast._HI
+_I2PI = _k(mathfn._INV_2PI)
+_PI2N = _k(mathb._PI2)
+_L2E = _k(mathfn._LOG2E)
+_MQ = (True, -1, 0x800000)          # -1/4, the register operand of u = t - 1/4
+_MH = (True, 0, 0x800000)           # -1/2
+_SUB2 = sngcost._A_SUB - LINE2      # a subtract's glue, less its line
+_ZR2 = sngcost._A_ZERO_RIGHT - LINE2
+
+
+def _sin_fast(x: float, cos: bool = False):
+    """The costed SIN (COS: of x + pi/2) of ``x`` in one pass: (value, T-states as
+    fn_value_cost gives them), or None."""
+    a = _split(x)
+    if a is None:
+        return None
+    t = na = 0
+    if cos:                                  # run.add(pi/2, x): pi/2 in the registers
+        g = _fadd(*_PI2N, a[0], a[1], a[2])
+        if g is None or not _LO < g[1] < _HI:
+            return None
+        t = g[3] - LINE2
+        na = 1
+        a = g
+    # t = x * (1/(2 pi)): x the left operand, looped over
+    n_, e_, m_, c = _fmul(a[0], a[1], a[2], *_I2PI)
+    if not _LO < e_ < _HI:
+        return None
+    t += c - LINE2
+    # t - INT(t): INT's whole number kept for its cost
+    tv = ldexp(m_, e_ - 24)
+    whole = float(floor(-tv if n_ else tv))
+    if whole:
+        b = _split(whole)
+        if b is None:
+            return None
+        g = _fadd(not b[0], b[1], b[2], n_, e_, m_)
+        if g is None or not _LO < g[1] < _HI:
+            return None
+        t += g[3] + _SUB2
+        n_, e_, m_ = g[0], g[1], g[2]
+    else:
+        t += _ZR2
+    # u = t - 1/4; v = u - 1/2 when u >= 0; w = 1/4 - |v|, negated when u >= 0
+    g = _fadd(True, -1, 0x800000, n_, e_, m_)
+    if g is None or not _LO < g[1] < _HI:
+        return None
+    t += g[3] + _SUB2
+    upper = not g[0]
+    ns = 3
+    if upper:
+        g = _fadd(True, 0, 0x800000, g[0], g[1], g[2])
+        if g is None or not _LO < g[1] < _HI:
+            return None
+        t += g[3] + _SUB2
+        ns = 4
+    g = _fadd(True, g[1], g[2], False, -1, 0x800000)     # 1/4 + (-|v|)
+    if g is None or not _LO < g[1] < _HI:
+        return None
+    t += g[3] + _SUB2
+    wn = (not g[0]) if upper else g[0]
+    we, wm = g[1], g[2]
+    # POLYX: w * P(w*w), the square's left operand w, the last multiply's P
+    n2, e2, m2, c = _fmul(wn, we, wm, wn, we, wm)
+    if not _LO < e2 < _HI:
+        return None
+    p = _fast_poly(-ldexp(m2, e2 - 24) if n2 else ldexp(m2, e2 - 24), _SINCON)
+    if p is None:
+        return None
+    k = len(_SINCON) - 1
+    t += c + p[1] - (2 * k + 2) * LINE2
+    pp = _split(p[0])
+    if pp is None:
+        return None
+    n_, e_, m_, c = _fmul(pp[0], pp[1], pp[2], wn, we, wm)
+    if not _LO < e_ < _HI:
+        return None
+    t += c
+    value = ldexp(m_, e_ - 24)
+    if n_:
+        value = -value
+    name = "COS" if cos else "SIN"
+    key = (name, na + k, ns, 3 + k, 0)
+    glue = _GLUE_OF.get(key)
+    if glue is None:
+        glue = _GLUE_OF[key] = _glue(name, _path(na + k, ns, 3 + k, 0))
+    _store((name, x), value)
+    return value, glue + t + _int_cost(whole)
+
+
+def _cos_fast(x: float):
+    return _sin_fast(x, True)
+
+
+def _exp_fast(x: float):
+    """The costed EXP of ``x`` in one pass (mathfn._exp: 2^(x log2 e), 2^INT times
+    EXPBCN on the fraction): (value, T-states), or None."""
+    a = _split(x)
+    if a is None:
+        return None
+    n_, e_, m_, t = _fmul(a[0], a[1], a[2], *_L2E)     # x looped over
+    if not -20 < e_ < 8:                     # |y| from 2^-24 to below 128, as _exp2
+        return None
+    t -= LINE2
+    y = ldexp(m_, e_ - 24)
+    if n_:
+        y = -y
+    n = floor(y)
+    if n >= 127:
+        return None
+    whole = float(n)
+    if n:
+        b = _split(whole)
+        if b is None:
+            return None
+        g = _fadd(not b[0], b[1], b[2], n_, e_, m_)
+        if g is None or not _LO < g[1] < _HI:
+            return None
+        t += g[3] + _SUB2
+        z = ldexp(g[2], g[1] - 24)
+        if g[0]:
+            z = -z
+    else:
+        t += _ZR2
+        z = y
+    p = _fast_poly(z, _EXPBCN)
+    if p is None:
+        return None
+    k = len(_EXPBCN) - 1
+    t += p[1] - 2 * k * LINE2
+    pp = _split(p[0])
+    if pp is None:
+        return None
+    # p times 2^n (p looped over)
+    n2, e2, m2, c = _fmul(pp[0], pp[1], pp[2], False, n + 1, 0x800000)
+    if not _LO < e2 < _HI:
+        return None
+    t += c - LINE2
+    value = ldexp(m2, e2 - 24)
+    if n2:
+        value = -value
+    key = ("EXP", k, 1, 2 + k, 0)
+    glue = _GLUE_OF.get(key)
+    if glue is None:
+        glue = _GLUE_OF[key] = _glue("EXP", _path(k, 1, 2 + k, 0))
+    _store(("EXP", x), value)
+    return value, glue + t + _int_cost(whole)
+
+
+def _path(na: int, ns: int, nm: int, nd: int) -> str:
+    """_Costed.path of these counts."""
+    return ((f"a{na}" if na else "") + (f"s{ns}" if ns else "") +
+            (f"m{nm}" if nm else "") + (f"d{nd}" if nd else ""))
+
+
+def _store(key, value) -> None:
+    if len(VALUES) >= 4096:
+        VALUES.clear()
+    VALUES[key] = value
+
+
+_SINCON, _EXPBCN = mathfn._SINCON, mathfn._EXPBCN
+_FAST_FN = {"SIN": _sin_fast, "COS": _cos_fast, "EXP": _exp_fast}
 
 
 def _int_cost(whole) -> int:
