@@ -73,7 +73,7 @@ def test_the_one_pass_poly_is_the_two_steps():
         value, t, fault = _reference_poly(x, coeffs)
         assert not fault
         assert got == (value, t), (x, coeffs)
-    assert hits > 4000
+    assert hits > 5500
 
 
 def test_a_cancellation_and_far_exponents_leave_the_one_pass():
@@ -96,18 +96,19 @@ def _generic(name: str, x: float):
         sfn._FAST_FN = saved
 
 
-def test_the_one_pass_sin_cos_exp_are_the_costed_runs():
-    """SIN, COS and EXP on triples (sngfn._sin_fast, _exp_fast) give the value and the
-    T-states of the routine run operation by operation (sngfn._Costed); each way off
-    their common path (a zero, SIN's tiny arguments, EXP's ends, a whole turn, far
-    exponents) runs the routine under _Costed, the same as before."""
+def test_the_one_pass_sin_cos_exp_atn_are_the_costed_runs():
+    """SIN, COS, EXP and ATN in one pass (sngfn._sin_fast, _exp_fast, _atn_fast) give
+    the value and the T-states of the routine run operation by operation
+    (sngfn._Costed); each way off their common path (a zero, SIN's tiny arguments,
+    EXP's ends, a whole turn, far exponents) runs the routine under _Costed, the same
+    as before."""
     r = random.Random(31)
     odd = [0.0, 1e-30, -1e-30, 1e30, 88.0, 88.7, -88.7, 87.9, -90.0, 127.0, 0.25, 0.5,
            1.0, -1.0, 1e-7, 3e-7, 1e-8, 6.2831853, 1e6, 12345.678, 2.0 ** -24, -2.0 ** -25]
     hits = 0
-    for k in range(6000):
-        name = ("SIN", "COS", "EXP")[k % 3]
-        x = (odd[k // 3] if k // 3 < len(odd) else
+    for k in range(8000):
+        name = ("SIN", "COS", "EXP", "ATN")[k % 4]
+        x = (odd[k // 4] if k // 4 < len(odd) else
              r.uniform(-10, 10) if k % 2 else r.uniform(-1, 1) * 10 ** r.uniform(-12, 3))
         x = mbf.s_from_float(x) if x == x else x
         fast = sfn._FAST_FN[name](x)
@@ -116,4 +117,4 @@ def test_the_one_pass_sin_cos_exp_are_the_costed_runs():
             hits += 1
             assert fast == want, (name, x)
         assert sfn.fn_value_cost.__wrapped__(name, x) == want, (name, x)
-    assert hits > 4000
+    assert hits > 5500

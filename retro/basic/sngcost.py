@@ -205,7 +205,7 @@ def _refresh() -> None:
     global _M_ZERO_LEFT, _M_ZERO_RIGHT, _M_BASE, _M_BYTE, _M_BIT, _M_NORM, _M_ROUND
     global _M_NEG, _M_LEFTNEG, _A_ZERO_LEFT, _A_ZERO_RIGHT, _A_CANCEL, _A_SUB, _A_NORM
     global _A_SHIFTED, _A_PATH, _A_PATH2, _D_ZERO, _D_BASE, _D_BIT, _D_BELOW, _D_NEG
-    global _M_BYTE2, _M_BYTE3, _A_ZBYTE
+    global _M_BYTE2, _M_BYTE3, _A_ZBYTE, _A_P2
     m, a, d = (lambda k: _MUL.get(k, 0)), (lambda k: _ADD.get(k, 0)), (lambda k: _DIV.get(k, 0))
     _M_ZERO_LEFT, _M_ZERO_RIGHT, _M_BASE, _M_BYTE, _M_BIT = (
         m("zero.left"), m("zero.right"), m("base"), m("byte"), m("bit"))
@@ -218,6 +218,9 @@ def _refresh() -> None:
     # and FADD's entry, with the swap or not (loopcost.FADD)
     _A_PATH2 = {k: v + sngfast.ENTRY + (sngfast.SWAP if k[1] else 0)
                 for k, v in _A_PATH.items()}
+    # the same indexed by the three flags (a tuple index, not a key to hash)
+    _A_P2 = tuple(tuple(tuple(_A_PATH2[u, w, n] for n in (False, True))
+                        for w in (False, True)) for u in (False, True))
     _D_ZERO, _D_BASE, _D_BIT, _D_BELOW, _D_NEG = (
         d("zero"), d("base"), d("bit"), d("below"), d("neg"))
     _M_BYTE2, _M_BYTE3 = _M_BASE + 2 * _M_BYTE, _M_BASE + 3 * _M_BYTE
@@ -249,10 +252,10 @@ def _add_fast(reg: float, fac: float, sub: bool, r: float) -> int:
     ff, fe = _frexp(fac)
     unlike = (reg < 0) != (fac < 0)
     if fe < re_:
-        t = _A_PATH2[unlike, True, r < 0]               # the swap
+        t = _A_P2[unlike][True][r < 0]                  # the swap
         fr, re_, ff, fe = ff, fe, fr, re_
     else:
-        t = _A_PATH2[unlike, False, r < 0]
+        t = _A_P2[unlike][False][r < 0]
     if sub:
         t += _A_SUB
     n = fe - re_

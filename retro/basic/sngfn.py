@@ -277,14 +277,14 @@ def _sin_fast(x: float, cos: bool = False):
     else:
         t += _ZR2
     # u = t - 1/4; v = u - 1/2 when u >= 0; w = 1/4 - |v|, negated when u >= 0
-    g = _fadd(True, -1, 0x800000, n_, e_, m_)
+    g = _fadd(*_MQ, n_, e_, m_)
     if g is None or not _LO < g[1] < _HI:
         return None
     t += g[3] + _SUB2
     upper = not g[0]
     ns = 3
     if upper:
-        g = _fadd(True, 0, 0x800000, g[0], g[1], g[2])
+        g = _fadd(*_MH, g[0], g[1], g[2])
         if g is None or not _LO < g[1] < _HI:
             return None
         t += g[3] + _SUB2
@@ -382,6 +382,99 @@ def _exp_fast(x: float):
     return value, glue + t + _int_cost(whole)
 
 
+_SQ3 = _k(mathb._SQRT3)
+_PI6N = _k(mathb._PI6)
+_MPI2 = (not _PI2N[0],) + _PI2N[1:]
+
+
+def _atn_fast(x: float):
+    """The costed ATN of ``x`` in one pass (mathb._atn: above 1 inverted, above
+    tan(pi/12) moved by pi/6, then POLYX), its divides in floats: (value, T-states),
+    or None."""
+    a = _split(x)
+    if a is None:
+        return None
+    negative = a[0]
+    ax = -x if negative else x
+    t = na = nm = nd = 0
+    inverted = ax > 1.0
+    try:
+        if inverted:
+            q = _sdiv(1.0, ax)
+            t += _div_fast(1.0, ax, q) - LINE2
+            nd = 1
+            ax = q
+        xa = _split(ax)
+        if xa is None:
+            return None
+        shifted = ax > mathb._ATN_SHIFT
+        if shifted:
+            g = _fadd(*_SQ3, *xa)                   # SQRT3 + x: SQRT3 in the registers
+            if g is None or not _LO < g[1] < _HI:
+                return None
+            t += g[3] - LINE2
+            d = ldexp(g[2], g[1] - 24)              # (not negative: x > 0)
+            pn, pe, pm, c = _fmul(*_SQ3, *xa)       # x * SQRT3: SQRT3 looped over
+            if not _LO < pe < _HI:
+                return None
+            g = _fadd(True, 1, 0x800000, pn, pe, pm)     # -1 + that
+            if g is None or not _LO < g[1] < _HI:
+                return None
+            t += c + g[3] - 2 * LINE2
+            b = ldexp(g[2], g[1] - 24)
+            if g[0]:
+                b = -b
+            q = _sdiv(b, d)
+            t += _div_fast(b, d, q) - LINE2
+            na, nm, nd = 2, 1, nd + 1
+            xa = _split(q)
+            if xa is None:
+                return None
+    except errors.MathError:
+        return None
+    # POLYX: x * P(x*x), the square's left operand x, the last multiply's P
+    wn, we, wm = xa
+    n2, e2, m2, c = _fmul(wn, we, wm, wn, we, wm)
+    if not _LO < e2 < _HI:
+        return None
+    p = _fast_poly(-ldexp(m2, e2 - 24) if n2 else ldexp(m2, e2 - 24), _ATNP)
+    if p is None:
+        return None
+    k = len(_ATNP) - 1
+    t += c + p[1] - (2 * k + 2) * LINE2
+    pp = _split(p[0])
+    if pp is None:
+        return None
+    r = _fmul(pp[0], pp[1], pp[2], wn, we, wm)
+    if not _LO < r[1] < _HI:
+        return None
+    t += r[3]
+    na += k
+    nm += 2 + k
+    if shifted:                                 # pi/6 + r: pi/6 in the registers
+        r = _fadd(*_PI6N, r[0], r[1], r[2])
+        if r is None or not _LO < r[1] < _HI:
+            return None
+        t += r[3] - LINE2
+        na += 1
+    if inverted:                                # -pi/2 + r, then the sign
+        r = _fadd(*_MPI2, r[0], r[1], r[2])
+        if r is None or not _LO < r[1] < _HI:
+            return None
+        t += r[3] - LINE2
+        na += 1
+        negative = not negative
+    value = ldexp(r[2], r[1] - 24)
+    if r[0] != negative:
+        value = -value
+    key = ("ATN", na, 0, nm, nd)
+    glue = _GLUE_OF.get(key)
+    if glue is None:
+        glue = _GLUE_OF[key] = _glue("ATN", _path(na, 0, nm, nd))
+    _store(("ATN", x), value)
+    return value, glue + t
+
+
 def _path(na: int, ns: int, nm: int, nd: int) -> str:
     """_Costed.path of these counts."""
     return ((f"a{na}" if na else "") + (f"s{ns}" if ns else "") +
@@ -394,8 +487,8 @@ def _store(key, value) -> None:
     VALUES[key] = value
 
 
-_SINCON, _EXPBCN = mathfn._SINCON, mathfn._EXPBCN
-_FAST_FN = {"SIN": _sin_fast, "COS": _cos_fast, "EXP": _exp_fast}
+_SINCON, _EXPBCN, _ATNP = mathfn._SINCON, mathfn._EXPBCN, mathb._ATNP
+_FAST_FN = {"SIN": _sin_fast, "COS": _cos_fast, "EXP": _exp_fast, "ATN": _atn_fast}
 
 
 def _int_cost(whole) -> int:
