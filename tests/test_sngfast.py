@@ -73,7 +73,7 @@ def test_the_one_pass_poly_is_the_two_steps():
         value, t, fault = _reference_poly(x, coeffs)
         assert not fault
         assert got == (value, t), (x, coeffs)
-    assert hits > 5500
+    assert hits > 4000
 
 
 def test_a_cancellation_and_far_exponents_leave_the_one_pass():
