@@ -95,6 +95,11 @@ KNOWN = {
                              "and IF I=2 THEN TRON ELSE TROFF then makes a program "
                              "that prints nothing and ends at once (56,427 T-states "
                              "in all); not modelled",
+    ("m7_errlist", "bascom"): "A(6), A(7) past DIM A(5) in unchecked code are the "
+                              "variables BASCOM lays out after the array (A(7)=100 "
+                              "sets the FOR's I: the loop ends at once); retro keeps "
+                              "such elements aside (arrays.py), not modelling the "
+                              "compiled program's data layout",
     ("m6_bubbles", "bascom"): "BASCOM's string space: FRE(\"\") 37672 real, 37756 retro "
                               "(the compiled program's size, codesize.py's estimate)",
     ("m6_killopen", "mbasic"): "CLOSE of a file KILLed while open: Disk full on retro's "
@@ -183,6 +188,8 @@ ADDRESS_OFF = {
     "usr_call": "usr",  # ours -19 bytes
     "x6_width_lprint_small": "line",  # ours -12 bytes (WIDTH LPRINT's code)
     "m7_readrest": "line",  # ours +16 bytes (RESTORE 100, READ past the DATA)
+    "m7_datecalc": "deffn",  # ours +2 bytes (Overflow inside a DEF FN)
+    "m7_fnstr": "deffn",  # ours +4 bytes (STRING$ of a negative count in a DEF FN)
     "m7_strnum": "conv",  # ours -6 bytes (STR$/VAL, 3.4E38)
     "m7_pu1": "line",  # ours +6 bytes (PRINT USING "")
     "x7_rnd_numbers": "conv",  # ours +10 bytes (READ of 3.402823E38: Overflow)
