@@ -67,11 +67,6 @@ KNOWN = {
     ("m6_fre", "bascom"): "BASCOM's string space after DIM A$(100) is 10 bytes "
                           "smaller than retro's (FRE(\"\") 32539 real, 32529 retro): "
                           "the compiled program's size, codesize.py's estimate",
-    ("b6_fre", "bascom"): "the real program is 26 bytes smaller than codesize.py makes "
-                          "it (BASCOM's listing and L80's map: line 20, PRINT FRE(0)>1000;"
-                          "FRE(\"\")>100, is 25 bytes, retro's model 41, a relation used "
-                          "as a value being a guessed shape; the library 152 bytes, the "
-                          "model 162), so FRE(\"\") is 26 more",
     ("m7_runfile2", "mbasic"): "RUN \"file\",R keeps the files open, and the next "
                                "PRINT # to the one opened for output is Bad file mode "
                                "in the real MBASIC; what it keeps, and how, is not "
@@ -117,8 +112,6 @@ KNOWN = {
                                "(the compiled program's size, codesize.py's estimate)",
     ("m6_wfprobe", "bascom"): "BASCOM's string space: FRE(\"\") 37913 real, 37890 retro "
                               "(the compiled program's size, codesize.py's estimate)",
-    ("m6_wfprobe2", "bascom"): "BASCOM's string space: FRE(\"\") 38361 real, 38353 "
-                               "retro (the compiled program's size)",
     ("m6_zprobe", "mbasic"): "zeros' leftover FAC bytes: INT/FIX's UNPACK byte, the last "
                              "constant's byte 2 through CONLO (see lm_zero_bytes_more)",
     ("m6_zprobe", "bascom"): "zeros' leftover bytes of BASCOM's folding (-1!+1! keeps "
@@ -173,7 +166,6 @@ ADDRESS_OFF = {
     "lm_valstr": "conv",  # ours +16 bytes
     "m6_ascchr": "line",  # ours +48 bytes
     "m6_convmix": "pow",  # ours +95 bytes
-    "m6_deffn": "deffn",  # ours +149 bytes
     "m6_fre": "line",  # ours -4 bytes
     "m6_powers": "pow",  # ours +2 bytes
     "m6_readdata": "line",  # ours -2 bytes

@@ -48,7 +48,9 @@ LIBRARY = {
     "JA": 42,       # $LTJA..$EQJA: compare two singles in memory and jump (FOR's NEXT too)
     "JC": 40,       # $LTJC..$EQJC: compare the FAC with a single in memory
     "JG": 41,       # $LTJG..$EQJG: compare a single with zero
+    "CC": 30,       # $LTCC..$EQCC: the FAC against a single in memory, -1 or 0 (b6_fre)
     "CLEAR": 80,    # $CLX, $CLR
+    "SWAP": 61,     # $SWPA..$SWPD (m6_bubbles)
     "AXES": 638,    # AXES.MAC (M80): PORTS, CLRALL, ENABLE, AXIS
     "ADC08": 10,    # ADC08.MAC
     # the math routines, as the maps of TRIDENT2, mixed_types, precedence,
@@ -101,12 +103,19 @@ class Sizer(FileSizer, ExprSizer):
         self.pushed: set = set()                   # ... already computed and pushed
         self.fn_params: dict = {}                  # DEF FN name -> its parameters' types
         self.hl = None                             # what HL holds (codesizeexpr.lxi_h)
+        self.prev_stmt = None                      # the statement sized before
         self.bc = self.bc_next = None              # a file number BC holds (codesizefiles)
         self.hl_frames: list = []
 
     # ---- types
     # ---- statements
     def stmt(self, s) -> int:
+        try:
+            return self._stmt(s)
+        finally:
+            self.prev_stmt = type(s).__name__
+
+    def _stmt(self, s) -> int:
         f = getattr(self, "s_" + type(s).__name__, None)
         if f is None:
             self.guessed += 1
@@ -173,6 +182,8 @@ class Sizer(FileSizer, ExprSizer):
         return self.condition(s.cond)      # its test, JZ past the WEND (file_append_mode)
 
     def s_Wend(self, s) -> int:
+        if self.prev_stmt == "While":      # WHILE 0: WEND is its test alone, JNZ back
+            return 0                       # (m6_wfprobe2)
         return 3                           # JMP to the WHILE's test
 
     def s_Trace(self, s) -> int:

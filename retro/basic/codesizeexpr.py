@@ -83,10 +83,12 @@ class ExprSizer:
         """A constant's pool entry.  Measured (TEACH and its variants without its IFs,
         LETs or FORs; TRIDENT2): a constant an IF compares with (``cls`` 'cmp') shares
         an entry made by another IF's or by a FOR, not one made by a value elsewhere
-        (``IF M < 1`` after ``1-Z^2``: a second entry); a FOR's ('for') shares any."""
+        (``IF M < 1`` after ``1-Z^2``: a second entry); a FOR's ('for') shares any; a
+        value shares a compare's made before it (m6_wfprobe2: ``WHILE I<1: I=I+1``, one
+        entry)."""
         entries = self.consts.setdefault(key, [])
         for e in entries:
-            if cls == "for" or "for" in e or cls in e:
+            if cls == "for" or "for" in e or cls in e or (cls == "val" and "cmp" in e):
                 e.add(cls)
                 return
         entries.append({cls})
@@ -210,6 +212,14 @@ class ExprSizer:
                 return self.int_hl(a) + element + 4
             if e.op == ">":                        # MOV A,H ADD A JC; ORA L SUI 1 CMC SBB A ..
                 return self.int_hl(a) + 12
+        kind = "dbl" if "dbl" in (self.etype(a), self.etype(b)) else "sng"
+        types = {self.etype(a), self.etype(b)}
+        if "str" not in types and types != {"int"} and self._fmem(b, self.etype(b)):
+            # the FAC against memory, -1 or 0 into HL: CALL $GTCC DW b (b6_fre's
+            # FRE(0)>1000)
+            self.mem_const(b, kind, "cmp")
+            self.libs.add("CC")
+            return self.fac(a) + 5
         self.guessed += 1
         return self.condition(e) + 6
 
@@ -373,9 +383,23 @@ class ExprSizer:
                 a = e.args[0]
                 return (self.int_hl(a) if n in ("CHR$", "SPACE$") else self.fac_or_hl(a)) + 3
             if n in ("LEFT$", "RIGHT$") and len(e.args) == 2:
-                return self.int_de(e.args[1]) + self.str_hl(e.args[0]) + 3
+                # the count in HL, the string in DE: LXI D,T$ (m6_wfprobe's
+                # LEFT$(T$,P-1)); a string computed first, then XCHG (m6_tronerr's
+                # RIGHT$("0"+...,2))
+                a, k = e.args
+                if self.is_mem(a):
+                    self.const(a)
+                    return self.int_hl(k) + 3 + 3
+                return self.str_hl(a) + 1 + self.int_hl(k) + (
+                    0 if isinstance(fold(k), m.Num) else 2) + 3
             if n == "MID$":
-                return sum(self.int_de(a) for a in e.args[1:]) + self.str_hl(e.args[0]) + 3 \
+                # the string in BC: LXI B,T$, or computed, then MOV B,H MOV C,L
+                # (m6_tronerr's MID$(STR$(M),2)); the start in DE, the length in HL
+                # (LXI H,00FF without one)
+                a = e.args[0]
+                src = 3 if self.is_mem(a) else self.str_hl(a) + 2
+                self.const(a)
+                return src + sum(self.int_de(x) for x in e.args[1:]) + 3 \
                     + 3 * (len(e.args) == 2)
             self.guessed += 1
             return sum(self.str_or_int(a) for a in e.args) + 3
