@@ -64,9 +64,12 @@ KNOWN = {
                                       "made single at compile time (MKS$(0), Y=0) keeps "
                                       "the compiler's FAC byte 2 (49H after 1E30); "
                                       "0^2's 48H unexplained; not modelled",
-    ("m6_fre", "bascom"): "BASCOM's string space after DIM A$(100) is 10 bytes "
-                          "smaller than retro's (FRE(\"\") 32539 real, 32529 retro): "
-                          "the compiled program's size, codesize.py's estimate",
+    ("m6_fre", "bascom"): "BASCOM's string space 10 bytes larger than retro's (the "
+                          "compiled program's end, tools/bascom_size_diff.py): the real "
+                          "code keeps A$(I)'s scaled subscript (PUSH H .. POP H, SHLD "
+                          "T:01) for A$(I)=A$(I)+\"\" and STRING$(200,\"C\") after "
+                          "STRING$(200,\"B\") reuses DE's 200, which codesize does not "
+                          "model (line 50 5 bytes, line 80 3, T:01 2)",
     ("m7_runfile2", "mbasic"): "RUN \"file\",R keeps the files open, and the next "
                                "PRINT # to the one opened for output is Bad file mode "
                                "in the real MBASIC; what it keeps, and how, is not "
@@ -95,8 +98,12 @@ KNOWN = {
                               "sets the FOR's I: the loop ends at once); retro keeps "
                               "such elements aside (arrays.py), not modelling the "
                               "compiled program's data layout",
-    ("m6_bubbles", "bascom"): "BASCOM's string space: FRE(\"\") 37672 real, 37756 retro "
-                              "(the compiled program's size, codesize.py's estimate)",
+    ("m6_bubbles", "bascom"): "BASCOM's string space 84 bytes smaller than retro's "
+                              "(FRE(\"\") 37672 real): line 40's IF N$(I)>N$(I+1) THEN "
+                              "SWAP N$(I),N$(I+1) is 78 bytes real, 59 modelled (the "
+                              "scaled subscripts kept in T:01, T:02 for the SWAP, not "
+                              "modelled; SWAP's own code guessed), the data 4 bytes "
+                              "more (T:01, T:02)",
     ("m6_killopen", "mbasic"): "CLOSE of a file KILLed while open: Disk full on retro's "
                                "CP/M (where this was measured), which retro does not "
                                "model: under cpm80 (file_kill_open) the same KILL "
@@ -105,13 +112,20 @@ KNOWN = {
     ("m6_killopen2", "bascom"): "BASCOM's END closing a file KILLed while open: Disk "
                                 "Full on retro's CP/M, nothing under cpm80 "
                                 "(file_kill_open); see m6_killopen",
-    ("m6_frebisect", "bascom"): "BASCOM's string space: FRE(\"\") 37788 real, 37767 "
-                                "retro at the start (the compiled program's size, "
-                                "codesize.py's estimate)",
-    ("m6_wordfreq", "bascom"): "BASCOM's string space: FRE(\"\") 37901 real, 37874 retro "
-                               "(the compiled program's size, codesize.py's estimate)",
-    ("m6_wfprobe", "bascom"): "BASCOM's string space: FRE(\"\") 37913 real, 37890 retro "
-                              "(the compiled program's size, codesize.py's estimate)",
+    ("m6_frebisect", "bascom"): "BASCOM's string space 10 bytes larger than retro's: IF "
+                                "W$(I)=W$ THEN C(I)=C(I)+1 keeps I's subscript in T:01 "
+                                "across the test and C(I)'s address for its own update "
+                                "($LFHA .. $FASM: line 70 76 bytes real, 88 modelled), "
+                                "and THEN N=N+1: W$(N)=W$: C(N)=1 pushes N's (line 90 "
+                                "53 real, 57): a subscript shared across a line's "
+                                "statements, not modelled",
+    ("m6_wordfreq", "bascom"): "BASCOM's string space 14 bytes larger than retro's: the "
+                               "subscripts shared across an IF's test and its THEN, and "
+                               "across a PRINT's items (lines 70, 90, 120 as in "
+                               "m6_frebisect), not modelled",
+    ("m6_wfprobe", "bascom"): "BASCOM's string space 10 bytes larger than retro's: "
+                              "lines 70 and 90 as in m6_frebisect (a subscript shared "
+                              "across a line's statements, not modelled)",
     ("m6_zprobe", "mbasic"): "zeros' leftover FAC bytes: INT/FIX's UNPACK byte, the last "
                              "constant's byte 2 through CONLO (see lm_zero_bytes_more)",
     ("m6_zprobe", "bascom"): "zeros' leftover bytes of BASCOM's folding (-1!+1! keeps "
@@ -155,7 +169,6 @@ ADDRESS_OFF = {
     "b7_errtxt5n": "line",  # ours +5 bytes (Y=LOG(X-10) of 0, no /E)
     "b6_intdivs": "line",  # ours +26 bytes (A%\B% by zero after C\D, C MOD D)
     "x6_checkbook": "file",  # ours +6 bytes
-    "x6_chr_bytes": "line",  # ours -6 bytes
     "x6_using_sales": "line",  # ours +6 bytes (PRINT USING's code)
     "b6_powint": "pow",  # ours +46 bytes
     "b6_mathbits": "line",  # ours -10 bytes

@@ -49,6 +49,8 @@ LIBRARY = {
     "JC": 40,       # $LTJC..$EQJC: compare the FAC with a single in memory
     "JG": 41,       # $LTJG..$EQJG: compare a single with zero
     "CC": 30,       # $LTCC..$EQCC: the FAC against a single in memory, -1 or 0 (b6_fre)
+    "CA": 32,       # $LTCA..$EQCA: two singles in memory, -1 or 0 (a7_relval)
+    "CI": 46,       # $LTCI..$EQCI: the FAC against zero, -1 or 0 (a7_relval)
     "CLEAR": 80,    # $CLX, $CLR
     "SWAP": 61,     # $SWPA..$SWPD (m6_bubbles)
     "AXES": 638,    # AXES.MAC (M80): PORTS, CLRALL, ENABLE, AXIS
@@ -328,7 +330,18 @@ class Sizer(FileSizer, ExprSizer):
     def s_For(self, s: m.For) -> int:
         t = self.vtype(s.var)
         if t == "int":
+            step = fold(s.step) if s.step is not None else m.Num(1, "int")
+            if isinstance(s.end, m.Num) and isinstance(step, m.Num):
+                # LXI H,start JMP test; NEXT: LHLD I% INX H (each of a step of 1 or 2)
+                # SHLD I% LHLD I% LXI D,-lim-1 MOV A,H RAL JC DAD D DAD H JC loop
+                # (a7_nested_int's FOR I%=1 TO 3, a probe's STEP 2)
+                inc = int(step.value) if step.value in (1, 2) else 4
+                if inc == 4:
+                    self.guessed += 1
+                self.loops.append(("int", False, 22 + inc))
+                return self.int_hl(s.start) + 3
             self.guessed += 1
+            self.loops.append(("int", False, False))
             return self.int_hl(s.start) + 3 + (0 if isinstance(s.end, m.Num) else
                                                self.int_hl(s.end) + 3) + 3
         # BASCOM keeps in nnF! a limit or a STEP that is not a constant as written:
@@ -351,10 +364,12 @@ class Sizer(FileSizer, ExprSizer):
         if not kept_step:
             self.mem_const(s.step if s.step is not None else m.Num(1, "int"), t, "for")
         n += self._for_start(s, t)
-        self.libs.add("JA")
+        # a limit of 0 is tested against zero: $LEJG DW I DW loop (a7_using_div)
+        zero = isinstance(s.end, m.Num) and s.end.value == 0
+        self.libs.add("JG" if zero else "JA")
         if kept_step:
             self.libs.add("JG")
-        self.loops.append((t, kept_step))
+        self.loops.append((t, kept_step, zero))
         return n + 3                               # JMP to the test in NEXT's code
 
     def _for_start(self, s: m.For, t: str) -> int:
@@ -366,11 +381,12 @@ class Sizer(FileSizer, ExprSizer):
     def s_Next(self, s: m.Next) -> int:
         n = 0
         for _ in s.vars or [None]:
-            t, step = self.loops.pop() if self.loops else ("sng", False)
+            t, step, zero = self.loops.pop() if self.loops else ("sng", False, False)
             # CALL $FADA DW I DW step, CALL $FASO DW I, CALL $LEJA DW I DW lim DW loop
-            n += 21 if t != "int" else 14
+            # ($LEJG DW I DW loop against a limit of 0)
+            n += (21 - 2 * zero) if t != "int" else (zero or 14)
             if step and t != "int":    # CALL $GEJG DW step DW down, CALL $GEJA DW I DW
-                n += 19                # lim DW loop, JMP on; down: the LEJA (a probe's)
+                n += 19 - 2 * zero     # lim DW loop, JMP on; down: the LEJA (a probe's)
         return n
 
     def s_Call(self, s: m.Call) -> int:

@@ -160,6 +160,10 @@ class ExprSizer:
         if isinstance(e, m.Binary):
             if e.op in ("+", "-") and isinstance(e.right, m.Num):
                 return self.int_hl(e.left) + 4     # LXI D,+-n DAD D
+            if e.op == "*" and isinstance(e.left, m.Var) and e.left == e.right:
+                return 3 + 2 + 3                   # LHLD A% MOV D,H MOV E,L CALL $IMUH
+            if e.op == "+" and isinstance(fold(e.left), m.Num):
+                return self.int_hl(e.right) + 4    # 65+I MOD 26: LXI D,65 DAD D (a7_strchain)
             if e.op == "+":
                 return self.int_hl(e.left) + 1 + self.int_hl(e.right) + 1   # XCHG .. DAD D
             if e.op == "-":
@@ -214,6 +218,15 @@ class ExprSizer:
                 return self.int_hl(a) + 12
         kind = "dbl" if "dbl" in (self.etype(a), self.etype(b)) else "sng"
         types = {self.etype(a), self.etype(b)}
+        if "str" not in types and types != {"int"} and isinstance(b, m.Num) and not b.value:
+            self.libs.add("CI")                    # CALL $GTCI: the FAC against zero
+            return self.fac(a) + 3                 # (a7_relval's FRE("")>0)
+        if ("str" not in types and types != {"int"} and self._fmem(a, self.etype(a))
+                and self._fmem(b, self.etype(b))):
+            self.mem_const(a, kind, "cmp")         # CALL $LTCA DW a DW b (a7_relval)
+            self.mem_const(b, kind, "cmp")
+            self.libs.add("CA")
+            return 7
         if "str" not in types and types != {"int"} and self._fmem(b, self.etype(b)):
             # the FAC against memory, -1 or 0 into HL: CALL $GTCC DW b (b6_fre's
             # FRE(0)>1000)
@@ -390,8 +403,10 @@ class ExprSizer:
                 if self.is_mem(a):
                     self.const(a)
                     return self.int_hl(k) + 3 + 3
+                # XCHG before a constant count; PUSH H .. POP D round a computed one
+                # (a7_leftright's LEFT$(T$+"XY",P*3))
                 return self.str_hl(a) + 1 + self.int_hl(k) + (
-                    0 if isinstance(fold(k), m.Num) else 2) + 3
+                    0 if isinstance(fold(k), m.Num) else 1) + 3
             if n == "MID$":
                 # the string in BC: LXI B,T$, or computed, then MOV B,H MOV C,L
                 # (m6_tronerr's MID$(STR$(M),2)); the start in DE, the length in HL

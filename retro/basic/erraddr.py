@@ -164,12 +164,18 @@ class _Recorder(Sizer):
         self.frames[-1][1] = n - self.frames[-1][0]
 
     def s_Print(self, s: m.Print) -> int:
-        plain = s.using is None and s.file is None
         items = [it if isinstance(it, tuple) else ("expr", it) for it in s.items]
-        if not plain or not any(it[0] in ("expr", "tab", "spc") for it in items):
+        if s.file is not None or s.before or not any(
+                it[0] in ("expr", "tab", "spc") for it in items):
             return super().s_Print(s)
         entry = self.frames[-1][0] + self.frames[-1][1]
-        n = entry + 3                              # CALL $PR0A
+        head = 3                                   # CALL $PR0A
+        if s.using is not None:                    # LXI H,format CALL $PR0B (a7_using_div:
+            self.libs.add("USING")                 # 10/D's Division By Zero after it)
+            self.const(s.using)
+            self._at(entry)
+            head = (3 if isinstance(s.using, m.Str) else self.str_hl(s.using)) + 3
+        n = entry + head
         total = 0
         for it in items:
             if it[0] not in ("expr", "tab", "spc"):
@@ -178,8 +184,8 @@ class _Recorder(Sizer):
             one = super().s_Print(m.Print([it]))   # CALL $PR0A, the item, its print call
             n += one - 3
             total += one - 3
-        self._at(entry + total + 3)
-        return total + 3
+        self._at(entry + total + head)
+        return total + head
 
 
 def _def_fn(self, s: m.DefFn) -> int:
@@ -192,6 +198,18 @@ def _def_fn(self, s: m.DefFn) -> int:
 
 
 _Recorder.s_DefFn = _def_fn
+
+
+def _write(self, s: m.Write) -> int:
+    """WRITE: CALL $WRI, then its PRINT's code (a7_write_sqr)."""
+    entry = self.frames[-1][0] + self.frames[-1][1]
+    self._at(entry + 3)
+    n = Sizer.s_Write(self, s)
+    self._at(entry + n)
+    return n
+
+
+_Recorder.s_Write = _write
 
 
 def _wrap(name: str):
@@ -264,8 +282,14 @@ def _statement_sites(rec: _Recorder, base: int, out: dict) -> None:
             # before a single's arithmetic does: its return is the site (b6_fndbl's
             # FNI%(40) of DEF FNI%(X)=X*1000)
             out["OV"] = base + end
+    # a string grown past 255 bytes (Illegal Function Call at $AD$A's return) is the
+    # likelier FC of a line than its CHR$ (x6_chr_bytes, a7_strchain: A$=A$+CHR$(I))
+    grows = any(isinstance(x, m.Binary) and x.op == "+" and rec.etype(x) == "str"
+                for x, _, _ in rec.ends)
     for e, end, _how in rec.ends:
         e = fold(e)
+        if grows and isinstance(e, m.Func) and e.name.upper() == "CHR$":
+            continue
         if isinstance(e, m.Func) and "" not in out:
             out[""] = base + end
         if isinstance(e, m.FnCall):     # an error in the function's body is there, in
