@@ -174,8 +174,10 @@ class ExprCompiler:
     def _Num(self, e: m.Num) -> Compiled:
         if e.overflow:
             if self.prog.dialect == "bascom":
+                if e.overflow == "hex":
+                    raise CompileFault("SN")    # &H10000: not a constant to BASCOM
                 raise CompileFault("/0" if self.prog.div0_seen else "OV")
-            self.prog.note_load_overflow(stops=e.overflow == "hard")
+            self.prog.note_load_overflow(stops=e.overflow in ("hard", "hex"))
         return self.const(e.value, e.kind)
 
     def _Str(self, e: m.Str) -> Compiled:

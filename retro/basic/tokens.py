@@ -221,9 +221,13 @@ def tokenize(text: str) -> list[Tok]:
             line_numbers = False
             continue
         if c == "&":
-            value, kind, j = fin.parse_constant(text, i)
-            toks.append(Tok("NUMBER", (value, kind), i))
-            i = j
+            # one out of range (&H10000) stops MBASIC's load with Overflow, as 32768%
+            # does; BASCOM calls it SN (measured: tests/corpus/b7_ce_const)
+            tok = _constant(text, i)
+            if len(tok.value) > 2 and tok.value[2] == "hard":
+                tok.value = (tok.value[0], tok.value[1], "hex")
+            toks.append(tok)
+            i = toks[-1].col_end
             line_numbers = False
             continue
         sym = SYMBOLS.get(c)

@@ -1,0 +1,6 @@
+10 A$="ABC"
+20 B=LEN(A$)+A$
+30 C$=LEFT$(A$)
+40 D$=A$*2
+50 IF A$ THEN PRINT "X"
+60 END
