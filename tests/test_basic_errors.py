@@ -20,8 +20,10 @@ CASES = [
      "Subscript out of range in 20\n", "AFTER\n\n"),
     ("undefined_line", '10 PRINT "A"\n20 GOTO 100\n', "A\nUndefined line number in 20\n",
      ("UL", 100)),
+    # BASCOM without /D: the RET goes back into CP/M, the run ends quietly (measured
+    # on retro's CP/M with the oracle: tests/corpus/m7_retwithout and four probes of the kind)
     ("return_without_gosub", '10 PRINT "A"\n20 RETURN\n', "A\nRETURN without GOSUB in 20\n",
-     "A\n\nRETURN without GOSUB at address 4032\n\n"),
+     "A\n"),
     ("next_without_for", '10 PRINT "A"\n20 NEXT I\n', "A\nNEXT without FOR in 20\n",
      ("FN", 20)),
     ("type_mismatch", '10 PRINT "A"\n20 A$ = 5\n', "A\nType mismatch in 20\n", ("TM", 20)),
@@ -59,7 +61,7 @@ def test_bascom_message(tmp_path, capsys, name, program, mbasic, bascom):
             assert f"^ {code}" in err and f"{line} " in err
     else:
         assert out == bascom
-        assert status == (0 if name == "subscript" else 1)
+        assert status == (0 if name in ("subscript", "return_without_gosub") else 1)
     assert "Traceback" not in err
 
 
