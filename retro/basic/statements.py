@@ -504,17 +504,21 @@ def _return(c, s: m.Return):
 
 def _on(c, s: m.OnGoto):
     charge(c, "ON", s.expr)
-    labels = []
-    for t in s.targets:
+    labels, missing = [], []
+    for i, t in enumerate(s.targets, 1):
         label = c.label_of_line(t)
         if label is None:
             if c.dialect == "bascom":
                 raise CompileFault("UL", str(t))
-            label = "ERR('UL')"
+            missing.append(i)       # MBASIC: Undefined line only when it is the one
+            #                         taken (l7_c11: ON A GOSUB 100,200,300, no 300)
+            label = 0
         labels.append(str(label))
     k = c.exprs.as_type(s.expr, "int")
     c.em.flush()
     c.em.emit(f"_k = ONK({k}, {len(labels)})")
+    if missing:
+        c.em.emit(f"if _k in {tuple(missing)!r}: ERR('UL')")
     if s.gosub:
         back = c.em.new_label()
         c.em.open("if _k:")
