@@ -551,6 +551,13 @@ def _salvage_tokens(toks: list[Tok]) -> list:
         if chunk and chunk[0].type == "FN":
             code = "UC"          # BASCOM: FNX=1 is no statement it knows (measured)
             break
+        if len(chunk) > 1 and chunk[0].type in ("TRON", "TROFF"):
+            # TRON with more after it: BASCOM without /D skips the statement whole, and
+            # the line goes on (measured: TRON=1:PRINT "Y" prints Y, b7_kw_tron2); a
+            # syntax error to MBASIC and to BASCOM's /D (statements._bad)
+            good.append(m.Bad("TR", ""))
+            start = i + 1
+            continue
         try:
             good += _TRANSFORMER.transform(_lark().parse(chunk))
             code = "SN"
@@ -567,6 +574,9 @@ def _salvage_tokens(toks: list[Tok]) -> list:
                 code = "TC"      # BASCOM (measured: LINE INPUT A$ B$, m7_inab12)
             break
         start = i + 1
+    else:
+        if any(isinstance(s, m.Bad) and s.code == "TR" for s in good):
+            return good          # only a TRON with more after it was bad
     return good + [m.Bad(code, "")]
 
 

@@ -560,10 +560,15 @@ def _bad(c, s: m.Bad):
     if c.dialect == "bascom":
         if s.code == "EL":
             raise CompileFault("UC" if s.detail == "start" else "SN")
+        if s.code == "TR":
+            if "D" in c.switches:
+                raise CompileFault("SN")
+            c.warn("SI")        # TRON=1 without /D: skipped, as TRON is
+            return
         raise CompileFault("SN" if s.code == "MO" else s.code)
     if s.code == "EL":
         return              # MBASIC: a stray ELSE skips the rest of the line (parser)
-    raise CompileFault("SN" if s.code in ("UC", "TC") else s.code)
+    raise CompileFault("SN" if s.code in ("UC", "TC", "TR") else s.code)
 
 
 # The statements this module compiles (retro/basic/handlers.py gathers the tables).
