@@ -134,7 +134,7 @@ class ExprSizer:
         e = fold(e)
         t = self.etype(e)
         if isinstance(e, m.Num):
-            return 3                               # LXI H,n: converted when compiled
+            return self.lxi_h(e)                   # LXI H,n: converted when compiled
         if t in ("sng", "dbl"):
             if isinstance(e, m.Var):
                 self.mem_const(e, t)
@@ -156,6 +156,8 @@ class ExprSizer:
         if isinstance(e, m.Unary):
             if e.op == "-":                        # XRA A SUB L MOV L,A SBB H SUB L MOV H,A
                 return self.int_hl(e.operand) + 6
+            if isinstance(e.operand, m.Binary) and e.operand.op in _CMP:
+                return self.int_hl(e.operand)      # NOT 1=2 is the <> (l7_prec)
             return self.int_hl(e.operand) + 6      # NOT: MOV A,L CMA MOV L,A ...
         if isinstance(e, m.Binary):
             if e.op in ("+", "-") and isinstance(e.right, m.Num):
@@ -216,6 +218,15 @@ class ExprSizer:
                 return self.int_hl(a) + element + 4
             if e.op == ">":                        # MOV A,H ADD A JC; ORA L SUI 1 CMC SBB A ..
                 return self.int_hl(a) + 12
+        if self.etype(a) == self.etype(b) == "int" and isinstance(b, m.Num):
+            # l7_prec: = c, <> c: LXI D,-c DAD D MOV A,H ORA L SUI 01 (ADI FF) SBB A MOV
+            # H,A MOV L,A; < c, > c: LXI D,-c MOV A,H RAL JC .. DAD D DAD H [CMC] SBB A
+            # MOV H,A MOV L,A
+            if e.op in ("=", "<>"):
+                return self.int_hl(a) + 11
+            if e.op in ("<=", ">="):
+                self.guessed += 1
+            return self.int_hl(a) + (14 if e.op in (">", "<=") else 13)
         kind = "dbl" if "dbl" in (self.etype(a), self.etype(b)) else "sng"
         types = {self.etype(a), self.etype(b)}
         if "str" not in types and types != {"int"} and isinstance(b, m.Num) and not b.value:
@@ -540,6 +551,10 @@ def _pow2(v) -> int:
 _FOLD = {"+": lambda a, b: a + b, "-": lambda a, b: a - b, "*": lambda a, b: a * b,
          "/": lambda a, b: a / b}
 _ORDER = ["int", "sng", "dbl"]
+_LOGIC = {"AND", "OR", "XOR", "\\", "MOD"}
+_LOGIC_FOLD = {"AND": lambda a, b: a & b, "OR": lambda a, b: a | b,
+               "XOR": lambda a, b: a ^ b,
+               "\\": lambda a, b: int(a / b), "MOD": lambda a, b: a - b * int(a / b)}
 
 
 def fold(e):
@@ -553,6 +568,17 @@ def fold(e):
         a = fold(e.operand)
         if isinstance(a, m.Num) and a.kind == "int":
             return m.Num(~int(a.value), "int")
+    if isinstance(e, m.Binary) and e.op in _LOGIC:
+        # 255 AND 15 is LXI H,000F, 12.7 AND 3.6 one constant too (l7_bits); 7\2 and
+        # 6 MOD 4 as well (l7_prec); a relation of constants is not folded (l7_prec's
+        # 3>2>1 is code)
+        a, b = fold(e.left), fold(e.right)
+        if isinstance(a, m.Num) and isinstance(b, m.Num):
+            try:
+                return m.Num(_LOGIC_FOLD[e.op](round(a.value), round(b.value)), "int")
+            except (TypeError, ValueError, KeyError, ZeroDivisionError, OverflowError):
+                return e
+        return e
     if isinstance(e, m.Binary) and e.op in _FOLD:
         a, b = fold(e.left), fold(e.right)
         if isinstance(a, m.Num) and isinstance(b, m.Num):     # 1/3 too (b6_powneg's
