@@ -533,8 +533,11 @@ def _salvage_tokens(toks: list[Tok]) -> list:
         if t.type != "COLON":
             continue
         chunk = toks[start:i]
-        if chunk and chunk[-1].type in _OPERATORS:
-            code = "MO"          # MBASIC: an operator with nothing after it
+        if chunk and (chunk[-1].type in _OPERATORS or chunk[-1].type == "LPAR" or
+                      chunk[0].type == "FOR" and chunk[-1].type in ("TO", "STEP")):
+            # MBASIC: an operator with nothing after it, and so a FOR's TO or STEP or
+            # a ( at the end (l7_mo*; PRINT 5 TO is SN: x6_print_sn_in_loop)
+            code = "MO"
         if any(c.type == "ELSE" for c in chunk) and not any(c.type == "IF" for c in chunk):
             # MBASIC: an ELSE with no IF ends the statement and skips the rest of the
             # line, as REM does (measured: PRINT "a";"b";ELSE prints ab, tests/corpus/
@@ -546,6 +549,13 @@ def _salvage_tokens(toks: list[Tok]) -> list:
             except (LarkError, ValueError, ArithmeticError):
                 break
             return good + [m.Bad("EL", "" if head else "start")]
+        if chunk and chunk[0].type == "IF":
+            # the IF runs to the line's end: its branches hold the error (MBASIC meets
+            # it only in the branch it takes: l7_s1..s3)
+            branch = _salvage_if(toks[start:])
+            if branch is not None:
+                return good + [branch]
+            break
         if any(c.type in ("IF", "ELSE") for c in chunk):
             break
         if chunk and chunk[0].type == "FN":
@@ -578,6 +588,43 @@ def _salvage_tokens(toks: list[Tok]) -> list:
         if any(isinstance(s, m.Bad) and s.code == "TR" for s in good):
             return good          # only a TRON with more after it was bad
     return good + [m.Bad(code, "")]
+
+
+def _salvage_if(toks: list[Tok]):
+    """``IF cond THEN a [ELSE b]`` whose branches do not all parse: the IF with each
+    branch's statements salvaged (``_salvage_tokens``), so that MBASIC runs the branch
+    it takes up to its error and never looks at the other (measured: IF A=1 THEN PRINT
+    "YES": X=(1 prints YES then Syntax error; with A=0, or in the ELSE, nothing).
+    None when the condition is at fault or the line holds another IF."""
+    depth, then = 0, None
+    for i, t in enumerate(toks):
+        depth += (t.type == "LPAR") - (t.type == "RPAR")
+        if depth == 0 and t.type == "THEN":
+            then = i
+            break
+    rest = toks[then + 1:] if then is not None else []
+    if then is None or any(t.type == "IF" for t in rest):
+        return None
+    try:
+        stmt = _TRANSFORMER.transform(_lark().parse(toks[:then + 1]))[0]
+    except (LarkError, ValueError, ArithmeticError, IndexError):
+        return None
+    kinds = [t.type for t in rest]
+    cut = kinds.index("ELSE") if "ELSE" in kinds else len(rest)
+
+    def branch(part):
+        if len(part) == 1 and part[0].type == "LINENUM":
+            return int(part[0].value)
+        try:
+            return _TRANSFORMER.transform(_lark().parse(part))
+        except (LarkError, ValueError, ArithmeticError):
+            return _salvage_tokens(part)
+
+    if not rest[:cut]:
+        return None
+    stmt.then = branch(rest[:cut])
+    stmt.orelse = branch(rest[cut + 1:]) if cut < len(rest) else None
+    return stmt
 
 
 def _print_items_before(chunk: list[Tok]) -> list:

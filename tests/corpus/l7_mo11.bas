@@ -1,0 +1,3 @@
+10 PRINT "S";
+20 IF A= THEN 20
+30 PRINT "N"

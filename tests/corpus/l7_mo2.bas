@@ -1,0 +1,3 @@
+10 PRINT "S";
+20 FOR I=1 TO
+30 PRINT "N"

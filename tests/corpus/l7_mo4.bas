@@ -1,0 +1,3 @@
+10 PRINT "S";
+20 PRINT 1+
+30 PRINT "N"

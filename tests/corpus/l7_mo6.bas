@@ -1,0 +1,3 @@
+10 PRINT "S";
+20 X=(
+30 PRINT "N"

@@ -1,0 +1,2 @@
+10 FOR I=1 TO 2: PRINT I;: X=(1
+20 PRINT "NEXT"
