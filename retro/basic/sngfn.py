@@ -243,6 +243,25 @@ _SUB2 = sngcost._A_SUB - LINE2      # a subtract's glue, less its line
 _ZR2 = sngcost._A_ZERO_RIGHT - LINE2
 
 
+def _polyx(wn, we, wm, coeffs):
+    """POLYX: ``w * P(w*w)`` of a (sign, exponent, mantissa) ``w``, the square's left
+    operand w, the last multiply's P: (sign, exponent, mantissa, its T-states less LINE2
+    for each of the polynomial's 2k+2 operations), or None off the fast path."""
+    n2, e2, m2, c = _fmul(wn, we, wm, wn, we, wm)
+    if not _LO < e2 < _HI:
+        return None
+    p = _fast_poly(-ldexp(m2, e2 - 24) if n2 else ldexp(m2, e2 - 24), coeffs)
+    if p is None:
+        return None
+    pp = _split(p[0])
+    if pp is None:
+        return None
+    r = _fmul(pp[0], pp[1], pp[2], wn, we, wm)
+    if not _LO < r[1] < _HI:
+        return None
+    return r[0], r[1], r[2], c + p[1] - 2 * len(coeffs) * LINE2 + r[3]
+
+
 def _sin_fast(x: float, cos: bool = False):
     """The costed SIN (COS: of x + pi/2) of ``x`` in one pass: (value, T-states as
     fn_value_cost gives them), or None."""
@@ -295,21 +314,11 @@ def _sin_fast(x: float, cos: bool = False):
     t += g[3] + _SUB2
     wn = (not g[0]) if upper else g[0]
     we, wm = g[1], g[2]
-    # POLYX: w * P(w*w), the square's left operand w, the last multiply's P
-    n2, e2, m2, c = _fmul(wn, we, wm, wn, we, wm)
-    if not _LO < e2 < _HI:
+    r = _polyx(wn, we, wm, _SINCON)
+    if r is None:
         return None
-    p = _fast_poly(-ldexp(m2, e2 - 24) if n2 else ldexp(m2, e2 - 24), _SINCON)
-    if p is None:
-        return None
+    n_, e_, m_, c = r
     k = len(_SINCON) - 1
-    t += c + p[1] - (2 * k + 2) * LINE2
-    pp = _split(p[0])
-    if pp is None:
-        return None
-    n_, e_, m_, c = _fmul(pp[0], pp[1], pp[2], wn, we, wm)
-    if not _LO < e_ < _HI:
-        return None
     t += c
     value = ldexp(m_, e_ - 24)
     if n_:
@@ -432,22 +441,10 @@ def _atn_fast(x: float):
                 return None
     except errors.MathError:
         return None
-    # POLYX: x * P(x*x), the square's left operand x, the last multiply's P
-    wn, we, wm = xa
-    n2, e2, m2, c = _fmul(wn, we, wm, wn, we, wm)
-    if not _LO < e2 < _HI:
-        return None
-    p = _fast_poly(-ldexp(m2, e2 - 24) if n2 else ldexp(m2, e2 - 24), _ATNP)
-    if p is None:
+    r = _polyx(*xa, _ATNP)
+    if r is None:
         return None
     k = len(_ATNP) - 1
-    t += c + p[1] - (2 * k + 2) * LINE2
-    pp = _split(p[0])
-    if pp is None:
-        return None
-    r = _fmul(pp[0], pp[1], pp[2], wn, we, wm)
-    if not _LO < r[1] < _HI:
-        return None
     t += r[3]
     na += k
     nm += 2 + k
