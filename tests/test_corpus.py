@@ -158,8 +158,8 @@ ADDRESS_OFF = {
     "l7_h17": "line",  # ours -16 bytes (T(I)=I*1.5: the value kept by $STMA DB 81 while the
                        # element's address is made, $LTMA then; its temporary in the data)
     "l7_h4": "line",  # ours +12 bytes (READ V(I):T=T+V(I): PUSH H keeps V(I)'s address)
-    "l7_bits": "line",  # ours +48 bytes (255 AND 15 folded to LXI H,000F; FOR A%=-2's LXI H JMP)
-    "l7_menu": "line",  # ours +29 bytes (IF C<1 OR C>4 OR C<>INT(C): relations as values)
+    "l7_bits": "line",  # ours -2 bytes (A% AND B%, ... with A% kept in DE across the items)
+    "l7_menu": "line",  # ours +13 bytes (IF C<1 OR C>4 OR C<>INT(C): relations as values)
     "l7_e17": "line",  # ours +13 bytes (EXP(89)'s Overflow in PRINT EXP(88);EXP(89))
     "l7_e9": "line",  # ours -3 bytes (CHR$(256) after STRING$(3,B$);STRING$(2,65))
     "l7_usr1": "usr",  # ours -24 bytes (X=USR(5))

@@ -24,10 +24,18 @@ SPIN = """\
 """
 
 
+def _sigint_default():
+    # a shell's background job starts with SIGINT ignored, and so would the child (the
+    # suite run as `.ci/run &` then saw the ^C tests hang): the child gets ^C as a
+    # terminal's foreground program does
+    signal.signal(signal.SIGINT, signal.SIG_DFL)
+
+
 def _start(*args, stdin=subprocess.PIPE):
     env = dict(os.environ, PYTHONPATH=str(REPO))
     return subprocess.Popen([sys.executable, "-m", "retro.cli", *map(str, args)], stdin=stdin,
-                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, env=env, cwd=REPO)
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, env=env, cwd=REPO,
+                            preexec_fn=_sigint_default)
 
 
 def _read_until(proc, marker: bytes, timeout=120) -> bytes:
