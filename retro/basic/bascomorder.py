@@ -478,13 +478,23 @@ def _prod(units):
     return tree
 
 
-def _power_of_two(k: m.Num) -> bool:
-    v = k.value
-    if not v or v < 2:
-        return False
+def shift(v) -> int | None:
+    """n when ``v`` is +-2^n, n >= 1: BASCOM multiplies by such a constant with a shift
+    of the exponent ($FSLA DB n, its listings), not FMULT; else None.
+
+    >>> shift(2), shift(-8.0), shift(1), shift(2.5)
+    (1, 3, None, None)
+    """
+    if not v:
+        return None
     num, den = (v.numerator, v.denominator) if hasattr(v, "numerator") and not \
         isinstance(v, float) else float(v).as_integer_ratio()
-    return den == 1 and num & (num - 1) == 0
+    num = abs(num)
+    return num.bit_length() - 1 if den == 1 and num >= 2 and num & (num - 1) == 0 else None
+
+
+def _power_of_two(k: m.Num) -> bool:
+    return k.value > 0 and shift(k.value) is not None
 
 
 def _is_one(k: m.Num) -> bool:

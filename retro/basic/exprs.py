@@ -292,8 +292,7 @@ class ExprCompiler:
             if k.const is NOCONST or x.const is not NOCONST or x.type == "dbl":
                 continue
             v = ops.to_s(k.const)
-            num, den = abs(v).as_integer_ratio()
-            if den == 1 and num >= 2 and num & (num - 1) == 0:
+            if bascomorder.shift(v) is not None:
                 return Compiled(f"SSHL({self.convert(x, 'sng').code}, {v!r})", "sng")
         return None
 
