@@ -101,6 +101,7 @@ class ProgramCompiler:
         self.cina_line: list = [None, set()]  # BASCOM: a line's indexes converted (exprcost)
         self.site_trees: dict = {}          # BASCOM: a by-value cost term's tree (exprcost)
         self.site_sources: list[str] = []   # BASCOM: one-evaluation functions (exprsite)
+        self.call_sites: list[str] = []     # BASCOM: each CALL site made once (datastmts)
 
     # ---------------------------------------------------------------- names and types
     def resolve(self, name: str) -> tuple[str, str]:
@@ -258,6 +259,7 @@ class ProgramCompiler:
         source, where = self.em.source(globals_)
         source += statements.function_source(self)
         source += "".join(self.site_sources)
+        source += "".join(self.call_sites)
         compiled = CompiledProgram(source, where, self.scalars, self.arrays, self.constants,
                                    self.for_loops, self.data, self.calls, start,
                                    self.line_labels, self.functions, program.line_numbers(),

@@ -229,10 +229,18 @@ def _call(c, s: m.Call):
             backs.append(None)
     c.em.flush()
     tup = lambda items: "(" + "".join(f"{v}, " for v in items) + ")"   # noqa: E731
-    # MBASIC's CALL A jumps to the address A holds (0000H: CP/M's warm boot)
-    where = c.exprs.as_type(m.Var(s.name), "sng") if c.dialect == "mbasic" else "None"
-    c.em.emit(f"_r = CALL({s.name!r}, {tup(values)}, {tup(keys)}, {tuple(types)!r}, "
-              f"{c.current_line}, {where})")
+    if c.dialect == "bascom" and all(b is None or b[1] is None for b in backs):
+        # no array element: the site's keys are constants, so the run makes the call
+        # once for the site (SITE, runstmts._site) and each pass passes only the values
+        site = f"CS{len(c.call_sites)}_"
+        c.call_sites.append(f"{site} = SITE({site!r}, {s.name!r}, {tup(keys)}, "
+                            f"{tuple(types)!r}, {c.current_line})\n")
+        c.em.emit(f"_r = {site}({''.join(f'{v}, ' for v in values)})")
+    else:
+        # MBASIC's CALL A jumps to the address A holds (0000H: CP/M's warm boot)
+        where = c.exprs.as_type(m.Var(s.name), "sng") if c.dialect == "mbasic" else "None"
+        c.em.emit(f"_r = CALL({s.name!r}, {tup(values)}, {tup(keys)}, {tuple(types)!r}, "
+                  f"{c.current_line}, {where})")
     for i, back in enumerate(backs):
         if back is None:
             continue

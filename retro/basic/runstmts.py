@@ -510,6 +510,24 @@ class Statements:
             return run._call(name, values, keys, types, line, where)
         return call_
 
+    def _site(self, site: str, name: str, keys: tuple, types: tuple, line: int):
+        """``SITE``: BASCOM's CALL of plain variables and values at one site, made when
+        the program is loaded.  Its first pass asks the machine for the site's own call
+        (the arguments' addresses then given, in the order the CALLs first run, as
+        ``Machine.call`` gives them), which then takes the site's name: each later pass
+        is that one Python call (TEACH makes 51,106 CALLs)."""
+        machine, ns = self.machine, self.ns
+        if machine is None or name not in machine.routines:
+            return lambda *values: self._call(name, values, keys, types, line)
+
+        def first(*values):
+            try:
+                ns[site] = go = machine.site(name, keys, types, self, _fault)
+            except MachineFault as fault:     # as _call reports it
+                raise BasicError(fault.code) from None
+            return go(*values)
+        return first
+
     def _call(self, name: str, values: tuple, keys: tuple, types: tuple, line: int,
               where=None):
         if self.machine is None or not self.machine.has(name):
@@ -583,6 +601,11 @@ class Statements:
             seed = self._input(None, True, ("int",), 0)[0]
         self.rnd.randomize(ops.to_i(seed))
 
+
+
+def _fault(fault: MachineFault) -> BasicError:
+    """The machine's refusal inside a CALL, as BASIC reports it."""
+    return BasicError(fault.code)
 
 
 def _address(x, dialect: str) -> int:

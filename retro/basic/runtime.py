@@ -133,6 +133,7 @@ class Run(Statements):
             F_LPOS=lambda _x=0: 1,
             WHILEAT_=self._while_at, WENDAT_=self._wend_at,
             ONK=self._onk, FORPUSH=self._forpush, NEXTSLOW=self._nextslow, CALL=self._caller(),
+            SITE=self._site,
             OUTP=self._out, POKE_=self._poke, RANDOMIZE_=self._randomize, RND=self.rnd.rnd,
             F_PEEK=self._peek, F_INP=self._inp, F_POS=lambda _x=0: console.pos(),
             # FRE: no BASIC heap to measure; the figure BASCOM printed as "Bytes Free"

@@ -349,11 +349,17 @@ class Adc08HLE:
 
     _costs = None      # (T-states to the end of the IN, after it): the path, summed once
 
-    def ADC08(self, p: Path, mem, hl, de, bc) -> None:
+    def costs(self) -> tuple[int, int]:
         costs = self._costs
         if costs is None:
             costs = Adc08HLE._costs = (_total(("MOV A,M", "ADI 18H", "STA INOP", "IN 0")),
                                        _total(("STAX D", "RET")))
+        return costs
+
+    def ADC08(self, p: Path, mem, hl, de, bc) -> None:
+        costs = self._costs
+        if costs is None:
+            costs = self.costs()
         channel = mem[hl]
         t = p.t + costs[0]                      # MOV A,M / ADI 18H / STA INOP / IN 0
         mem[de] = p.bus.read((channel + ADC_BASE) & 0xFF, p.t0 + t)   # STAX D: the low byte

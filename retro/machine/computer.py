@@ -14,6 +14,7 @@ from pathlib import Path as FilePath
 
 from ..hardware import ADC_BASE, DEFAULT_CLOCK_HZ, PIO_BASE
 from ..numbers.values import SIZE, from_bytes, to_bytes, to_i
+from . import sites
 from .adc import D7A, ConstantSource
 from .axes_hle import Adc08HLE, AxesHLE, Path, WarmBootRequest
 from .bus import IOBus
@@ -48,8 +49,10 @@ class Machine:
         self._sites: dict = {}                     # CALL arguments' addresses, per call site
         self._next = VARIABLES
         self._page_zero = False          # CP/M's page zero, put there when first read
+        self._hle = None
         if kind == "hle":
             axes, adc = AxesHLE(), Adc08HLE()
+            self._hle = {"AXIS": axes, "ADC08": adc}
             self.routines = {name: getattr(axes, name)
                              for name in ("AXIS", "PORTS", "CLRALL", "ENABLE")}
             self.routines["ADC08"] = adc.ADC08
@@ -119,6 +122,22 @@ class Machine:
         plan = (site, *regs, pair)
         self._sites[keys, types] = plan
         return plan
+
+    def site(self, name: str, keys: tuple, types: tuple, run, fault):
+        """One CALL site's own call, a function of its values (retro/machine/sites.py):
+        what ``call(name, values, keys, types, run)`` does, its plan made now (so the
+        arguments' addresses are given when the site first runs).  ``fault`` turns a
+        MachineFault raised inside a later call into the caller's error."""
+        plan = self._sites.get((keys, types))
+        if plan is None:
+            plan = self._site(keys, types, run)
+        slow = sites.general(self, name, keys, types, run, fault)
+        pair = plan[4]
+        if self._hle is not None and pair is not None and pair[0] != pair[1] and \
+                name in ("AXIS", "ADC08"):
+            make = sites.axis if name == "AXIS" else sites.adc08
+            return make(self, self._hle[name], *pair, slow)
+        return slow
 
     def call(self, name: str, values: tuple, keys: tuple, types: tuple, run) -> tuple:
         mem = self.memory
