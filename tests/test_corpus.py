@@ -86,18 +86,20 @@ KNOWN = {
                           "MBASIC's program text",
     ("m7_pu3", "mbasic"): "PRINT USING \"\" prints 256 bytes of MBASIC's memory "
                           "before its trapped error (see m7_pu1)",
-    ("m7_peekpoke2", "bascom"): "VARPTR of a BASCOM variable is its address in the "
-                                "compiled program's data, whose layout is not "
-                                "modelled (16428 real, 24593 retro)",
+    ("a8_vp_kinds", "mbasic"): "MBASIC's VARPTR: its variables' real addresses (after "
+                               "the program's text, in the order the run makes them) "
+                               "are not modelled; retro gives its own (24576 on)",
+    ("a8_deffn_vp", "mbasic"): "MBASIC's VARPTR: see a8_vp_kinds",
+    ("a8_autodim_vp", "mbasic"): "MBASIC's VARPTR: see a8_vp_kinds",
     ("m7_troff2", "bascom"): "without /D BASCOM compiles TRON and TROFF to nothing, "
                              "and IF I=2 THEN TRON ELSE TROFF then makes a program "
                              "that prints nothing and ends at once (56,427 T-states "
                              "in all); not modelled",
-    ("m7_errlist", "bascom"): "A(6), A(7) past DIM A(5) in unchecked code are the "
-                              "variables BASCOM lays out after the array (A(7)=100 "
-                              "sets the FOR's I: the loop ends at once); retro keeps "
-                              "such elements aside (arrays.py), not modelling the "
-                              "compiled program's data layout",
+    ("m7_errlist", "bascom"): "A(7)=100 past DIM A(5) sets the FOR's I, as the real "
+                              "program's data area has it (datalayout.py), but then "
+                              "PRINT I;A(I) reads A(100), 400 bytes on: the compiled "
+                              "code's own bytes (2.80488E-09), which retro does not "
+                              "hold (it prints 0)",
     ("m6_bubbles", "bascom"): "BASCOM's string space 84 bytes smaller than retro's "
                               "(FRE(\"\") 37672 real): line 40's IF N$(I)>N$(I+1) THEN "
                               "SWAP N$(I),N$(I+1) is 78 bytes real, 59 modelled (the "

@@ -3,7 +3,9 @@
 MBASIC checks every subscript (``Subscript out of range``).  Code compiled by BASCOM
 without /D does not: an element past the end is memory the real program would have
 overwritten; we keep such elements aside so that the run goes on as it did, without
-letting them alias other variables (documented difference).
+letting them alias other variables, unless the run has the compiled program's data
+area (``dataview.py``, set as ``outside``): then the element is the bytes BASCOM laid
+out there, the variables after the array (tests/corpus/m7_errlist).
 """
 
 from __future__ import annotations
@@ -22,7 +24,7 @@ MEMORY = {"free": 29763, "used": 0}
 
 class BasicArray:
     __slots__ = ("name", "type", "bounds", "data", "zero", "checked", "stray", "strides", "lo",
-                 "nbytes", "common")
+                 "nbytes", "common", "outside")
 
     def __init__(self, name: str, type_: str, zero, checked):
         self.name = name
@@ -36,6 +38,7 @@ class BasicArray:
         self.lo = 0                  # OPTION BASE: the lowest subscript
         self.nbytes = 0
         self.common = False          # BASCOM: came through a CHAIN's COMMON, DIMmed
+        self.outside = None          # BASCOM: the data area (dataview.DataView)
 
     def dim(self, bounds: tuple[int, ...]) -> None:
         if self.common and bounds == self.bounds:
@@ -100,6 +103,27 @@ class BasicArray:
             flat += s * k
         return flat
 
+    def _offset(self, subs: tuple[int, ...]) -> int:
+        """The element's place in memory, in elements from the array's first (first
+        subscript fastest), whatever the bounds."""
+        offset, size = 0, 1
+        for s, b in zip(subs, self.bounds):
+            offset += (s - self.lo) * size
+            size *= b + 1 - self.lo
+        return offset
+
+    def memory_index(self, j: int) -> int | None:
+        """The index in ``data`` of the element ``j`` elements from the first in
+        memory; None outside the array."""
+        if self.bounds is None or not 0 <= j < len(self.data):
+            return None
+        flat = 0
+        for b, k in zip(self.bounds, self.strides):
+            n = b + 1 - self.lo
+            flat += (j % n + self.lo) * k
+            j //= n
+        return flat
+
     def _alias(self, subs: tuple[int, ...]) -> int | None:
         """Unchecked code's element for subscripts out of their bounds: BASCOM lays an
         array out first subscript fastest, so an offset still inside the array is the
@@ -146,12 +170,25 @@ class BasicArray:
     def get(self, subs: tuple[int, ...]):
         k = self._flat(subs)
         if k is None:
+            if self.outside is not None:
+                try:
+                    return self.outside.element("a" + self.name, self._offset(subs),
+                                                self.type)
+                except KeyError:
+                    pass
             return self.stray.get(subs, self.zero)
         return self.data[k]
 
     def set(self, subs: tuple[int, ...], value) -> None:
         k = self._flat(subs)
         if k is None:
+            if self.outside is not None:
+                try:
+                    self.outside.element("a" + self.name, self._offset(subs), self.type,
+                                         value, store=True)
+                    return
+                except KeyError:
+                    pass
             self.stray[subs] = value
         else:
             self.data[k] = value

@@ -560,4 +560,5 @@ def layout(program: m.Program, data_bytes: int, switches=frozenset(),
     start = ORIGIN + data
     end = start + code
     return {"data": data, "start": start, "main_end": start + n, "code": code, "end": end,
-            "strings": end - TAIL + TAIL_KEPT, "guessed": sz.guessed}
+            "strings": end - TAIL + TAIL_KEPT, "guessed": sz.guessed,
+            "fac_temps": sz.fac_temps, "int_temps": sz.int_temps}

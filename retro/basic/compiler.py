@@ -282,6 +282,7 @@ class ProgramCompiler:
             # the memory the linked program takes (retro/basic/codesize.py)
             # ... and where the runtime's error messages say each line's errors happen
             compiled.layout = layout_with_errors(program, data, self.switches)
+            compiled.layout.update(_data_area(program, compiled.layout))
             compiled.startup = bascom_startup(program, compiled.layout)
             compiled.static_dims = self.static_dims
         return compiled
@@ -298,6 +299,26 @@ class ProgramCompiler:
         else:
             self.em.flush()
             self.em.emit(f"ERR({code!r})")
+
+
+def _data_area(program: m.Program, lay: dict) -> dict:
+    """Where BASCOM put each variable (datalayout.py), as plain data for the run
+    (dataview.py) and the cache: ``items`` (address, bytes, python name, type, kind),
+    ``vars`` and ``arrays`` (python name -> address)."""
+    from .datalayout import bascom_data
+    data = bascom_data(program, lay.get("fac_temps", 0), lay.get("int_temps", 0))
+    items, vars_, arrays_ = [], {}, {}
+    for it in data.items:
+        py = ""
+        if it.kind in ("var", "array"):
+            base, t = it.key
+            py = ("v" if it.kind == "var" else "a") + \
+                f"{TYPE_TAG[t]}_{base.replace('.', '_dot_')}"
+            (vars_ if it.kind == "var" else arrays_)[py] = it.addr
+        elif it.kind == "for":               # the run keeps it as loops.py names it
+            py = f"F{it.part[0]}_{it.part[1]}"
+        items.append((it.addr, it.size, py, it.type, it.kind))
+    return {"items": items, "vars": vars_, "arrays": arrays_}
 
 
 def _literals(program: m.Program, data) -> frozenset:

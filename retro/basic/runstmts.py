@@ -164,10 +164,26 @@ class Statements:
     def _usr(self, _x):
         raise BasicError("FC")         # no DEF USR routine: USR is an illegal call
 
-    def _varptr(self, name, type_: str, _value=None) -> int:
+    def _varptr(self, name, type_: str, _value=None, subs=None) -> int:
         """VARPTR(v): the variable's address in the machine's memory; its bytes are
         kept in step with the variable for PEEK and POKE."""
         from ..numbers.values import SIZE, to_bytes
+        view = self.dataview
+        if view is not None:
+            # BASCOM: where its compiler put the variable (datalayout.py); PEEK and
+            # POKE there read and write it (dataview.py)
+            if subs is not None:
+                addr = self.compiled.layout["arrays"].get(name)
+                arr = self.ns.get(name)
+                if addr is None or arr is None:
+                    raise BasicError("FC")
+                if arr.bounds is None:
+                    arr.get(subs)                  # DIMmed 10 at its first use
+                addr += arr._offset(subs) * SIZE[type_]
+            else:
+                addr = self.compiled.layout["vars"].get(name)
+            if addr is not None:
+                return addr if addr < 32768 else addr - 65536
         if self.machine is None or name is None:
             raise BasicError("FC")
         if self.dialect == "mbasic" and name not in self.ns.get("MADE_", (name,)):
@@ -571,6 +587,8 @@ class Statements:
 
     def _peek(self, addr) -> int:
         addr = _address(addr, self.dialect)
+        if self.dataview is not None and self.dataview.holds(addr):
+            return self.dataview.read(addr)[0]
         if self.machine is None:
             return 0
         pin = self._pinned_at(addr) if self.pinned else None
@@ -584,6 +602,9 @@ class Statements:
         addr = _address(addr, self.dialect)
         if not 0 <= value <= 255:
             raise BasicError("FC")
+        if self.dataview is not None and self.dataview.holds(addr):
+            self.dataview.write(addr, bytes((value,)))
+            return
         if self.machine is not None:
             self.machine.poke(addr, value)
             pin = self._pinned_at(addr) if self.pinned else None

@@ -214,6 +214,15 @@ class Run(Statements):
             ns[py] = BasicArray(key, type_, ZERO[type_], checked)
         for key, bounds in compiled.static_dims.items():   # BASCOM's, made at compile time
             ns["a" + key].lay_out(bounds)
+        self.dataview = None
+        if dialect == "bascom" and (compiled.layout or {}).get("items"):
+            # the compiled program's data area (dataview.py): VARPTR, PEEK, POKE, and
+            # unchecked code's elements past their array's end
+            from .dataview import DataView
+            self.dataview = DataView(compiled.layout["items"], ns)
+            if not checked:
+                for py in compiled.arrays:
+                    ns[py].outside = self.dataview
         for entry in compiled.for_loops.values():
             if "key" in entry:
                 ns[entry["id"]] = ForState(entry["key"], entry["var"], entry["lim"],
