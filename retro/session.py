@@ -364,7 +364,7 @@ def _compile_listing(program, exc: basic.CompileError) -> list[str]:
         # an error BASCOM finds after the last line (a FOR or WHILE left open) has none
         out.append(f"{line:5d} {text.get(line, '')}" if line is not None else "")
         out.append(f"      ^ {code} {BASCOM_COMPILE.get(code, '')}")
-    for target in sorted(set(undefined)):
+    for target in dict.fromkeys(undefined):    # in the order first referred to
         out.append(f"Line {target:05d} is undefined")
     out.append(f"{exc.fatal:05d} Fatal Error(s)")
     return out

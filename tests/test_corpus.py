@@ -86,15 +86,16 @@ KNOWN = {
                           "MBASIC's program text",
     ("m7_pu3", "mbasic"): "PRINT USING \"\" prints 256 bytes of MBASIC's memory "
                           "before its trapped error (see m7_pu1)",
+    ("b8_rt_nodim", "bascom"): "A(11) past A's implicit DIM of 10 in unchecked code "
+                               "is the variable BASCOM lays out after the array: "
+                               "A(11)=121 sets the FOR's I (the real prints 121 and "
+                               "A(121)'s 0, and the loop ends); as m7_errlist, the "
+                               "compiled program's data layout is not modelled",
     ("a8_vp_kinds", "mbasic"): "MBASIC's VARPTR: its variables' real addresses (after "
                                "the program's text, in the order the run makes them) "
                                "are not modelled; retro gives its own (24576 on)",
     ("a8_deffn_vp", "mbasic"): "MBASIC's VARPTR: see a8_vp_kinds",
     ("a8_autodim_vp", "mbasic"): "MBASIC's VARPTR: see a8_vp_kinds",
-    ("m7_troff2", "bascom"): "without /D BASCOM compiles TRON and TROFF to nothing, "
-                             "and IF I=2 THEN TRON ELSE TROFF then makes a program "
-                             "that prints nothing and ends at once (56,427 T-states "
-                             "in all); not modelled",
     ("m7_errlist", "bascom"): "A(7)=100 past DIM A(5) sets the FOR's I, as the real "
                               "program's data area has it (datalayout.py), but then "
                               "PRINT I;A(I) reads A(100), 400 bytes on: the compiled "
@@ -203,6 +204,7 @@ ADDRESS_OFF = {
     "x7_rnd_write_crlf": "file",  # ours -24 bytes (PRINT # after WRITE # filled it)
     "x7_rnd_input_nums": "file",  # ours -25 bytes (INPUT # past a random record)
     "x7_data_restore_lines": "line",  # ours -2 bytes (READ of a string as a number)
+    "b8_bitmask": "pow",  # ours +2 bytes (M%=2^B%'s Overflow at B%=15)
     "x7_rnd_customer_update": "file",  # ours +2 bytes (WRITE # after INPUT # read all)
 }
 
@@ -211,6 +213,9 @@ ADDRESS_OFF = {
 # provides): retro's status 4 (README).  A BASCOM program's END is a jump there too, so
 # its stripped output cannot tell; the list says it.
 WARM_BOOTS = {"call_zero", "call_args_unlinked"}
+# BASCOM only: an IF whose THEN or ELSE holds a statement the compiler ignores with SI
+# (TRON, TROFF without /D, ERASE) jumps to a label it lost, 0000H (statements._if)
+BASCOM_WARM_BOOTS = {"m7_troff2"}
 # Cases whose typed input holds a ^C: the run ends as interrupted, status 130 (README)
 INTERRUPTED = {"b7_ctrlc_e"}
 
@@ -267,7 +272,8 @@ def test_case(case, dialect, tmp_path, capsys, request):
         # the runtime error's address too: a new case whose address the model gets
         # wrong goes into ADDRESS_OFF, with why
         assert out == expected, "the 'at address' differs (see ADDRESS_OFF)"
-    assert status == (4 if case in WARM_BOOTS else 130 if case in INTERRUPTED
+    warm = case in WARM_BOOTS or (dialect == "bascom" and case in BASCOM_WARM_BOOTS)
+    assert status == (4 if warm else 130 if case in INTERRUPTED
                       else expected_status(expected, dialect)), err
 
 

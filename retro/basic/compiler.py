@@ -83,6 +83,7 @@ class ProgramCompiler:
         self.track_made = dialect == "mbasic" and any(
             "FRE" in ln.text.upper() or "VARPTR" in ln.text.upper() for ln in program.lines)
         self.stmt_entries: list[tuple[int, int]] = []
+        self.lost_labels = (False, False)    # statements._if: BASCOM lost an IF label
         self.option_base = 0
         self.handlers = HANDLERS                   # model class -> handler (handlers.py)
         self.loop_info = loops.match_loops(program)  # FOR/NEXT and WHILE/WEND pairs

@@ -544,6 +544,12 @@ class Statements:
             return go(*values)
         return first
 
+    def _jump_zero(self, line: int):
+        """BASCOM's jump to an IF's label its compiler lost (an SI statement in the
+        branch, statements._if): L80 left it 0000H, CP/M's warm boot."""
+        raise WarmBoot(f"the IF in line {line} jumps to a label BASCOM lost after a "
+                       "statement it ignores (SI): 0000H, CP/M's warm boot")
+
     def _call(self, name: str, values: tuple, keys: tuple, types: tuple, line: int,
               where=None):
         if self.machine is None or not self.machine.has(name):

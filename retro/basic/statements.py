@@ -419,11 +419,31 @@ def _needs_labels(c, stmts) -> bool:
     return False
 
 
+def _ignored(c, branch) -> bool:
+    """Does a branch hold a statement BASCOM ignores with the warning SI (TRON, TROFF
+    or TRON=1 without /D, ERASE)?"""
+    if c.dialect != "bascom" or not isinstance(branch, list):
+        return False
+    for s in branch:
+        if isinstance(s, m.Erase) or (isinstance(s, (m.Trace, m.Bad)) and "D" not in
+                                      c.switches and (isinstance(s, m.Trace)
+                                                      or s.code == "TR")):
+            return True
+        if isinstance(s, m.If) and (_ignored(c, s.then) or _ignored(c, s.orelse)):
+            return True
+    return False
+
+
 def _if(c, s: m.If):
     if not bascomcost.charge_if(c, s, expr_cost):   # BASCOM's shapes to the T-state
         charge(c, "IF", s.cond)
     cond = guarded(c, _truth(c, s.cond), "_c")
     line = c.line_obj
+    # BASCOM's SI drops the IF's label still to be placed: the ELSE's (or the line
+    # end's) after one in the THEN, the one past the ELSE after one in the ELSE, so a
+    # jump there is to 0000H, CP/M's warm boot (measured: tests/corpus/b8_tron_*,
+    # b8_erase_then, m7_troff2)
+    c.lost_labels = (_ignored(c, s.then), _ignored(c, s.orelse))
     branches = [b for b in (s.then, s.orelse) if isinstance(b, list)]
     # under ON ERROR each statement of a branch needs its own block (RESUME NEXT)
     if not c.traps and not any(_needs_labels(c, b) for b in branches):
@@ -446,12 +466,26 @@ def _branch(c, branch, line) -> None:
         compile_statements(c, branch, line, in_branch=True)
 
 
+def _lost(c, which: int, line) -> None:
+    """The jump to a label BASCOM lost (_if): to 0000H."""
+    if c.lost_labels[which] and c.em.reachable:
+        c.em.flush()
+        c.em.emit(f"JMP0_({line.number})")
+        c.em.reachable = False
+
+
 def _if_nested(c, s, cond, line):
+    lost = c.lost_labels
     c.em.open(f"if {cond}:")
     _branch(c, s.then, line)
-    c.em.close()
+    c.lost_labels = lost
     if s.orelse is not None:
+        _lost(c, 1, line)
+    c.em.close()
+    if s.orelse is not None or lost[0]:
         c.em.open("else:")
+        c.em.reachable = True
+        _lost(c, 0, line)
         _branch(c, s.orelse, line)
         c.em.close()
     c.em.reachable = True
@@ -459,10 +493,14 @@ def _if_nested(c, s, cond, line):
 
 def _if_labels(c, s, cond, line):
     em = c.em
+    lost = c.lost_labels
     else_label = em.new_label()
     em.flush()
     em.emit(f"if not {cond}: return {else_label}")
     _branch(c, s.then, line)
+    c.lost_labels = lost
+    if s.orelse is not None:
+        _lost(c, 1, line)
     if c.traps and em.reachable and not (c.dialect == "bascom"
                                          and isinstance(s.orelse, list) and s.orelse):
         # the jump past the ELSE is where RESUME NEXT goes after the THEN's last
@@ -479,6 +517,7 @@ def _if_labels(c, s, cond, line):
         em.emit(f"{END}()")
         em.reachable = False
     em.place(else_label)
+    _lost(c, 0, line)
     if s.orelse is not None:
         _branch(c, s.orelse, line)
 
