@@ -89,8 +89,8 @@ KNOWN = {
     ("b8_rt_nodim", "bascom"): "A(11) past A's implicit DIM of 10 in unchecked code "
                                "is the variable BASCOM lays out after the array: "
                                "A(11)=121 sets the FOR's I (the real prints 121 and "
-                               "A(121)'s 0, and the loop ends); as m7_errlist, the "
-                               "compiled program's data layout is not modelled",
+                               "A(121)'s 0, and the loop ends); for an array "
+                               "DIMmed by its use retro keeps such elements aside",
     ("a8_vp_kinds", "mbasic"): "MBASIC's VARPTR: its variables' real addresses (after "
                                "the program's text, in the order the run makes them) "
                                "are not modelled; retro gives its own (24576 on)",
