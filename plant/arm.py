@@ -16,9 +16,10 @@ so reading the arm never changes its motion.
 from __future__ import annotations
 
 import math
+from math import acos
 
 from .config import Config, load_config
-from .hydraulics import Axis, mean_rate, theta_of_x, x_of_theta
+from .hydraulics import INF, Axis, c_after, mean_rate, x_of_theta
 from .noise import PotNoise, streams
 from .sensors import LSB, Accelerometer, G, Integrators, Pot, reach, region_of_volts
 
@@ -177,13 +178,34 @@ class Arm:
         self.t_last = t
         p = self.pend[channel]
         ax = self.axes[channel]
-        ax.run(p, t)
         if p:
+            ax.run(p, t)
             p.clear()
+        else:
+            # Axis.run's step for no command and no event before t, written out (the
+            # same expressions): most pot reads are only that
+            v = ax.v
+            if v > 0.0:
+                ts = ax.ta + (ax.x_max - ax.xa) / v
+            elif v < 0.0:
+                ts = ax.ta + (ax.x_min - ax.xa) / v
+            else:
+                ts = INF
+            if ts > t and ax.t_flow > t:
+                if t > ax.t:
+                    ax.x = ax.xa + v * (t - ax.ta)
+                    if not ax.ideal:
+                        ax.c = c_after(ax.c, ax.g, t - ax.t, ax.r_open, ax.r_close, ax.r_rev)
+                    ax.t = t
+            else:
+                ax.run(p, t)
         if len(ax.knots) > QUEUE_LIMIT:
             self._axis_to(channel, t)                  # bounds the memory, moves nothing
         pot = self.pots[channel]
-        v = pot.sense * pot.gain * (theta_of_x(ax.A, ax.B, ax.x) - pot.theta_mid)
+        A, B, x = ax.A, ax.B, ax.x                     # theta_of_x, written out
+        v = (A * A + B * B - x * x) / (2.0 * A * B)
+        v = v if v < 1.0 else 1.0
+        v = pot.sense * pot.gain * (acos(v if v > -1.0 else -1.0) - pot.theta_mid)
         if self.pot_noise:
             draws = self._pot_draws[channel]
             if not draws:                  # the next batch, popped from the end in order

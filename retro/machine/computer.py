@@ -14,7 +14,6 @@ from pathlib import Path as FilePath
 
 from ..hardware import ADC_BASE, DEFAULT_CLOCK_HZ, PIO_BASE
 from ..numbers.values import SIZE, from_bytes, to_bytes, to_i
-from . import sites
 from .adc import D7A, ConstantSource
 from .axes_hle import Adc08HLE, AxesHLE, Path, WarmBootRequest
 from .bus import IOBus
@@ -128,6 +127,8 @@ class Machine:
         what ``call(name, values, keys, types, run)`` does, its plan made now (so the
         arguments' addresses are given when the site first runs).  ``fault`` turns a
         MachineFault raised inside a later call into the caller's error."""
+        from . import sites
+
         plan = self._sites.get((keys, types))
         if plan is None:
             plan = self._site(keys, types, run)

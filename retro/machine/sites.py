@@ -13,7 +13,11 @@ the same bytes in memory, the same bus accesses at the same T-states, the same c
 from __future__ import annotations
 
 from ..hardware import ADC_BASE
+from ..hardware import ADC_CHANNELS as CHANNELS
+from ..hardware import ADC_FULL_SCALE as FULL
+from ..hardware import ADC_STEPS as STEPS
 from ..numbers.values import to_i
+from .bus import Event, _new
 from .clock import KEY
 from .errors import MachineFault
 
@@ -33,9 +37,12 @@ def general(machine, name: str, keys: tuple, types: tuple, run, fault):
 def adc08(machine, adc, a: int, b: int, slow):
     """ADC08(channel%, value%): Adc08HLE.ADC08 on the two variables' bytes at ``a`` and
     ``b`` (HL and DE): the channel's low byte picks the port; the byte read is the low
-    byte of the value, whose high byte stays."""
+    byte of the value, whose high byte stays.  The IN is ``IOBus.read`` written out,
+    and for the A/D board ``D7A.read`` and ``volts_to_byte`` too (the same expressions,
+    in the same order)."""
     mem, bus, cell = machine.memory, machine.bus, machine.clock._cell
-    read = bus.read
+    hooks, devices, events, listeners = bus.before, bus.devices, bus.events, bus.listeners
+    board, clock = machine.adc, machine.clock
     before, after = adc.costs()          # T-states to the end of the IN, after it
 
     def go(x, y):
@@ -48,7 +55,29 @@ def adc08(machine, adc, a: int, b: int, slow):
         mem[b] = y & 0xFF
         mem[b + 1] = (y >> 8) & 0xFF
         t0 = cell[KEY]
-        mem[b] = read((mem[a] + ADC_BASE) & 0xFF, t0 + before)
+        t = t0 + before
+        port = (mem[a] + ADC_BASE) & 0xFF
+        for hook in hooks:
+            hook(t)
+        dev = devices.get(port)
+        if dev is board:
+            channel = port - ADC_BASE
+            if channel in CHANNELS:           # volts_to_byte, written out
+                value = round(board.source.voltage(channel, t / clock.hz) * STEPS / FULL)
+                if value < -STEPS:
+                    value = -STEPS
+                elif value > STEPS - 1:
+                    value = STEPS - 1
+                value &= 0xFF
+            else:
+                value = 0x00
+        else:
+            value = dev.read(port, t) if dev is not None else 0xFF   # an open bus
+        ev = _new(Event, (t, "IN", port, value))
+        events.append(ev)
+        for fn in listeners:
+            fn(ev)
+        mem[b] = value
         cell[KEY] = t0 + before + after
         x, y = mem[a] | mem[a + 1] << 8, mem[b] | mem[b + 1] << 8
         return (x - 0x10000 if x & 0x8000 else x, y - 0x10000 if y & 0x8000 else y)
