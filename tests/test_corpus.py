@@ -167,11 +167,8 @@ ADDRESS_OFF = {
     "l7_e9": "line",  # ours -3 bytes (CHR$(256) after STRING$(3,B$);STRING$(2,65))
     "l7_usr1": "usr",  # ours -24 bytes (X=USR(5))
     "b7_using3": "line",  # ours +6 bytes (PRINT USING of a string into a # field)
-    "b7_read": "line",  # ours -2 bytes (READ of a quoted string into a number)
     "b7_errtxt5n": "line",  # ours +5 bytes (Y=LOG(X-10) of 0, no /E)
     "b6_intdivs": "line",  # ours +26 bytes (A%\B% by zero after C\D, C MOD D)
-    "x6_checkbook": "file",  # ours +6 bytes
-    "x6_using_sales": "line",  # ours +6 bytes (PRINT USING's code)
     "b6_powint": "pow",  # ours +46 bytes
     "b6_mathbits": "line",  # ours -10 bytes
     "m6_sci": "line",  # ours +3 bytes (EXP's overflow)
@@ -183,7 +180,6 @@ ADDRESS_OFF = {
     "m6_convmix": "pow",  # ours +95 bytes
     "m6_fre": "line",  # ours -4 bytes
     "m6_powers": "pow",  # ours +2 bytes
-    "m6_readdata": "line",  # ours -2 bytes
     "mid_assign2": "line",  # ours -16 bytes
     "mks_cvs_roundtrip": "conv",  # ours +39 bytes
     "nb_runtime_tm": "conv",  # ours -3 bytes
@@ -194,16 +190,12 @@ ADDRESS_OFF = {
     "string_space_out": "line",  # ours -25 bytes
     "usr_call": "usr",  # ours -19 bytes
     "x6_width_lprint_small": "line",  # ours -12 bytes (WIDTH LPRINT's code)
-    "m7_readrest": "line",  # ours +16 bytes (RESTORE 100, READ past the DATA)
     "m7_datecalc": "deffn",  # ours +2 bytes (Overflow inside a DEF FN)
     "m7_fnstr": "deffn",  # ours +4 bytes (STRING$ of a negative count in a DEF FN)
-    "m7_strnum": "conv",  # ours -6 bytes (STR$/VAL, 3.4E38)
     "m7_pu1": "line",  # ours +6 bytes (PRINT USING "")
-    "x7_rnd_numbers": "conv",  # ours +10 bytes (READ of 3.402823E38: Overflow)
     "x7_rnd_print_overflow": "file",  # ours -6 bytes (PRINT # past a random record)
     "x7_rnd_write_crlf": "file",  # ours -24 bytes (PRINT # after WRITE # filled it)
     "x7_rnd_input_nums": "file",  # ours -25 bytes (INPUT # past a random record)
-    "x7_data_restore_lines": "line",  # ours -2 bytes (READ of a string as a number)
     "b8_bitmask": "pow",  # ours +2 bytes (M%=2^B%'s Overflow at B%=15)
     "x7_rnd_customer_update": "file",  # ours +2 bytes (WRITE # after INPUT # read all)
 }

@@ -153,14 +153,16 @@ class Sizer(FileSizer, ExprSizer):
     def s_Read(self, s: m.Read) -> int:
         self.libs.add("READ")
         n = 0
+        self.read_ends = []                # each item's CALL's return (erraddr.py)
         for t in s.targets:                # LXI H,X! CALL $REAA
             n += (3 if self.is_mem(t) else self.address(t)) + 3
+            self.read_ends.append(n)
         return n
 
     def s_Restore(self, s) -> int:
         self.libs.add("READ")
-        self.guessed += 1
-        return 3
+        # CALL $RSTA; RESTORE 80: CALL $RSTB DW L00080 (b7_read's listing)
+        return 3 if s.target is None else 5
     def s_Dim(self, s):
         for name, _ in s.arrays:
             self.dimmed.add(name.upper())

@@ -127,10 +127,24 @@ def _erase(c, s: m.Erase):
 
 
 def _read(c, s: m.Read):
-    for t in s.targets:
+    # BASCOM: which of the line's READ items stops is where its runtime call returns
+    # (erraddr.py's "SN#k"); counted over the line's own READ statements
+    first = None
+    if c.dialect == "bascom" and c.line_obj is not None:
+        first = 0
+        for x in c.line_obj.statements:
+            if x is s:
+                break
+            if isinstance(x, m.Read):
+                first += len(x.targets)
+        else:
+            first = None            # a READ inside an IF's branch: the line's own site
+    for k, t in enumerate(s.targets):
         charge(c, "READ")
         type_ = c.resolve(t.name)[1]
-        assign(c, t, lambda _t, type_=type_: f"READ({type_!r})", c.current_line)
+        site = "" if first is None else f", {first + k}"
+        assign(c, t, lambda _t, type_=type_, site=site: f"READ({type_!r}{site})",
+               c.current_line)
 
 
 def _restore(c, s: m.Restore):

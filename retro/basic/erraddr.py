@@ -311,6 +311,7 @@ def layout_with_errors(program: m.Program, data_bytes: int, switches=frozenset()
 
     def each_line(sz, ln) -> int:
         table: dict = {}
+        reads = [0]                 # the line's READ items so far (datastmts._read)
 
         def after(s, at, n):
             try:
@@ -329,6 +330,11 @@ def layout_with_errors(program: m.Program, data_bytes: int, switches=frozenset()
                 body.pop("", None)
                 rec.fn_sites[s.name.upper()] = {k: pos[0] + v for k, v in body.items()}
             _statement_sites(rec, at, table)
+            if isinstance(s, m.Read):       # each item's own call: "SN#k"
+                for k, end in enumerate(getattr(rec, "read_ends", ())):
+                    for code in ("OD", "SN", "OV"):
+                        table.setdefault(f"{code}#{reads[0] + k}", at + end)
+                reads[0] += len(s.targets)
             for code in _STMT_CODES.get(type(s), ()):
                 table.setdefault(code, at + n)
             sites = _open_sites(s, n) if isinstance(s, m.Open) else _file_sites(s)

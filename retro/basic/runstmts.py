@@ -467,7 +467,18 @@ class Statements:
             first = False
 
     # -- DATA
-    def _read(self, type_: str):
+    def _read(self, type_: str, site: int | None = None):
+        """READ's next item as ``type_``; ``site``: which READ item of its line this is
+        (BASCOM's error address is that item's call)."""
+        if site is None:
+            return self._read_item(type_)
+        try:
+            return self._read_item(type_)
+        except BasicError as exc:
+            exc.site = site
+            raise
+
+    def _read_item(self, type_: str):
         data = self.compiled.data
         if self.data_ptr >= len(data):
             # BASCOM: a program without DATA reads "Syntax Error in DATA" (ERR 2)

@@ -380,7 +380,7 @@ class Run(Statements):
             tb = tb.tb_next
         return line
 
-    def address_of(self, line: int | None, code: str = "") -> int:
+    def address_of(self, line: int | None, code: str = "", site: int | None = None) -> int:
         """The address BASCOM's runtime prints for an error ``code`` (or ``STOP``) in
         ``line``: the return address of the runtime call that stopped, from the model
         of the linked program's code (retro/basic/erraddr.py; exact where codesize's
@@ -389,6 +389,8 @@ class Run(Statements):
         lay = self.compiled.layout or {}
         table = lay.get("errors", {}).get(line)
         if table:
+            if site is not None and f"{code}#{site}" in table:
+                return table[f"{code}#{site}"]     # READ's k-th item of the line
             return table.get(code, table.get(""))
         if line in lay.get("lines", {}):
             return lay["lines"][line]
@@ -405,7 +407,8 @@ class Run(Statements):
         if self.compiled.switches & {"D", "E", "X"} and line is not None:
             return f"{msg} at line {line}"     # /D, /E, /X keep the line numbers in the code
         code = BY_NUMBER.get(err.code, err.code) if isinstance(err.code, int) else err.code
-        return f"{msg} at address {self.address_of(line, code):04X}"
+        at = self.address_of(line, code, getattr(err, "site", None))
+        return f"{msg} at address {at:04X}"
 
     def _report(self, err: BasicError, line: int | None) -> None:
         if self.dialect == "bascom":
