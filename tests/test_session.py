@@ -40,8 +40,11 @@ RUNS = {
 # INPUT R2$ at 506 and the string probe's first INPUT, 9941 T; TEACH's log 124 T earlier
 # from 506 on, test_teach_real_vs_retro passing); d12cee9, INPUT of singles by FIN's own
 # path (bascom_fin_lines.csv): CONTROL's log 215 T earlier from its INPUTs on, SQBODE's
-# likewise by its own (golden files made again), TEACH's not (no single typed)
-TEACH_EVENTS_SHA256 = "8f6a25e606ecf7a84515b5e8a2142e06636b2ef50645d8ea7de1507642d246fb"
+# likewise by its own (golden files made again), TEACH's not (no single typed); the
+# t8_ variants' fixes (IF A%(I) > 127 THEN A%(I) = A%(I) - 255 52 T more untaken and
+# 144 T less taken, E% = E% - 255 20 T less, IF E%(I) = 0 37 T less, IF I = 14 17 T more
+# for I = 15: TEACH's log moves from 2030 on, test_teach_real_vs_retro passing)
+TEACH_EVENTS_SHA256 = "8dbae8cbb65f66c7cf2377085e60460ce0162f09c7e16917dbfb4cbea16bfd78"
 
 
 @pytest.mark.parametrize("name", sorted(RUNS))

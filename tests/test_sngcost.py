@@ -334,3 +334,19 @@ def test_trident2_on_twenty_inputs_within_two_percent(tmp_path):
         real = int(r["tstates"])
         assert count == int(r["lines"]), r["typed"]
         assert abs(t - real) <= 0.02 * real, (r["typed"], t, real, t / real)
+
+
+def test_input_into_an_integer_and_refused_lines(tmp_path):
+    """bascom_input_redo_lines.csv: INPUT T% of a number with a point or an exponent
+    (read as a single, then made an integer by the result's sign: rt.ININT.single.*)
+    and typed lines the runtime refuses (?Redo from Start and the prompt again,
+    rt.REDO.*, besides the refused line's reading): every line within 0.35 %."""
+    rows = _string_rows("bascom_input_redo_lines.csv")
+    lines = [f"{r['line']} {r['statement']}" for r in rows]
+    typed = [k for r in rows for k in r["typed"].split("|")]
+    end = int(rows[-1]["line"]) + 10
+    got = _run_lines(tmp_path, "\n".join(lines + [f"{end} END"]) + "\n",
+                     "".join(t + "\n" for t in typed))
+    for r in rows:
+        ours, measured = got[int(r["line"])], int(r["tstates"])
+        assert abs(ours - measured) <= 0.0035 * measured, (r, ours)

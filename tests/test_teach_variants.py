@@ -17,14 +17,18 @@ DATA = REPO / "retro" / "data" / "measured" / "TEACH.variants.bascom.csv"
 
 def _real():
     out: dict = {}
+    positions: dict = {}
     with open(DATA, newline="") as f:
         for r in csv.DictReader(x for x in f if not x.startswith("#")):
+            if r["line"] == "POSITION":
+                positions.setdefault(r["variant"], []).append(r["tstates"])
+                continue
             out.setdefault((r["variant"], int(r["line"])), []).extend(
                 [int(r["tstates"])] * int(r["count"]))
-    return out
+    return out, positions
 
 
-REAL = _real()
+REAL, POSITIONS = _real()
 SECONDS = 35            # of the routine's ~100 virtual seconds: the test stays quick
 
 
@@ -38,9 +42,14 @@ def test_motion_loop_passes_on_other_arms(tmp_path, name):
     moves a pass's path by a pass or two without changing what the path costs.  Noisy
     pots read a byte the other side of a step at random: on t7_noisy one pass in 7,300
     takes a path (axis 3 not yet in its window) the real program took on other passes
-    with other bytes, but not near that one (counted, at most one in 2,000)."""
+    with other bytes, but not near that one (counted, at most one in 2,000): the
+    real program read the byte one step up there (axis 2 at 61H, in its window; retro
+    60H), a byte read, not a cost.  From the t8_ variants on, the POSITIONs the real
+    program printed are stored too, and retro's must be the same, in order."""
     positions, got = tv.passes("interp", name, tmp_path, seconds=SECONDS)
-    if name == "t7_stop1":                 # axis 1 held on its stop: no position reached
+    if name in POSITIONS:                  # the real program's POSITIONs, in order
+        assert positions == POSITIONS[name][:len(positions)] and len(positions) >= 3
+    elif name == "t7_stop1":                 # axis 1 held on its stop: no position reached
         assert positions == []
     elif name == "t7_sweep":               # AXES stops the program after position 2
         assert positions[-1] == "stopped" and positions[:-1] == ["1", "2"]

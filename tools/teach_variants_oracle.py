@@ -64,7 +64,55 @@ VARIANTS = {
     # stroke end, so axis 1 is driven onto its stop and held there (25 s of it)
     "t7_stop1": (43, "YES\nNO\n1\n", None, None, {
         "axis1.pot.volts_per_deg": 0.12, "seconds": 25}),
+    # (17 Dec 2026, night) the horizontal valve's lag and least pulse at their extremes:
+    # a lag of a few tens of ms (the coast after the 240-loop wait very short, every
+    # pulse felt) and one of 1.5 s to fill, 0.6 s to drain, pulses under 0.2 s ignored
+    # (the coast long, TEACH's 79-loop pulse lost)
+    "t8_coast_short": (47, "YES\nNO\n1\n", None, None, {
+        "axis1.valve.t_open_s": 0.05, "axis1.valve.t_close_s": 0.02,
+        "axis1.valve.t_reverse_s": 0.01, "axis1.valve.min_pulse_s": 0.001}),
+    "t8_coast_long": (53, "YES\nNO\n1\n", None, None, {
+        "axis1.valve.t_open_s": 1.5, "axis1.valve.t_close_s": 0.6,
+        "axis1.valve.min_pulse_s": 0.2}),
+    # 2 kg in the hand (both modes slower), the control removed
+    "t8_payload_removed": (59, "YES\nYES\n1\n", None, None, {"axis1.payload.mass_kg": 2.0}),
+    # several routines in one run, and typed answers the listing takes: the saved
+    # routine; again with the control removed and T% = 0 (no pass); a different routine
+    # of N = 2.5 (FOR I = 1 TO 2.5: two positions, taught where the arm stands, the
+    # zero key typed as 0, an empty line and -1E3), T% = -1 (no pass), then again T% typed
+    # 1.6 (rounded to 2); not a different routine (T$ = NO runs on into the saved
+    # routine's lines) and R1$ = YESS (not YES: control on); the input ends at T%
+    "t8_multi": (61, "YES\nNO\n1\nYES\nYES\n0\nNO\nYES\n2.5\n0\n\n-1E3\nNO\n-1\n"
+                 "YES\nNO\n1.6\nNO\nNO\nYESS\n", None, None),
+    # a routine taught at a pose whose pots read bytes 252, 2 and 129 (TEACH's -3, 2,
+    # -126): the pots' noise carries the bytes across 255/0 while the arm holds there;
+    # R2$ typed yes (not YES), the zero key as 12345678 (read in double precision),
+    # 0 and .5; then the saved routine with the control removed
+    "t8_taught_edges": (67, "yes\n3\n12345678\n0\n.5\nNO\n1\nNO\nNO\nYES\n1\n", None,
+                        None, {"pots.noise_v_rms": 0.03, "seconds": 60,
+                               "args": ["--pose", "axis1=60.5,axis2=75.2,axis3=33"]}),
+    # no arm: the A/D bytes a script (edges_script): a routine of six positions taught
+    # at the A/D's edges (bytes 0, 1, 127, 128, 254, 255 on every channel: TEACH's 0, 1,
+    # 127, -127, -1, 0; positions 3 and 4 close-coupled), then each channel ramps at its
+    # own rate to the next position's bytes and holds there
+    "t8_edges": (0, "NO\n6\n0\n0\n0\n0\n0\n0\nNO\n1\n", None, None, {"script": (
+        ((0, 127, 128), (255, 1, 254), (127, 128, 1), (128, 254, 127), (1, 0, 255),
+         (254, 255, 0)), (0.007, 0.009, 0.011))}),
+    # the same with full swings across both edges (-127 to 127 and back), the control
+    # removed, the routine run twice
+    "t8_edges_swing": (0, "NO\n4\n0\n0\n0\n0\nYES\n2\n", None, None, {"script": (
+        ((128, 128, 128), (127, 127, 127), (1, 254, 0), (128, 127, 255)),
+        (0.011, 0.008, 0.006))}),
 }
+
+# edges_script: the typed zero key's reads of a taught routine of up to six positions
+# (lines 1110-1130) come at 0.168, 0.198, 0.229, 0.260, 0.291 and 0.322 s (retro's run,
+# the real program's within 0.1 ms); the bytes change between them, and the motion loop
+# (from 0.352 s) finds the last position's bytes until the first ramp at EDGE_START
+TEACH_READS = (0.183, 0.214, 0.244, 0.275, 0.306)
+TEACH_REST = 0.337   # after the last read, before the motion loop (0.352 s)
+EDGE_START = 0.5
+EDGE_HOLD = 9.0      # s held after the slowest ramp: past the 50-cycle dither and the pause
 
 
 def plant_config(tmp: Path, zeta, wn) -> list[str]:
@@ -94,12 +142,66 @@ def sweep_script(tmp: Path, steps) -> Path:
     return path
 
 
+def signed(b: int) -> int:
+    """TEACH's value of A/D byte ``b`` (2030: a byte over 127 less 255)."""
+    return b - 255 if b > 127 else b
+
+
+def edges_script(tmp: Path, spec, seconds: float = 300) -> Path:
+    """--adc-script for channels 1-3 (``spec``: the taught positions' bytes, and each
+    channel's seconds per step of a ramp): the bytes of position k while the zero key
+    of position k is read (TEACH_READS), then from EDGE_START, position by position
+    and round again, each channel a ramp in TEACH's signed values, one step every
+    ``dt`` seconds, to the position's byte (through 255 and 0 at TEACH's 0), held
+    EDGE_HOLD s after the slowest ramp.  A ramp ends on its target, so no axis is ever
+    driven past it and back (which would drive a valve both ways: AXES's stop)."""
+    from retro.hardware import byte_to_volts
+    positions, steps = spec
+    rows = [(0.0, ch, byte_to_volts(positions[0][ch - 1])) for ch in (1, 2, 3)]
+    for k, at in enumerate(TEACH_READS[:len(positions) - 1]):
+        rows += [(at, ch, byte_to_volts(positions[k + 1][ch - 1])) for ch in (1, 2, 3)]
+    # a byte 80H read on pass after pass drives the valve both ways: ADC08 sets only
+    # the low byte of E%, and E% = -127 (FF81H) then reads 80H as -128 (3115: +127),
+    # the next pass as -127; so the motion loop never rests on 80H (83H instead: TEACH's
+    # -124, inside the window of a -127 target)
+    rest = [[0x83 if b == 0x80 else b for b in p] for p in positions]
+    rows += [(TEACH_REST, ch, byte_to_volts(rest[-1][ch - 1])) for ch in (1, 2, 3)]
+    t, now = EDGE_START, list(rest[-1])
+    k = 0
+    while t < seconds:
+        target = rest[k % len(positions)]
+        longest = 0.0
+        for ch, dt in enumerate(steps, 1):
+            a, b = signed(now[ch - 1]), signed(target[ch - 1])
+            path = []
+            step = 1 if b > a else -1
+            for s in range(a + step, b + step, step) if a != b else ():
+                if s == 0 and step > 0:
+                    path.append(255)          # TEACH's 0 read as byte 255 first
+                path.append(s if s >= 0 else s + 255)
+                if s == 0 and step < 0:
+                    path.append(255)
+            if not path or path[-1] != target[ch - 1]:
+                path.append(target[ch - 1])
+            for i, byte in enumerate(path):
+                rows.append((round(t + i * dt, 4), ch, byte_to_volts(byte)))
+            longest = max(longest, len(path) * dt)
+            now[ch - 1] = target[ch - 1]
+        t += longest + EDGE_HOLD
+        k += 1
+    path = tmp / "edges.csv"
+    path.write_text("".join(f"{t},{c},{v}\n" for t, c, v in sorted(rows)))
+    return path
+
+
 def arm_options(tmp: Path, zeta, wn, extra) -> list[str]:
     """The command line's arm options for a variant."""
     if isinstance(extra, str):
         return [*plant_config(tmp, zeta, wn), "--pose", extra]
     if "sweep" in extra:
         return ["--plant", "none", "--adc-script", str(sweep_script(tmp, extra["sweep"]))]
+    if "script" in extra:
+        return ["--plant", "none", "--adc-script", str(edges_script(tmp, extra["script"]))]
     extra = {k: v for k, v in extra.items() if k != "seconds"}
     args = extra.pop("args", [])
     if not extra:
@@ -144,7 +246,7 @@ def passes(engine: str, name: str, tmp: Path, seconds: float | None = None):
     for line in LINES:
         at = [t for t, n in trace if n == line]
         got[line] = [b - a for a, b in zip(at, at[1:])]
-    positions = re.findall(r"POSITION\s+(\d+)", out.getvalue())
+    positions = re.findall(r"^POSITION\s+(\d+)", out.getvalue(), flags=re.M)
     if "DRIVING IN BOTH" in out.getvalue():
         positions.append("stopped")      # AXES's own stop (the t7_sweep bench)
     return positions, got
@@ -208,6 +310,16 @@ def rle(values):
     return out
 
 
+def rows(name: str, positions: list[str], got: dict) -> list[list]:
+    """The output's rows for a variant: each line's passes run-length coded, then the
+    POSITIONs printed in order (line ``POSITION``, the number in ``tstates``; the
+    t8_ variants on)."""
+    out = [[name, line, v, n] for line, values in got.items() for v, n in rle(values)]
+    if name.startswith("t8_"):
+        out += [[name, "POSITION", p, 1] for p in positions]
+    return out
+
+
 if __name__ == "__main__":
     names = sys.argv[2:] or list(VARIANTS)
     tmp = Path(tempfile.mkdtemp())
@@ -218,7 +330,5 @@ if __name__ == "__main__":
             pos, got = passes("real", name, tmp)
             print(name, "positions", len(pos), {k: len(v) for k, v in got.items()},
                   file=sys.stderr, flush=True)
-            for line, values in got.items():
-                for v, n in rle(values):
-                    w.writerow([name, line, v, n])
+            w.writerows(rows(name, pos, got))
             f.flush()

@@ -35,6 +35,8 @@ ABI_POS, ABI_NEG = _P["rt.ABI"], _P["rt.ABI.neg"]
 EQJ = {k: _P[f"rt.EQJA.{k}"] for k in ("eq0", "eq", "x0", "c0", "c0neg", "sign", "explt",
                                         "expgt", "mant")}
 NEJ_TAKEN, NEJ_NOT = _P["rt.NEJA.ne"], _P["rt.NEJA.eq"]
+EQJ["mant.gt"] = _P["rt.EQJA.mant.gt"]
+IFEL_HL, LETEL_K, IFEL_EQ0 = _P["rt.IFEL.hl"], _P["rt.LETEL.k"], _P["rt.IFEL.eq0"]
 LTJ = {k[len("rt.LTJA."):]: v for k, v in _P.costs.items() if k.startswith("rt.LTJA.")}
 
 # 8080 datasheet T-states of the instructions BASCOM compiles
@@ -72,7 +74,8 @@ def sng_compare_jump(x: float, c: float, ne: bool) -> int:
         k = EQJ["sign"]
     else:
         ex, ec = math.frexp(abs(x))[1], math.frexp(abs(c))[1]
-        k = EQJ["explt"] if ex < ec else EQJ["expgt"] if ex > ec else EQJ["mant"]
+        k = EQJ["explt"] if ex < ec else EQJ["expgt"] if ex > ec else \
+            EQJ["mant.gt"] if abs(x) > abs(c) else EQJ["mant"]
     if ne:
         k += NEJ_NOT if x == c else NEJ_TAKEN
     return k
@@ -150,10 +153,28 @@ def _element(c, e):
     return LXI + DAD + LXI + DAD + MOVM + INX + MOVM, c.exprs.compile(e.subscripts[0]).code
 
 
+def _converted(c, sub: str) -> bool:
+    """Whether this line has converted the subscript ``sub`` already ($CINA once a
+    line: the THEN of TEACH's 2030 reuses the element found for the IF); marks it."""
+    seen = c.cina_line
+    if seen[0] != c.current_line:
+        seen[0], seen[1] = c.current_line, set()
+    was = sub in seen[1]
+    seen[1].add(sub)
+    return was
+
+
 def _in_hl(c, e):
     """An integer value in HL: (static T, [Python texts of dynamic T], value text)."""
     if _int_var(c, e):
         return LHLD, [], c.exprs.as_type(e, "int")
+    el = _element(c, e)
+    if el is not None:
+        # A%(I) in HL for a compare (the IF of TEACH's 2030-2050), the element's address
+        # kept for a THEN that stores to it: rt.IFEL.hl besides $CINA
+        sub = el[1]
+        return (IFEL_HL, [] if _converted(c, sub) else [f"CINA_({sub})"],
+                c.exprs.as_type(e, "int"))
     if (isinstance(e, m.Func) and e.name == "ABS" and len(e.args) == 1
             and isinstance(e.args[0], m.Binary) and e.args[0].op == "-"
             and _int_var(c, e.args[0].left) and _element(c, e.args[0].right)):
@@ -257,8 +278,12 @@ def charge_let(c, s: m.Let, type_: str) -> bool:
     LXI H / SHLD, a minus folded into the constant (26 T; bascom_if_shapes.csv's
     ``I=k`` and ``E%=k`` lines; an integer element with constant subscripts too).  True
     when charged."""
+    if c.dialect != "bascom":
+        return False
+    if _add_constant(c, s, type_):
+        return True
     k = _const(s.expr)
-    if c.dialect != "bascom" or k is None:
+    if k is None:
         return False
     if isinstance(s.target, m.Index):
         # A%(1) = 91: the element's address is a constant too, LXI H / SHLD as for
@@ -274,6 +299,24 @@ def charge_let(c, s: m.Let, type_: str) -> bool:
         c.em.cost(_P["LET.int"] + _P["load.const"])
     else:
         return False
+    return True
+
+
+def _add_constant(c, s: m.Let, type_: str) -> bool:
+    """``E% = E% - 255`` (TEACH's 3110-3315): LHLD / LXI D,-k / DAD D / SHLD, 52 T;
+    ``A%(I) = A%(I) - 255`` after this line's IF found A%(I) (2030-2050): the kept
+    address, rt.LETEL.k.  True when charged."""
+    e = s.expr
+    if not (type_ == "int" and isinstance(e, m.Binary) and e.op in ("+", "-")
+            and type(_const(e.right)) is int and e.left == s.target):
+        return False
+    if _int_var(c, s.target):
+        c.em.cost(LHLD + LXI + DAD + SHLD)
+        return True
+    el = _element(c, s.target)
+    if el is None or el[1] not in c.cina_line[1] or c.cina_line[0] != c.current_line:
+        return False
+    c.em.cost(LETEL_K)
     return True
 
 
@@ -334,6 +377,16 @@ def charge_conversion(c, s: m.Let, type_: str) -> None:
         # the line A=Z% is LINE1 + csng; the profile charged LET.sng + load.int
         c.em.cost(_P["load.sng"] - _P["load.int"])
         c.em.emit(f"{CLOCK} += CSNG_({c.exprs.compile(s.expr).code})")
+
+
+def charge_if_eq0(c, s: m.If) -> None:
+    """``IF E%(I) = 0`` (or ``<>``) charged by the profile: the compare with zero costs
+    rt.IFEL.eq0 less than with another constant."""
+    cond = s.cond
+    if (c.dialect == "bascom" and isinstance(cond, m.Binary) and cond.op in ("=", "<>")
+            and type(_const(cond.right)) is int and _const(cond.right) == 0
+            and _element(c, cond.left) is not None):
+        c.em.cost(IFEL_EQ0)
 
 
 def charge_if(c, s: m.If, expr_cost=None) -> bool:

@@ -2,9 +2,10 @@
 
 from __future__ import annotations
 
-from . import memory
+from . import exprcost, memory
 from . import model as m
 from .exprs import CompileFault, ExprCompiler
+from .names import CLOCK
 from .statements import assign, charge
 
 
@@ -242,6 +243,13 @@ def _call(c, s: m.Call):
             keys.append("None")
             backs.append(None)
     c.em.flush()
+    if c.dialect == "bascom":
+        # an argument A%(I), I a single: $CINA by I's value and the element's address
+        # passed (CALL.element; the real TEACH's 1110-1130)
+        for a in s.args:
+            if isinstance(a, m.Index) and exprcost._element(c, a) is not None:
+                terms = exprcost._element_terms(c, a)[1]
+                c.em.emit(f"{CLOCK} += {' + '.join([*terms, str(c.profile['CALL.element'])])}")
     tup = lambda items: "(" + "".join(f"{v}, " for v in items) + ")"   # noqa: E731
     if c.dialect == "bascom" and all(b is None or b[1] is None for b in backs):
         # no array element: the site's keys are constants, so the run makes the call

@@ -462,6 +462,9 @@ class Statements:
                     self._print_soft(exc)
                 else:                              # an integer out of range: fatal
                     raise BasicError("OV", line)
+            if self.dialect == "bascom":
+                from . import sngio
+                self.ns[CLOCK] += sngio.redo(types)
             con.write("?Redo from start" if self.dialect == "mbasic" else "?Redo from Start")
             con.newline()
             first = False

@@ -143,6 +143,11 @@ def fin_path(text: str, types: tuple = ("sng", "sng")) -> tuple[dict[str, int], 
             f["sneg"] = f.get("sneg", 0) + 1
             if x == 32768.0:                      # -32768: the runtime makes it an integer
                 f["m32768"] = f.get("m32768", 0) + 1
+        if (types[n] if n < len(types) else "sng") == "int":
+            # a number with a point or an exponent into an integer: made one by the
+            # sign of the rounded result (rt.ININT.single.*)
+            r = round(-x if neg else x)
+            dyn += _TO_INT["zero" if r == 0 else "pos" if r > 0 else "neg"]
     return f, dyn
 
 
@@ -160,6 +165,16 @@ _FIN = _coef("rt.FIN.")
 
 
 _INSTR, _ININT, _STRCMP = _coef("rt.INSTR."), _coef("rt.ININT."), _coef("rt.STRCMP.")
+_TO_INT = {k: _ININT.pop(f"single.{k}") for k in ("zero", "pos", "neg")}
+_REDO = _coef("rt.REDO.")
+
+
+def redo(types: tuple) -> int:
+    """T-states of a typed line the runtime refuses, besides reading it
+    (:func:`input_line`): ``?Redo from Start``, the prompt again (rt.REDO.*: an integer
+    target, a single one, each target after the first)."""
+    return (_REDO["base"] + (_REDO["sng"] if types[0] == "sng" else 0)
+            + _REDO["item"] * (len(types) - 1))
 FIRST_STRING = _INSTR.pop("fresh")      # the run's first string into string space
 
 

@@ -437,6 +437,7 @@ def _ignored(c, branch) -> bool:
 def _if(c, s: m.If):
     if not bascomcost.charge_if(c, s, expr_cost):   # BASCOM's shapes to the T-state
         charge(c, "IF", s.cond)
+        bascomcost.charge_if_eq0(c, s)
     cond = guarded(c, _truth(c, s.cond), "_c")
     line = c.line_obj
     # BASCOM's SI drops the IF's label still to be placed: the ELSE's (or the line
