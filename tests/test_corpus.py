@@ -138,6 +138,10 @@ KNOWN = {
     ("m6_zprobe2", "mbasic"): "MKS$(0): the integer constant 0 brings CONLO's byte 2, "
                               "0CH here (1.1's, and at the start what MBASIC's RAM held; "
                               "see lm_zero_bytes_more)",
+    ("m8_subscr", "bascom"): "S(13) past DIM S(12) in unchecked code is the variable "
+                             "BASCOM lays out after the array (T: the total comes out "
+                             "260, not 910); retro keeps such elements aside "
+                             "(arrays.py), as in m7_errlist",
     ("m6_zprobe2", "bascom"): "MKS$(0) and Y=0 after X=1.1*3 keep 0,0,40H in BASCOM: "
                               "the integer made single at compile time keeps the "
                               "compiler's FAC byte 2 (3.0's, as 1.1*3 was folded); "
@@ -198,6 +202,8 @@ ADDRESS_OFF = {
     "x7_rnd_input_nums": "file",  # ours -25 bytes (INPUT # past a random record)
     "b8_bitmask": "pow",  # ours +2 bytes (M%=2^B%'s Overflow at B%=15)
     "x7_rnd_customer_update": "file",  # ours +2 bytes (WRITE # after INPUT # read all)
+    "m8_rpn": "line",  # ours -2 bytes (R=A/B in a subroutine ON ... GOSUB reaches)
+    "m8_overflow": "line",  # ours -19 bytes (I%=P/1E35 of a huge P: Overflow)
 }
 
 

@@ -20,28 +20,33 @@ class Num(Expr):
     value: object          # int, float (single) or the double representation
     kind: str              # 'int' | 'sng' | 'dbl'
     overflow: bool = False  # the constant was out of range (value: the largest)
+    parens: int = field(default=0, compare=False, repr=False)   # written in (...)
 
 
 @dataclass(slots=True)
 class Str(Expr):
     text: str
+    parens: int = field(default=0, compare=False, repr=False)   # written in (...)
 
 
 @dataclass(slots=True)
 class Var(Expr):
     name: str
+    parens: int = field(default=0, compare=False, repr=False)   # written in (...)
 
 
 @dataclass(slots=True)
 class Index(Expr):
     name: str
     subscripts: list
+    parens: int = field(default=0, compare=False, repr=False)   # written in (...)
 
 
 @dataclass(slots=True)
 class Unary(Expr):
     op: str                # '-', '+', 'NOT'
     operand: Expr
+    parens: int = field(default=0, compare=False, repr=False)   # written in (...)
 
 
 @dataclass(slots=True)
@@ -49,18 +54,21 @@ class Binary(Expr):
     op: str                # + - * / \ MOD ^ = <> < > <= >= AND OR XOR EQV IMP
     left: Expr
     right: Expr
+    parens: int = field(default=0, compare=False, repr=False)   # written in (...)
 
 
 @dataclass(slots=True)
 class Func(Expr):
     name: str              # built-in: 'ABS', 'MID$', 'RND', ...
     args: list
+    parens: int = field(default=0, compare=False, repr=False)   # written in (...)
 
 
 @dataclass(slots=True)
 class FnCall(Expr):
     name: str              # user function name without FN: 'A', 'C$'
     args: list
+    parens: int = field(default=0, compare=False, repr=False)   # written in (...)
 
 
 # ---------------------------------------------------------------- statements

@@ -79,6 +79,8 @@ class _ToModel(Transformer):
         return m.Index(name.value, _exprs(rest))
 
     def paren(self, _l, expr, _r):
+        if isinstance(expr, m.Expr):    # the tree is the same; MBASIC's stack is not
+            expr.parens += 1            # (mbstack: each parenthesis takes 6 bytes)
         return expr
 
     def unop(self, op, operand):

@@ -16,7 +16,7 @@ from ..machine.errors import MachineFault
 from ..numbers import fin
 from ..numbers.errors import Overflow
 from ..record import Record
-from . import arrays, memory, ops
+from . import arrays, mbstack, memory, ops
 from .arrays import BasicArray
 from .console import UserBreak
 from .errors import (
@@ -33,24 +33,11 @@ from .names import BUDGET, CLOCK, STACK
 ZERO = {"int": 0, "sng": 0.0, "dbl": Fraction(0), "str": ""}
 
 # The stack (STACK_BYTES): (bytes of a GOSUB entry, bytes of a FOR entry, bytes for them all).
-# Measured on the real binaries with tests/corpus/mem_gosub_deep (GOSUB recursion) and
-# mem_for_gosub_deep (a FOR and a GOSUB per level), both under ON ERROR: MBASIC 5.21
-# says "Out of memory" at the 85th GOSUB and at the 18th level, which 7 bytes per GOSUB
-# (5.21's frame) and 26 per FOR of a single give.  BASCOM's FOR loops are inline code
-# (no stack) and a GOSUB takes 2 bytes; how many fit depends on the program's layout
-# (bascomstr.gosub_levels; 19334 is mem_gosub_deep's, for a program without one).
-STACK_BYTES = {"mbasic": (7, 26, 600), "bascom": (1, 0, 19334)}
-# MBASIC checks for room (GETSTK) before it pushes, and each check wants its own amount
-# left free: a GOSUB 10 bytes, a FOR 26, the expression of the statement a GOSUB goes to
-# 12 (so a GOSUB that fits can still fail in the line it goes to).  Fitted to what the
-# real 5.21 says in tests/corpus: mem_gosub_deep (85th level), mem_for_deep and
-# gosub_deep_recursion_small ("in" the line gone to), mem_for_gosub_deep (18th level)
-# and lm_deepfor (a FOR per level: "in" the GOSUB's own line); only the differences
-# with the total (600, our own origin) mean anything.  The expression's 12 is asked by
-# every LET, IF and PRINT too (FRMEVL's GETSTK as it starts: m7_fornest's IF after the
-# FOR of its level is Out of memory; the deeper needs of longer expressions, a GETSTK
-# per pending operator, are not modelled).
-MBASIC_NEED = {"gosub": 10, "for": 26, "expr": 12}
+# BASCOM's FOR loops are inline code (no stack) and a GOSUB takes 2 bytes; how many fit
+# depends on the program's layout (bascomstr.gosub_levels; 19334 is mem_gosub_deep's,
+# for a program without one).  MBASIC's stack is modelled byte by byte in mbstack.py
+# (its GOSUB and FOR entries, and each statement's need, checked as GETSTK checks).
+STACK_BYTES = {"bascom": (1, 0, 19334)}
 
 # BASCOM: the stack's bottom after CLEAR, the start-up's return into CP/M (an entry
 # as a GOSUB's, no block's label)
@@ -308,35 +295,33 @@ class Statements:
     def _stack_levels(self, compiled) -> int:
         """The fewest entries that can fill the stack (below it, no check); BASCOM: the
         GOSUBs the program's layout leaves room for (bascomstr.gosub_levels)."""
+        if self.dialect == "mbasic":            # the largest entry, the largest check
+            return max(0, (mbstack.room(self.mem_stack) - mbstack.FOR_NEED)
+                       // max(mbstack.FOR_ENTRY.values()))
         self.stack_total = STACK_BYTES[self.dialect][2]
-        if self.dialect == "bascom" and compiled.layout:
+        if compiled.layout:
             from .bascomstr import gosub_levels
             self.stack_total = gosub_levels(compiled.layout, "E" in compiled.switches)
-        room = self.stack_total
-        if self.dialect == "mbasic":
-            room -= max(MBASIC_NEED.values())     # a check may fail this far below the top
-        return room // max(STACK_BYTES[self.dialect][:2])
+        return self.stack_total // max(STACK_BYTES[self.dialect][:2])
+
+    def _stack_free(self) -> int:
+        """MBASIC: bytes free to GETSTK's checks now (mbstack)."""
+        return mbstack.room(self.mem_stack) - mbstack.used(self.ns[STACK])
 
     def _stack_full(self, line=None, more: int | None = None):
-        """Is there room on the stack for another GOSUB (or ``more`` bytes)?  STACK_BYTES."""
-        g, f, _ = STACK_BYTES[self.dialect]
-        total = self.stack_total
-        used = sum(g if type(e) is int else f for e in self.ns[STACK])
+        """Is there room on the stack for another GOSUB (or ``more`` bytes)?"""
         if self.dialect == "mbasic":
-            free = total - used
-            if free < MBASIC_NEED["gosub" if more is None else "for"]:
-                raise BasicError("OM")                  # in this statement's own line
-            if more is None and free - g < MBASIC_NEED["expr"]:
-                raise BasicError("OM", line)            # in the line it goes to
+            if self._stack_free() < mbstack.GOSUB_NEED:
+                raise BasicError("OM")                  # in the GOSUB's own line
             return
-        if used + (g if more is None else more) > total:
+        g, f, _ = STACK_BYTES[self.dialect]
+        used = sum(g if type(e) is int else f for e in self.ns[STACK])
+        if used + (g if more is None else more) > self.stack_total:
             raise BasicError(0, line)
 
-    def _expr_room(self) -> None:
-        """MBASIC: room on the stack for a statement's expression (MBASIC_NEED)."""
-        g, f, _ = STACK_BYTES[self.dialect]
-        used = sum(g if type(e) is int else f for e in self.ns[STACK])
-        if self.stack_total - used < MBASIC_NEED["expr"]:
+    def _expr_room(self, need: int) -> None:
+        """MBASIC: room on the stack for a statement's formulas (mbstack.Sizer.need)."""
+        if self._stack_free() < need:
             raise BasicError("OM")
 
     def _while_at(self, k: int) -> None:
@@ -350,7 +335,7 @@ class Statements:
 
     def _forpush(self, fs: ForState) -> None:
         stack = self.ns[STACK]
-        if len(stack) >= self.ns["SLIM"]:
+        if len(stack) >= self.ns["SLIM"] and self.dialect == "bascom":
             self._stack_full(None, STACK_BYTES[self.dialect][1])
         for i in range(len(stack) - 1, -1, -1):
             e = stack[i]
@@ -361,6 +346,9 @@ class Statements:
             if e is fs if self.dialect == "mbasic" else e.key == fs.key:
                 del stack[i:]
                 break
+        if self.dialect == "mbasic" and len(stack) >= self.ns["SLIM"] and \
+                self._stack_free() < mbstack.FOR_NEED:
+            raise BasicError("OM")              # FOR's GETSTK (C=8), after the cut
         stack.append(fs)
 
     def _nextslow(self, key: str | None, line: int, mine: ForState | None = None):

@@ -12,7 +12,7 @@ from __future__ import annotations
 
 import re
 
-from . import bascomcost, exprcost, exprsite
+from . import bascomcost, exprcost, exprsite, mbstack
 from . import model as m
 from .exprs import RANK, STOPS, CompileFault
 from .names import CLOCK, END, STACK
@@ -77,12 +77,15 @@ def compile_statements(c, stmts: list, line: m.Line, in_branch: bool = False) ->
             c.em.place(label)
         handler = c.handlers.get(type(s))
         indent = c.em.indent
-        if c.dialect == "mbasic" and isinstance(s, _EVALUATES) and c.stack_users:
-            # MBASIC's FRMEVL asks for stack room (GETSTK) as it starts: a statement
-            # after a FOR or GOSUB that just fitted can be Out of memory itself
-            # (measured: IF D MOD 500=0 after the FOR of the level, m7_fornest)
-            c.em.flush()
-            c.em.emit(f"if len({STACK}) >= SLIM: EXPRROOM()")
+        if c.dialect == "mbasic" and c.stack_users:
+            # MBASIC's formula evaluator asks for stack room (GETSTK) at each level: a
+            # statement after a FOR or GOSUB that just fitted can be Out of memory
+            # itself, the sooner the deeper its formulas go (mbstack.py)
+            need = mbstack.statement_need(_sizer(c), s)
+            if need:
+                c.em.flush()
+                quiet = 0 if _sizer(c).stack_set else mbstack.quiet_levels(need)
+                c.em.emit(f"if len({STACK}) > {quiet}: EXPRROOM({need})")
         try:
             if handler is None:
                 raise CompileFault("SN")
@@ -100,7 +103,32 @@ def compile_statements(c, stmts: list, line: m.Line, in_branch: bool = False) ->
             return
 
 
-_EVALUATES = (m.Let, m.If, m.Print)
+def _sizer(c) -> mbstack.Sizer:
+    """The program's mbstack.Sizer (its names' types, its DEF FN bodies), made once."""
+    if getattr(c, "mb_sizer", None) is None:
+        bodies = {s.name: s.expr for line in c.program.lines for s in _all(line.statements)
+                  if isinstance(s, m.DefFn)}
+
+        def fn_type(name):
+            try:
+                return c.resolve(name)[1]
+            except CompileFault:
+                return "sng"
+        c.mb_sizer = mbstack.Sizer(c.resolve, fn_type, bodies)
+        # CLEAR ,,n sets the stack's size: then every check runs (no fast path)
+        c.mb_sizer.stack_set = any(
+            isinstance(s, m.NoOp) and s.keyword == "CLEAR" and len(s.args) > 2
+            and s.args[2] is not None for line in c.program.lines for s in _all(line.statements))
+    return c.mb_sizer
+
+
+def _all(stmts):
+    for s in stmts:
+        yield s
+        if isinstance(s, m.If):
+            for branch in (s.then, s.orelse):
+                if isinstance(branch, list):
+                    yield from _all(branch)
 
 
 def function_source(c) -> str:

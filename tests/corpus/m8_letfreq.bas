@@ -1,0 +1,18 @@
+10 REM LETTER FREQUENCIES OF A TEXT
+20 DIM F(26)
+30 T=0
+40 READ L$
+50 IF L$="*" THEN 110
+60 FOR I=1 TO LEN(L$)
+70 C=ASC(MID$(L$,I,1)):IF C>96 THEN C=C-32
+80 IF C>=65 AND C<=90 THEN F(C-64)=F(C-64)+1:T=T+1
+90 NEXT I
+100 GOTO 40
+110 PRINT "LETTERS:";T
+120 FOR I=1 TO 26
+130 IF F(I)=0 THEN 160
+140 P=F(I)*100/T
+150 PRINT CHR$(64+I);" ";USING "##.#%";P;:PRINT " ";STRING$(F(I),"#")
+160 NEXT I
+170 DATA "The quick brown fox jumps over the lazy dog"
+180 DATA "Pack my box with five dozen liquor jugs",*

@@ -1,0 +1,30 @@
+10 REM MORSE CODE ENCODER
+20 DIM M$(26)
+30 FOR I=1 TO 26: READ M$(I): NEXT I
+40 DATA .-,-...,-.-.,-..,.,..-.,--.,....,..,.---,-.-,.-..,--
+50 DATA -.,---,.--.,--.-,.-.,...,-,..-,...-,.--,-..-,-.--,--..
+60 FOR K=1 TO 3
+70 READ T$
+80 PRINT T$;" = ";
+90 FOR J=1 TO LEN(T$)
+100 C$=MID$(T$,J,1)
+110 IF C$=" " THEN PRINT "/ ";: GOTO 140
+120 N=ASC(C$)-64
+130 IF N<1 OR N>26 THEN PRINT "? "; ELSE PRINT M$(N);" ";
+140 NEXT J
+150 PRINT
+160 NEXT K
+170 DATA SOS,HELLO WORLD,CQ 1983
+180 REM DECODE ONE
+190 D$="-.. .. -. --- "
+200 W$="":P=1
+210 Q=INSTR(P,D$," ")
+220 IF Q=0 THEN 290
+230 S$=MID$(D$,P,Q-P)
+240 FOR I=1 TO 26
+250 IF M$(I)=S$ THEN W$=W$+CHR$(64+I)
+260 NEXT I
+270 P=Q+1
+280 GOTO 210
+290 PRINT "DECODED: ";W$
+300 END
