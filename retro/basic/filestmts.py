@@ -57,11 +57,13 @@ def _common(c, s: m.Common):
     """COMMON names what a CHAIN passes on; by itself it does nothing.  The program's
     COMMON variables, in text order, are the constant ``COMMON_`` of its namespace:
     (key, is an array) each.  BASCOM's compiler wants every COMMON before the code (CO;
-    measured: DIM may come first, DATA and an assignment may not) and an array in one
-    DIMmed before it (CN)."""
+    measured: DIM, REM, OPTION BASE and COMMON may come first, DATA, an assignment and
+    a DEF FN may not: tests/corpus/b8_common_*) and an array in one DIMmed before it
+    (CN)."""
     if c.dialect == "bascom":
         before, dims = _statements_before(c, s)
-        if any(not isinstance(t, (m.Dim, m.Common, m.DefType)) for t in before):
+        if any(not isinstance(t, (m.Dim, m.Common, m.DefType, m.Rem, m.OptionBase))
+               for t in before):
             raise CompileFault("CO")
         if any(is_array and c.resolve(name)[0] not in dims for name, is_array in s.items):
             raise CompileFault("CN")
