@@ -1,8 +1,10 @@
 """No cost that the four listings' runs charge under BASCOM is a median or an assumption:
 every bascom-5.30a row of retro/data/timing.csv whose source says "median" or "assumed"
-is raised by 10,000 T in a fresh process, and CONTROL, SQBODE, TRIDENT2 (1,100) and
-TEACH's saved routine (its first 10 virtual seconds) must run to the same T-states, valve
-OUTs and line starts as with the rows as they are (issue 19)."""
+is raised by 10,000 T in a fresh process, and CONTROL, SQBODE, TRIDENT2 (1,100, and
+.5,64, 3,400, 2.97,386 in one run), TEACH's saved routine (the whole routine, the
+close-coupled stop included) and TEACH with a routine taught (N = 2.5, the zero key 0
+and an empty line, a NO refused for T%, T% = -1 and 1.6, R1$ = YESS) must run to the
+same T-states and valve OUTs as with the rows as they are (issue 19)."""
 
 import csv
 import json
@@ -22,10 +24,13 @@ from retro.session import RunSpec, Session
 out = {}
 for name, typed, secs in (("CONTROL", ["1", "240", "79", "2000", "240", "79"], 3600),
                           ("SQBODE", ["1", "11", "3"], 3600), ("TRIDENT2", ["1,100"], 3600),
-                          ("TEACH", ["YES", "NO", "1"], 10)):
+                          ("TRIDENT2", [".5,64", "3,400", "2.97,386"], 3600),
+                          ("TEACH", ["YES", "NO", "1"], 120),
+                          ("TEACH", ["NO", "2.5", "0", "", "NO", "NO", "-1", "YES", "YES",
+                                     "1.6", "NO", "NO", "YESS"], 30)):
     r = Session(RunSpec(name, inputs=typed, max_virtual_seconds=secs)).run()
-    out[name] = [r.tstates, [(e.tstates, e.port, e.value) for e in r.events][-50:],
-                 len(r.events)]
+    out[name + str(len(typed))] = [
+        r.tstates, [(e.tstates, e.port, e.value) for e in r.events][-50:], len(r.events)]
 print(json.dumps(out))
 """
 
