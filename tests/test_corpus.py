@@ -138,10 +138,6 @@ KNOWN = {
     ("m6_zprobe2", "mbasic"): "MKS$(0): the integer constant 0 brings CONLO's byte 2, "
                               "0CH here (1.1's, and at the start what MBASIC's RAM held; "
                               "see lm_zero_bytes_more)",
-    ("m8_subscr", "bascom"): "S(13) past DIM S(12) in unchecked code is the variable "
-                             "BASCOM lays out after the array (T: the total comes out "
-                             "260, not 910); retro keeps such elements aside "
-                             "(arrays.py), as in m7_errlist",
     ("m6_zprobe2", "bascom"): "MKS$(0) and Y=0 after X=1.1*3 keep 0,0,40H in BASCOM: "
                               "the integer made single at compile time keeps the "
                               "compiler's FAC byte 2 (3.0's, as 1.1*3 was folded); "

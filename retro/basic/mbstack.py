@@ -36,8 +36,11 @@ of a GOSUB entry pin its need to the byte; tests/corpus/m8_stk*):
 - where a statement's formula starts: LET and FOR 10 (NEWSTT's return, the variable,
   its type, FRMEVL's return, the precedence), WHILE 10, ON 8, IF, PRINT and the rest 6.
 
-Retro checks a statement's need once, before it runs (a PRINT's items before the
-deepest one are then not printed; the real one prints them).
+Retro checks a statement's need once, before it runs (a PRINT's items each before
+it is printed): a statement with several formulas that fails in a later one has
+done the earlier ones' work in the real MBASIC, not in retro (an INPUT's or a
+LET's target subscripts aside, this is only PRINT USING's items and ON's, FOR's
+and MID$'s several formulas).
 """
 
 from __future__ import annotations

@@ -81,11 +81,9 @@ def compile_statements(c, stmts: list, line: m.Line, in_branch: bool = False) ->
             # MBASIC's formula evaluator asks for stack room (GETSTK) at each level: a
             # statement after a FOR or GOSUB that just fitted can be Out of memory
             # itself, the sooner the deeper its formulas go (mbstack.py)
-            need = mbstack.statement_need(_sizer(c), s)
-            if need:
-                c.em.flush()
-                quiet = 0 if _sizer(c).stack_set else mbstack.quiet_levels(need)
-                c.em.emit(f"if len({STACK}) > {quiet}: EXPRROOM({need})")
+            # (a PRINT's items each check as they come: those before are printed)
+            if not (isinstance(s, m.Print) and s.using is None):
+                _stack_check(c, mbstack.statement_need(_sizer(c), s))
         try:
             if handler is None:
                 raise CompileFault("SN")
@@ -120,6 +118,14 @@ def _sizer(c) -> mbstack.Sizer:
             isinstance(s, m.NoOp) and s.keyword == "CLEAR" and len(s.args) > 2
             and s.args[2] is not None for line in c.program.lines for s in _all(line.statements))
     return c.mb_sizer
+
+
+def _stack_check(c, need: int) -> None:
+    """MBASIC: Out of memory unless ``need`` bytes are free on the stack (mbstack)."""
+    if need:
+        c.em.flush()
+        quiet = 0 if _sizer(c).stack_set else mbstack.quiet_levels(need)
+        c.em.emit(f"if len({STACK}) > {quiet}: EXPRROOM({need})")
 
 
 def _all(stmts):
@@ -341,9 +347,13 @@ def _print_items(c, items: list, dest: str):
                 exprcost.charge_comma(c, dest)
                 c.em.emit(f"{dest}.comma()")
             elif kind in ("tab", "spc"):
+                if c.dialect == "mbasic" and c.stack_users:
+                    _stack_check(c, _sizer(c).need([item[1]], mbstack.START["other"]))
                 charge(c, "PRINT.item", item[1])
                 c.em.emit(f"{dest}.{kind}({c.exprs.as_type(item[1], 'int')})")
             continue
+        if c.dialect == "mbasic" and c.stack_users:
+            _stack_check(c, _sizer(c).need([item], mbstack.START["other"]))
         if not exprcost.charge_print_item(c, item, expr_cost(c, item)[0]):
             charge(c, "PRINT.item", item)
         x = c.exprs.compile(item)
