@@ -101,6 +101,9 @@ KNOWN = {
                               "PRINT I;A(I) reads A(100), 400 bytes on: the compiled "
                               "code's own bytes (2.80488E-09), which retro does not "
                               "hold (it prints 0)",
+    ("l8_strgarb", "bascom"): "BASCOM's string space 8 bytes larger than retro's "
+                              "(FRE(\"\") 36539 real, 36531 retro): the compiled "
+                              "code's size (tools/bascom_size_diff.py), as in m6_fre",
     ("m6_bubbles", "bascom"): "BASCOM's string space 84 bytes smaller than retro's "
                               "(FRE(\"\") 37672 real): line 40's IF N$(I)>N$(I+1) THEN "
                               "SWAP N$(I),N$(I+1) is 78 bytes real, 59 modelled (the "
@@ -201,6 +204,8 @@ ADDRESS_OFF = {
     "x7_rnd_customer_update": "file",  # ours +2 bytes (WRITE # after INPUT # read all)
     "m8_rpn": "line",  # ours -2 bytes (R=A/B in a subroutine ON ... GOSUB reaches)
     "m8_overflow": "line",  # ours -19 bytes (I%=P/1E35 of a huge P: Overflow)
+    "l8_julian": "line",  # ours +4 bytes (a DEF FN's body: $STMA/$FADE temporaries)
+    "l8_rpn": "line",  # ours -1 byte (LINE INPUT with a prompt; LEN(L$)>0 in WHILE)
 }
 
 

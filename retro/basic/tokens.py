@@ -5,10 +5,11 @@ The rules, learned from the cruncher (KRUNCH) of MBASIC 5.21:
 * At the start of a run of letters the reserved-word table is searched, letter by
   letter, in table order; the first word that is a prefix of the text wins (``INPUT``
   before ``INT``, ``STR$`` before ``STRING$``).
-* A word so found is *not* a keyword when a letter or a ``.`` follows it at once
-  (``LETTER`` is a variable, ``IFX`` is a variable), except for words ending in ``(``
-  (``TAB(``, ``SPC(``) and for ``FN``, after which anything may follow.  A digit may
-  follow (``GOTO100``).
+* A word so found is *not* a keyword when a letter, a digit or a ``.`` follows it at
+  once (``LETTER``, ``IFX``, ``GOTO100``, ``SQR4`` and ``LET1`` are variables: measured
+  in both dialects, tests/corpus/l8_kw*), except for words ending in ``(`` (``TAB(``,
+  ``SPC(``) and for ``FN``, after which anything may follow, and ``USR``, whose digit
+  is the routine's number (``USR1(X)``).
 * Otherwise the run is a variable name: letters, digits and dots, with no further
   keyword search inside it (``BTHEN`` is one name), plus an optional type character.
 * ``GO TO`` and ``GO SUB`` with one space are GOTO and GOSUB; ``?`` is PRINT; ``'`` is
@@ -132,8 +133,8 @@ def _match_keyword(text: str, i: int) -> str | None:
         if word.endswith("(") or word == "FN":
             return word
         nxt = text[i + n:i + n + 1]
-        if nxt and (nxt.isalpha() or nxt == "."):
-            return None       # LETTER, IFX: the whole run is a variable name
+        if nxt and (nxt.isalpha() or nxt == "." or nxt.isdigit() and word != "USR"):
+            return None       # LETTER, IFX, GOTO100: the whole run is a variable name
         if nxt == "$" and not word.endswith("$") and word + "$" not in _WORDS:
             # BASCOM reads a name with its $ before it looks for a reserved word, so
             # NAME$, PRINT$, TO$ are string variables (LEN% and STEP% are not: UC;

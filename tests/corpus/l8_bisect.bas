@@ -1,0 +1,16 @@
+10 REM BISECTION AND SECANT FOR X^3-2X-5
+20 DEF FNF#(X#) = X# * X# * X# - 2 * X# - 5
+30 A# = 2: B# = 3
+40 FOR I = 1 TO 30
+50 M# = (A# + B#) / 2
+60 IF FNF#(A#) * FNF#(M#) <= 0 THEN B# = M# ELSE A# = M#
+70 NEXT I
+80 PRINT "BISECTION"; M#
+90 X0# = 2: X1# = 3
+100 FOR I = 1 TO 8
+110 X2# = X1# - FNF#(X1#) * (X1# - X0#) / (FNF#(X1#) - FNF#(X0#))
+120 X0# = X1#: X1# = X2#
+130 PRINT I; X2#; FNF#(X2#)
+140 IF FNF#(X2#) = 0 THEN 160
+150 NEXT I
+160 END

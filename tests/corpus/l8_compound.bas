@@ -1,0 +1,8 @@
+10 REM COMPOUND INTEREST, SINGLE VERSUS DOUBLE
+20 P = 1000: P# = 1000: R = .065: R# = .065#
+30 FOR Y = 1 TO 30
+40 P = P * (1 + R): P# = P# * (1 + R#)
+50 IF Y MOD 5 = 0 THEN PRINT Y; P; P#; P# - P
+60 NEXT
+70 PRINT USING "FINAL $$###,###.##"; P#
+80 PRINT 1000 * (1 + R) ^ 30, 1000# * (1# + R#) ^ 30

@@ -1,0 +1,11 @@
+10 REM DEF FN OF EVERY TYPE
+20 DEF FNA(X) = X * X + 1
+30 DEF FNB$(A$, N%) = LEFT$(A$, N%) + "..."
+40 DEF FNC%(I%, J%) = I% * 100 + J%
+50 DEF FND#(X#) = X# / 3#
+60 DEF FNE = RND(1) * 0 + 42
+70 DEF FNF(X) = FNA(X) + FNA(X + 1)
+80 PRINT FNA(3), FNB$("HELLO", 2), FNC%(3, 4), FND#(1#)
+90 PRINT FNE, FNF(2), FNA(FNA(1))
+100 PRINT FNC%(400, 1)
+110 END

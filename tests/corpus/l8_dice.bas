@@ -1,0 +1,14 @@
+10 REM DICE STATISTICS
+20 RANDOMIZE 1983
+30 DIM C(12)
+40 FOR I = 1 TO 600
+50 D = INT(RND * 6) + 1 + INT(RND * 6) + 1
+60 C(D) = C(D) + 1
+70 NEXT I
+80 FOR S = 2 TO 12
+90 PRINT USING "## ### "; S, C(S);
+100 PRINT STRING$(C(S) / 4, "*")
+110 NEXT S
+120 M = 0: FOR S = 2 TO 12: M = M + S * C(S): NEXT: M = M / 600
+130 V = 0: FOR S = 2 TO 12: V = V + C(S) * (S - M) ^ 2: NEXT: V = V / 599
+140 PRINT "MEAN"; M; "VARIANCE"; V; "SD"; SQR(V)

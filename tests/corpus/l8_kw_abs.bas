@@ -1,0 +1,1 @@
+10 X=ABS1:PRINT X

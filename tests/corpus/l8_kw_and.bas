@@ -1,0 +1,1 @@
+10 X=1AND3:PRINT X

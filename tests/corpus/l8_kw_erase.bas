@@ -1,0 +1,1 @@
+10 DIM A(3):ERASEA:PRINT "E"

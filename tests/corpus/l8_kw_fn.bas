@@ -1,0 +1,1 @@
+10 DEF FN1(X)=X*2:PRINT FN1(3)

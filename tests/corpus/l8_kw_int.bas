@@ -1,0 +1,1 @@
+10 X=INT1.5:PRINT X

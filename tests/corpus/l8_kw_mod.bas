@@ -1,0 +1,1 @@
+10 X=7MOD3:PRINT X

@@ -1,0 +1,1 @@
+10 X=NOT1:PRINT X

@@ -1,0 +1,1 @@
+10 X=1OR2:PRINT X

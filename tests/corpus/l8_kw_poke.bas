@@ -1,0 +1,1 @@
+10 POKE1,2:PRINT "P"

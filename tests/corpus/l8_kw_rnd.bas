@@ -1,0 +1,1 @@
+10 X=RND1:PRINT X

@@ -1,0 +1,1 @@
+10 X=SQR4:PRINT X

@@ -1,0 +1,1 @@
+10 WIDTH80:PRINT "W"

@@ -1,0 +1,1 @@
+10 X=3XOR1:PRINT X

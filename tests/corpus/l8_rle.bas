@@ -1,0 +1,11 @@
+10 REM RUN LENGTH ENCODING
+20 READ A$: IF A$ = "END" THEN END
+30 E$ = "": I = 1
+40 WHILE I <= LEN(A$)
+50 C$ = MID$(A$, I, 1): N = 1
+60 WHILE MID$(A$, I + N, 1) = C$: N = N + 1: WEND
+70 E$ = E$ + MID$(STR$(N), 2) + C$: I = I + N
+80 WEND
+90 PRINT A$; " -> "; E$; " ("; LEN(E$); "/"; LEN(A$); ")"
+100 GOTO 20
+110 DATA AAABBBCCCD, ABC, "WWWWWWWWWWWWBWWWWWWWWWWWWBBB", "", END

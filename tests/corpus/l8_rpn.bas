@@ -1,0 +1,21 @@
+10 REM RPN CALCULATOR
+20 DIM S(20): P = 0
+30 LINE INPUT "RPN> "; L$
+40 IF L$ = "" THEN END
+50 L$ = L$ + " "
+60 WHILE LEN(L$) > 0
+70 K = INSTR(L$, " "): T$ = LEFT$(L$, K - 1): L$ = MID$(L$, K + 1)
+80 IF T$ = "" THEN 140
+90 IF INSTR("+-*/^", T$) > 0 AND LEN(T$) = 1 THEN GOSUB 200: GOTO 140
+100 P = P + 1: S(P) = VAL(T$)
+140 WEND
+150 PRINT "="; S(P)
+160 GOTO 30
+200 B = S(P): P = P - 1: A = S(P)
+210 ON INSTR("+-*/^", T$) GOSUB 300, 310, 320, 330, 340
+220 S(P) = R: RETURN
+300 R = A + B: RETURN
+310 R = A - B: RETURN
+320 R = A * B: RETURN
+330 R = A / B: RETURN
+340 R = A ^ B: RETURN

@@ -1,0 +1,11 @@
+10 REM STRING FUNCTIONS A TEACHER SHOWS
+20 A$ = "MICROSOFT BASIC-80"
+30 PRINT LEFT$(A$, 5); "|"; RIGHT$(A$, 8); "|"; MID$(A$, 11); "|"; MID$(A$, 11, 5)
+40 PRINT LEN(A$), INSTR(A$, "S"), INSTR(6, A$, "S"), INSTR(A$, "X")
+50 PRINT ASC(A$), CHR$(65); CHR$(97), STR$(3.5), VAL("3.5") * 2
+60 PRINT HEX$(255), OCT$(8), HEX$(-1), SPACE$(3); "|"
+70 B$ = A$: MID$(B$, 1, 5) = "MACRO": PRINT B$
+80 MID$(B$, 17) = "XYZ": PRINT B$
+90 PRINT STRING$(5, "=-"), STRING$(3, 42)
+100 PRINT LEFT$(A$, 0); "|"; RIGHT$(A$, 99); "|"; MID$(A$, 50); "|"
+110 PRINT MID$(A$, 0)
