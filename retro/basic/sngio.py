@@ -10,9 +10,12 @@ its characters (``rt.STRCMP.*``).  Fitted with sngcost's constants
 
 from __future__ import annotations
 
+from fractions import Fraction
 from functools import lru_cache
 
-from ..numbers import fout, mbf
+from ..numbers import errors, fout, mbf
+from ..numbers.dbl import TENTH, _ddec, dadd, dmul, dmul10, s2d
+from . import dblcost
 from .sngcost import LINE1, _add_fast, _coef, _div_fast, _dot, _mul_fast, csng, soft_result
 
 
@@ -64,9 +67,13 @@ def fin_path(text: str, types: tuple = ("sng", "sng")) -> tuple[dict[str, int], 
     ``zx``/``zz`` a digit into a zero so far); at the end each place of the scaling is
     a divide by ten (``down``) or a multiply by ten (``up``), by value.  An integer is
     made a single when stored ($CSNG).  Fitted on 203 typed numbers
-    (retro/data/measured/bascom_fin_lines.csv and bascom_input*_lines.csv); a number
-    of more than seven digits, which the runtime reads in double precision, is not
-    modelled (charged as a single's)."""
+    (retro/data/measured/bascom_fin_lines.csv and bascom_input*_lines.csv).  A digit
+    that would take the single past 1,000,000 makes it a double (``tod``): each digit
+    then a DMULT by 10 and a DADD of the digit (``ddigit``; the DADD by path,
+    dblcost; none for a zero, ``dzero``), each place of the scaling a DMULT by the
+    double 0.1 (``ddown``) or by 10 (``dup``), every DMULT charged by the bytes and
+    bits of the value it loops over (``mbyte``, ``mbit``), and the point ``ddot``
+    (rt.FINDBL.*, fitted on the 75 lines of bascom_fin_dbl_lines.csv)."""
     f = {"base": 1}
     dyn = 0
     for n, item in enumerate(text.split(",")):
@@ -83,12 +90,20 @@ def fin_path(text: str, types: tuple = ("sng", "sng")) -> tuple[dict[str, int], 
             continue
         v = 0
         x = None                                  # the single, once it is one
+        dbl = None                                # the double, once it is one
         for k, d in enumerate(digits):
             if k == len(whole):                   # the decimal point: a single now
-                f["dot"] = f.get("dot", 0) + 1
-                if x is None:
-                    dyn += csng(v)
-                    x = float(v)
+                if dbl is not None:
+                    f["ddot"] = f.get("ddot", 0) + 1
+                else:
+                    f["dot"] = f.get("dot", 0) + 1
+                    if x is None:
+                        dyn += csng(v)
+                        x = float(v)
+            if dbl is not None:
+                dyn += _dbl_digit(f, dbl, d)
+                dbl = dbl_digit_value(dbl, d)
+                continue
             if x is None:
                 if v < 3277 and v * 10 + d < 32768:
                     f["idigit"] = f.get("idigit", 0) + 1
@@ -97,6 +112,13 @@ def fin_path(text: str, types: tuple = ("sng", "sng")) -> tuple[dict[str, int], 
                 f["ovf"] = f.get("ovf", 0) + 1
                 dyn += csng(v)
                 x = float(v)
+            if x >= 1000000.0:                    # an eighth digit: a double now
+                f["tod"] = f.get("tod", 0) + 1
+                dbl = s2d(x)
+                x = None
+                dyn += _dbl_digit(f, dbl, d)
+                dbl = dbl_digit_value(dbl, d)
+                continue
             x10 = soft_result(mbf.smul, x, 10.0)
             r = soft_result(mbf.sadd, x10, float(d))
             if not x:
@@ -109,8 +131,9 @@ def fin_path(text: str, types: tuple = ("sng", "sng")) -> tuple[dict[str, int], 
             dyn += _mul_fast(x, 10.0) + _add_fast(x10, float(d), False, r)
             x = r
         if dot and not frac:                      # "5." : the point, no digits after
-            f["dot"] = f.get("dot", 0) + 1
-            if x is None:
+            f["ddot" if dbl is not None else "dot"] = \
+                f.get("ddot" if dbl is not None else "dot", 0) + 1
+            if x is None and dbl is None:
                 dyn += csng(v)
                 x = float(v)
         if ech:
@@ -118,10 +141,16 @@ def fin_path(text: str, types: tuple = ("sng", "sng")) -> tuple[dict[str, int], 
             f["edigit"] = f.get("edigit", 0) + len(exp.lstrip("+-"))
             if exp[:1] in ("+", "-"):
                 f["esign"] = f.get("esign", 0) + 1
-            if x is None:
+            if x is None and dbl is None:
                 f["expint"] = f.get("expint", 0) + 1
                 dyn += csng(v)
                 x = float(v)
+        if dbl is not None:
+            dyn += _dbl_scale(f, dbl, e - len(frac))
+            if (types[n] if n < len(types) else "sng") == "int":
+                r = round(-dbl if neg else dbl)
+                dyn += _TO_INT["zero" if r == 0 else "pos" if r > 0 else "neg"]
+            continue
         if x is None:                             # an integer, made a single when stored
             if neg:
                 f["ineg"] = f.get("ineg", 0) + 1
@@ -151,9 +180,68 @@ def fin_path(text: str, types: tuple = ("sng", "sng")) -> tuple[dict[str, int], 
     return f, dyn
 
 
+def _dmult(f: dict, x) -> None:
+    """A DMULT looping over the double ``x``'s seven mantissa bytes: its non-zero bytes
+    and the bits set in them (rt.FINDBL.mbyte, mbit)."""
+    m = _ddec(x)[2] >> 8
+    nz = bits = 0
+    while m:
+        b = m & 0xFF
+        if b:
+            nz += 1
+            bits += _BITS[b]
+        m >>= 8
+    f["mbyte"] = f.get("mbyte", 0) + nz
+    f["mbit"] = f.get("mbit", 0) + bits
+
+
+_BITS = [bin(b).count("1") for b in range(256)]
+_TEN = Fraction(10)
+
+
+def dbl_digit_value(x, d: int):
+    """FIN's double after one more digit ``d``: ``x`` times 10 plus ``d`` (as
+    retro.numbers.fin reads it; past the largest double it stays there)."""
+    try:
+        return dadd(dmul10(x), Fraction(d))
+    except errors.Overflow:
+        return x
+
+
+def _dbl_digit(f: dict, x, d: int) -> int:
+    """One more digit into the double ``x``: DMULT by 10, then DADD of the digit (by
+    its path) unless it is 0.  Its counts into ``f``; the DADD's T-states."""
+    f["ddigit"] = f.get("ddigit", 0) + 1
+    _dmult(f, x)
+    if not d:
+        f["dzero"] = f.get("dzero", 0) + 1
+        return 0
+    try:
+        return dblcost.add_extra(dmul10(x), Fraction(d))
+    except errors.Overflow:
+        return 0
+
+
+def _dbl_scale(f: dict, x, scale: int) -> int:
+    """The double's scaling, each place down a DMULT by 0.1, up by 10."""
+    for _ in range(-scale):
+        f["ddown"] = f.get("ddown", 0) + 1
+        _dmult(f, x)
+        x = dmul(x, TENTH)
+    for _ in range(scale):
+        f["dup"] = f.get("dup", 0) + 1
+        _dmult(f, x)
+        try:
+            x = dmul(x, _TEN)
+        except errors.Overflow:          # the runtime's ?Redo from Start follows
+            break
+    return 0
+
+
 def fin_in_double(text: str) -> bool:
     """Whether an item of ``text`` has more than seven digits after its leading zeros,
-    which the runtime's FIN goes on reading in double precision (not modelled)."""
+    which the runtime's FIN goes on reading in double precision (fin_path's double
+    path, rt.FINDBL.*)."""
     for item in text.split(","):
         mant = item.strip().upper().lstrip("+-").partition("E")[0].replace(".", "")
         if len(mant.lstrip("0")) > 7:
@@ -162,6 +250,7 @@ def fin_in_double(text: str) -> bool:
 
 
 _FIN = _coef("rt.FIN.")
+_FIN.update(_coef("rt.FINDBL."))
 
 
 _INSTR, _ININT, _STRCMP = _coef("rt.INSTR."), _coef("rt.ININT."), _coef("rt.STRCMP.")

@@ -134,6 +134,30 @@ def fit(rows):
     return out
 
 
+def fit_fin_double() -> dict[str, int]:
+    """rt.FINDBL.*: the double path of INPUT's reading (sngio.fin_path: a number of
+    more than seven digits), by least squares over bascom_fin_dbl_lines.csv with the
+    rt.FIN.* rows as they are; prints how close each comes."""
+    with open(MEASURED.parent / "bascom_fin_dbl_lines.csv", newline="") as f:
+        rows = [(r["typed"], int(r["tstates"]))
+                for r in csv.DictReader(x for x in f if not x.startswith("#"))]
+    single = {k: v for k, v in sio._FIN.items() if k in _coef_names("rt.FIN.")}
+    paths = [sio.fin_path(s, ("sng",)) for s, _ in rows]
+    feats = [{k: n for k, n in f.items() if k not in single} for f, _ in paths]
+    y = [t - dyn - sum(single[k] * n for k, n in f.items() if k in single)
+         for (f, dyn), (_, t) in zip(paths, rows)]
+    coef = _lstsq(feats, y)
+    sio._FIN.update(coef)
+    sio.input_line.cache_clear()
+    _report("INPUT F (double)", [(sio.input_line(s, ("sng",)), t) for s, t in rows])
+    return coef
+
+
+def _coef_names(prefix: str) -> set[str]:
+    from ..basic.timing import load
+    return {k[len(prefix):] for k in load("bascom").costs if k.startswith(prefix)}
+
+
 def fin_samples() -> list[tuple[str, tuple, int]]:
     """(typed line, the targets' types, tstates) of every measured INPUT of singles:
     bascom_input_lines.csv (INPUT D,X), bascom_input1_lines.csv (INPUT F) and
@@ -198,7 +222,13 @@ def main(argv=None) -> int:
     p.add_argument("--write", action="store_true", help="write the rows into timing.csv")
     p.add_argument("--fin-only", action="store_true",
                    help="fit (and write) only INPUT's reading, the rt.FIN rows")
+    p.add_argument("--fin-double", action="store_true",
+                   help="fit and print only the double path of INPUT's reading, the "
+                        "rt.FINDBL rows (not written)")
     args = p.parse_args(argv)
+    if args.fin_double:
+        print("rt.FINDBL.", fit_fin_double())
+        return 0
     out = {"rt.FIN.": fit_fin()} if args.fin_only else fit(samples())
     for prefix, coef in out.items():
         print(prefix, coef)
