@@ -366,5 +366,7 @@ def _compile_listing(program, exc: basic.CompileError) -> list[str]:
         out.append(f"      ^ {code} {BASCOM_COMPILE.get(code, '')}")
     for target in dict.fromkeys(undefined):    # in the order first referred to
         out.append(f"Line {target:05d} is undefined")
-    out.append(f"{exc.fatal:05d} Fatal Error(s)")
+    # each undefined line counts once, however often referred to (b8_ce_undef2)
+    fatal = exc.fatal - len(undefined) + len(set(undefined))
+    out.append(f"{fatal:05d} Fatal Error(s)")
     return out

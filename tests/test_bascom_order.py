@@ -31,7 +31,7 @@ def _order(text):
 def test_derivation_set_call_sequences():
     ok, bad = probe.compare(probe.read_rows(MEASURED / "bascom_order_calls.csv"))
     assert ok + len(bad) == 600
-    assert ok >= 593, bad
+    assert ok >= 594, bad
 
 
 def test_held_out_call_sequences():
@@ -40,7 +40,7 @@ def test_held_out_call_sequences():
     assert ok >= HELD_OUT_FLOOR, bad
 
 
-HELD_OUT_FLOOR = 387
+HELD_OUT_FLOOR = 391
 
 
 def test_the_lead_s_listings():
@@ -101,11 +101,12 @@ def test_shapes_call_sequences():
     # (tools/bascom_order_shapes.py --seed 8): 566 before the rules drawn from them
     # (an integer y - R of (x + y) - R is one integer unit; a constant minus a sum
     # takes the sum's constants), 577 after; 400 more drawn afterwards (--seed 9):
-    # 383 before, 385 after
+    # 383 before, 385 after; ((x + y) - R1) - R2 read as (x + y) - (R2 + R1)
+    # (b8_notch's filter line): 578 and 387, and 594 and 391 of the random sets
     ok, bad = probe.compare(probe.read_rows(MEASURED / "bascom_order_shapes.csv"))
-    assert ok + len(bad) == 600 and ok >= 577, bad
+    assert ok + len(bad) == 600 and ok >= 578, bad
     ok, bad = probe.compare(probe.read_rows(MEASURED / "bascom_order_shapes_heldout.csv"))
-    assert ok + len(bad) == 400 and ok >= 385, bad
+    assert ok + len(bad) == 400 and ok >= 387, bad
 
 
 def test_shapes_rules():
@@ -114,6 +115,9 @@ def test_shapes_rules():
     assert _order("3-(20+B)") == "-17.0-B"
     assert _order(".1-(D-2/.1)") == "20.100000381469727-D"
     assert _order("7-C/C+7") == "(7-(C/C))+7.0"
+    # a second subtraction comes before the first (b8_notch, BASCOM P,P=P)
+    assert _order("B0*X+B1*X1+B2*X2-A1*Y1-A2*Y2") == \
+        "((((B0*X)+(B1*X1))-(A2*Y2))-(A1*Y1))+(B2*X2)"
 
 
 def test_shapes_values_against_the_real_bits():

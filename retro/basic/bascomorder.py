@@ -23,7 +23,10 @@ computes.  The rules, derived from the compiler's listings of random expressions
   order (``A*(B*C*D)`` is ``((A*D)*C)*B``; ``A-(B-C-D)`` is ``((A+D)+C)-B``), and
   ``(x + y) - R`` is read as ``(x - R) + y``, R's own terms then in order (``A+B-C``
   is ``(A-C)+B``; in a double chain this takes a single ``x + y`` apart:
-  ``B+C-(A#-B%)`` adds B% to B, then C).
+  ``B+C-(A#-B%)`` adds B% to B, then C), and ``((x + y) - R1) - R2`` as
+  ``(x + y) - (R2 + R1)``, the later subtraction first (``C+B-(D-B)-B`` is
+  ``C-B-D+B+B``; tests/corpus/b8_notch's filter line: 8 more of the 2,000 measured
+  expressions, 4 of them held out).
 * ``(x + y) - R`` with y and R both integers is ``x + CSNG(y - R)``, the two merged
   into integer arithmetic (``D+1-B%`` is ``D+CSNG(1-B%)``); a constant (or constants
   only) minus a sum takes the sum's constants into it (``3-(20+B)`` is ``-17-B``,
@@ -200,6 +203,16 @@ class _Order:
             # (D+1-B% is D+CSNG(1-B%))
             self.terms(left.left, t, sign, out)
             out.append((sign, self.constant(m.Binary("-", left.right, right))))
+            return
+        if (neg and isinstance(left, m.Binary) and left.op == "-"
+                and id(left) not in self.keep and isinstance(left.left, m.Binary)
+                and left.left.op == "+" and id(left.left) not in self.keep
+                and self.t(left) in RANK and not _constants_only(left)
+                and not (self.t(left.left.right) == "int" and self.t(left.right) == "int")):
+            # ((x + y) - R1) - R2 is read as (x + y) - (R2 + R1): x - R2 - R1 + y
+            # (B0*X+B1*X1+B2*X2-A1*Y1-A2*Y2: tests/corpus/b8_notch)
+            self.terms(m.Binary("-", left.left, m.Binary("+", right, left.right)), t,
+                       sign, out, turn, top)
             return
         if (neg and isinstance(left, m.Binary) and left.op == "+"
                 and self.t(left) in RANK and id(left) not in self.keep):

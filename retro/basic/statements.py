@@ -583,11 +583,15 @@ def _return(c, s: m.Return):
 def _on(c, s: m.OnGoto):
     charge(c, "ON", s.expr)
     labels, missing = [], []
+    absent = [str(t) for t in s.targets if c.label_of_line(t) is None]
+    if absent and c.dialect == "bascom":
+        # each target that is not there is listed (measured: b8_ce_undef2)
+        for t in absent[:-1]:
+            c.fault("UL", t)
+        raise CompileFault("UL", absent[-1])
     for i, t in enumerate(s.targets, 1):
         label = c.label_of_line(t)
         if label is None:
-            if c.dialect == "bascom":
-                raise CompileFault("UL", str(t))
             missing.append(i)       # MBASIC: Undefined line only when it is the one
             #                         taken (l7_c11: ON A GOSUB 100,200,300, no 300)
             label = 0
