@@ -74,6 +74,7 @@ class RealRun:
     message: str = ""
     tstates: int = 0
     build: object = None
+    printer: bytes = b""            # what went to CP/M's LIST device (LPRINT)
 
 
 def strip_mbasic(raw: str) -> str:
@@ -150,6 +151,7 @@ def run_real_full(source, dialect="bascom", input_lines=(), trace=False, devices
         else:
             cmd = session.run(command, max_cycles=max_tstates)
     raw = cmd.output
+    printer = bytes(session.cpm.printer)
     text = raw.decode("latin-1")
     if dialect == "mbasic":
         stripped = strip_mbasic(text)
@@ -160,7 +162,7 @@ def run_real_full(source, dialect="bascom", input_lines=(), trace=False, devices
     if tr is not None:
         tr.t_end = cmd.tstates
     shutil.rmtree(drive, ignore_errors=True)
-    return RealRun(stripped, kind, raw, tr, cmd.stop.message, cmd.tstates, build)
+    return RealRun(stripped, kind, raw, tr, cmd.stop.message, cmd.tstates, build, printer)
 
 
 def _mbasic_kind(text: str, stripped: str, stop: str) -> str:

@@ -30,8 +30,6 @@ CASES = sorted(p.stem for p in CORPUS.glob("*.bas"))
 # Cases where retro still differs from the real binary, and why (strict: a case that
 # starts to pass must leave this list).
 KNOWN = {
-    ("math_dbl_bytes", "mbasic"): "MKD$ of a zero result keeps the FAC's leftover "
-                                  "mantissa bytes (LOG(1#)); not modelled",
     ("mem_gosub_mbasic_plain", "bascom"): "without /E the real GOSUB has no stack check: "
                                           "its return addresses overwrite the compiled "
                                           "code and what runs then prints 'Overflow at "

@@ -78,13 +78,35 @@ FCB:    DB      0,'../ETC  PAS',0,0,0,0
 def test_an_unprovided_bios_routine_names_itself_and_the_caller(tmp_path):
     prog = _com("""
         LHLD    1               ; WBOOT's vector
-        LXI     D,12            ; +12: LIST
+        LXI     D,15            ; +15: PUNCH
         DAD     D
         PCHL
 """)
     result = run_com(prog)
     assert result.reason == "error"
-    assert result.message.startswith("BIOS LIST (vector 5, E60FH) is not provided")
+    assert result.message.startswith("BIOS PUNCH (vector 6, E612H) is not provided")
+
+
+def test_the_printer_takes_bytes_and_is_always_ready():
+    """LPRINT's way out: BDOS 5 and BIOS LIST write to the printer, LISTST says ready;
+    nothing reaches the console."""
+    prog = _com("""
+        MVI     C,5
+        MVI     E,'P'
+        CALL    BDOS
+        LHLD    1               ; WBOOT's vector
+        LXI     D,42            ; +42: LISTST
+        DAD     D
+        CALL    GO
+        CPI     0FFH
+        RNZ
+        MVI     C,2
+        MVI     E,'K'
+        JMP     BDOS
+GO:     PCHL
+""")
+    result = run_com(prog)
+    assert result.reason == "exit" and result.output == b"K"
 
 
 def test_bios_targets_are_real_jumps_to_bodies():

@@ -96,6 +96,7 @@ class ProgramCompiler:
         self.static_bytes = 0               # BASCOM: the bytes its arrays take
         self.static_dims: dict = {}          # BASCOM: key -> the bounds its DIM gives
         self.code_seen = False              # BASCOM: a line before made code
+        self.fielded: set[str] | None = None   # scalars a FIELD names (statements.fielded)
         self.stopped = False                # BASCOM: its compile ended (exprs.STOPS)
         self.data_wrapped = self.om_pending = False     # its DIMs passed 64 KB
         self.load_messages: list[str] = []  # MBASIC: printed as the program is loaded

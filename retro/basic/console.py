@@ -12,6 +12,7 @@ virtual time (retro/recorders/html.py).  A line typed at a terminal is stamped t
 
 from __future__ import annotations
 
+import io
 import sys
 from collections.abc import Callable, Iterator
 from typing import TextIO
@@ -281,6 +282,32 @@ class Console:
             self.write("^C")
         self.newline()
         self.flush()
+
+
+class Printer(Console):
+    """LPRINT's printer (CP/M's LIST device): a line of 132, wrapped as the console's.
+
+    Measured through the real binaries' LIST bytes (``retro oracle``; LPOS and the
+    printed text of tests/corpus/x8_lprint_*): MBASIC prints to it as to the console.
+    The BASCOM runtime does too for numbers, TAB and SPC, but a string goes out
+    without a new line first when it does not fit (it wraps where it reaches the
+    width), and a comma pads to the next 14-column zone even past the last zone,
+    wrapping as characters do."""
+
+    def __init__(self):
+        super().__init__(out=io.StringIO(), echo=False, width=132)
+
+    def item(self, text: str) -> None:
+        if self.mbasic:
+            super().item(text)
+        else:
+            self.write(text)
+
+    def comma(self) -> None:
+        if self.mbasic:
+            super().comma()
+        else:
+            self.write(" " * (ZONE - self.col % ZONE))
 
 
 class UserBreak(Exception):

@@ -145,7 +145,7 @@ def _read(c, s: m.Read):
         type_ = c.resolve(t.name)[1]
         site = "" if first is None else f", {first + k}"
         assign(c, t, lambda _t, type_=type_, site=site: f"READ({type_!r}{site})",
-               c.current_line)
+               c.current_line, untie=True)
 
 
 def _restore(c, s: m.Restore):

@@ -105,6 +105,11 @@ class SeqIn:
             j = i
             while j < n and t[j] not in stops:
                 j += 1
+            if not numeric and j - i > 255:
+                # a string holds 255: the rest is the next item's, as for LINE INPUT #
+                # (measured, both: tests/corpus/x8_lineinput_file_long)
+                self.pos = i + 255
+                return t[i:i + 255]
             item = t[i:j] if numeric else t[i:j].rstrip(" ")
             i = j
             while numeric and i < n and t[i] == " ":
@@ -499,6 +504,13 @@ class Files:
             # MBASIC's GET and PUT set the file's print head to a sector's 128 bytes
             # (its FIVDPT; measured: x7_rnd_print_col); BASCOM's column goes on
             f.con.col = RECORD
+
+    def untie(self, key: str) -> None:
+        """A FIELD variable given a string of its own no longer maps the buffer."""
+        bound = self.field_keys.pop(key, None)
+        if bound is not None:
+            f = bound[0]
+            f.fields = [fl for fl in f.fields if fl[2] != key]
 
     def lrset(self, key, current: str, value: str, right: bool) -> str:
         """LSET/RSET: the value padded or cut to the field's (or the string's) width."""

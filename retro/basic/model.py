@@ -91,6 +91,7 @@ class Print(Stmt):
     qmark: bool = False          # written "?" (BASCOM does not take it)
     before: list = field(default_factory=list)   # items printed before USING
     cut: bool = False            # the items before an error (parser._print_items_before)
+    printer: bool = False        # LPRINT
 
 
 @dataclass(slots=True)

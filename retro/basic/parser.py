@@ -143,6 +143,13 @@ class _ToModel(Transformer):
         before, fmt, items = _split_using(rest)
         return m.Print(items, using=fmt, qmark=p.value == "?", before=before)
 
+    def lprint_stmt(self, _p, *items):
+        return m.Print(list(items), printer=True)
+
+    def lprint_using_stmt(self, _p, *rest):
+        before, fmt, items = _split_using(rest)
+        return m.Print(items, using=fmt, before=before, printer=True)
+
     def tab_item(self, _t, e, _r):
         return ("tab", e)
 

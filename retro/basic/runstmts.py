@@ -132,8 +132,7 @@ class Statements:
         # MBASIC takes any byte (WIDTH 0 too: measured), the BASCOM runtime 15 up
         if not (15 if self.dialect == "bascom" else 0) <= n <= 255:
             raise BasicError("FC")
-        if not printer:             # WIDTH LPRINT sets the printer's, which we lack
-            self.con.set_width(n)
+        (self.printer if printer else self.con).set_width(n)
 
     def _wait(self, port: int, mask: int, xor: int, line: int) -> None:
         """WAIT: read the port until a bit comes up; a port nothing drives never does."""

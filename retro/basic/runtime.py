@@ -15,7 +15,7 @@ from ..numbers.errors import DivisionByZero, IllegalFunctionCall, MathError, Ove
 from ..record import Record
 from . import arrays, memory, ops
 from .arrays import BasicArray
-from .console import Console, UserBreak
+from .console import Console, Printer, UserBreak
 from .errors import (
     BY_NUMBER,
     BasicError,
@@ -79,6 +79,9 @@ class Run(Statements):
         self.dialect = dialect
         self.con = console
         console.mbasic = dialect == "mbasic"     # MBASIC's OUTDO (console.py)
+        # LPRINT's printer (console.Printer); what it prints is kept in ``printer.out``
+        self.printer = Printer()
+        self.printer.mbasic = console.mbasic
         self.machine = machine
         self.rnd = mathfn.Rnd()
         self.data_ptr = 0
@@ -131,7 +134,7 @@ class Run(Statements):
             SLIM=self._stack_levels(compiled),
             STACKFULL=self._stack_full, JMP0_=self._jump_zero, EXPRROOM=self._expr_room,
             CHAIN_=self._chain,
-            F_LPOS=lambda _x=0: 1,
+            LPT=self.printer, F_LPOS=lambda _x=0: self.printer.pos(),
             WHILEAT_=self._while_at, WENDAT_=self._wend_at,
             ONK=self._onk, FORPUSH=self._forpush, NEXTSLOW=self._nextslow, CALL=self._caller(),
             SITE=self._site,

@@ -260,19 +260,34 @@ def guarded(c, code: str, temp: str = "_v", again=None) -> str:
     return temp
 
 
-def assign(c, target, value_code_of, line: int) -> None:
-    """Emit target = value; ``value_code_of(type)`` gives the value's Python text."""
+def assign(c, target, value_code_of, line: int, untie: bool = False) -> None:
+    """Emit target = value; ``value_code_of(type)`` gives the value's Python text.
+
+    ``untie``: a new string (LET, INPUT, READ) for a variable a FIELD names leaves the
+    file's buffer: its descriptor now points into string space, so later GETs and LSETs
+    no longer reach it (measured: tests/corpus/x8_field_reassign, both dialects)."""
     key, type_ = c.resolve(target.name)
     if isinstance(target, m.Var):
         py = c.scalar(key)
         c.made(py)
         c.em.emit(f"{py} = {value_code_of(type_)}")
+        if untie and type_ == "str" and py in fielded(c):
+            c.em.emit(f"FILES.untie({py!r})")
         return
     subs = [c.exprs.as_type(s, "int") for s in target.subscripts]   # before ND (exprs)
     arr = c.array(key, len(target.subscripts))
     index = subs[0] if len(subs) == 1 else f"({', '.join(subs)},)"
     setter = "set1" if len(subs) == 1 else "set"
     c.em.emit(f"{arr}.{setter}({index}, {value_code_of(type_)})")
+
+
+def fielded(c) -> set[str]:
+    """The scalars some FIELD of the program names (their Python names)."""
+    if c.fielded is None:
+        c.fielded = {c.scalar(c.resolve(t.name)[0]) for line in c.program.lines
+                     for s in line.statements if isinstance(s, m.Field)
+                     for _w, t in s.fields if isinstance(t, m.Var) and t.name.endswith("$")}
+    return c.fielded
 
 
 def jump_to_line(c, number: int) -> None:
@@ -313,13 +328,13 @@ def _let(c, s: m.Let):
         return
     value = guarded(c, c.exprs.let_value(s.expr, type_),
                     again=lambda: c.exprs.let_value(s.expr, type_))
-    assign(c, s.target, lambda t: value, c.current_line)
+    assign(c, s.target, lambda t: value, c.current_line, untie=True)
 
 
 def _print(c, s: m.Print):
     if s.qmark and c.dialect == "bascom":
         raise CompileFault("SN")          # "?" for PRINT is the interpreter's only
-    dest = "CON"
+    dest = "LPT" if s.printer else "CON"
     if s.file is not None:
         charge(c, "FILE.io", s.file)
         c.em.emit(f"_f = FOUT_({file_number(c, s.file)})")
@@ -410,7 +425,7 @@ def _input(c, s: m.Input):
         for t, type_ in zip(s.targets, types):
             c.em.emit(f"_in = FILES.input({number}, {(type_,)!r}, False)")
             assign(c, t, lambda _t: "SST(_in[0])" if _t == "str" else "_in[0]",
-                   c.current_line)
+                   c.current_line, untie=True)
         return
     if s.file is not None:
         c.em.emit(f"_in = FILES.input({file_number(c, s.file)}, {tuple(types)!r}, "
@@ -428,7 +443,7 @@ def _input(c, s: m.Input):
     copy = "SST" if c.dialect == "mbasic" else ""
     for i, t in enumerate(s.targets):
         assign(c, t, lambda _t, i=i: f"{copy}(_in[{i}])" if _t == "str" and copy
-               else f"_in[{i}]", c.current_line)
+               else f"_in[{i}]", c.current_line, untie=True)
 
 
 # ---------------------------------------------------------------- control

@@ -25,6 +25,7 @@ What the 8080 routines do, and so what this module does:
 from fractions import Fraction
 
 from .errors import DivisionByZero, Overflow
+from .fac import DZero, dzero_of
 from .sng import MAX_S
 
 D_ZERO = Fraction(0)
@@ -189,7 +190,10 @@ def i2d(i: int) -> Fraction:
 
 
 def s2d(x: float) -> Fraction:
-    """Single -> double: exact (CONDS clears the low four bytes)."""
+    """Single -> double: exact (CONDS clears the low four bytes; a zero keeps the
+    single's other three, retro.numbers.fac)."""
+    if not x:
+        return dzero_of(x)
     return Fraction(x)
 
 
@@ -257,14 +261,21 @@ def ddiv10(x: Fraction) -> Fraction:
 def dbl_from_bytes(b) -> Fraction:
     e = b[7]
     if not e:
-        return D_ZERO
+        # a zero keeps its other bytes, as a single's does (sng_from_bytes)
+        low = int.from_bytes(bytes(b[:7]), "little")
+        if not low:
+            return D_ZERO
+        z = DZero(0)
+        z.low = low
+        return z
     m = int.from_bytes(bytes(b[:7]), "little") | (1 << 55)
     return _denc(bool(b[6] & 0x80), e, m)
 
 
 def dbl_to_bytes(d: Fraction) -> bytes:
     if not d:
-        return bytes(8)
+        low = d.low if type(d) is DZero else 0
+        return low.to_bytes(7, "little") + bytes(1)
     neg, e, m = _ddec(d)
     m &= (1 << 55) - 1
     if neg:

@@ -21,9 +21,16 @@ math_*_bytes, tiny_quotients, nu_math_cos_sng_bits cases):
 A single zero with such bytes is a ``SZero``: a float equal to 0.0 (every comparison,
 PRINT and conversion sees 0) that also carries ``low``, the three bytes.  Only MBASIC's
 arithmetic makes them; BASCOM's compiled code leaves clean zeros (measured: the same
-programs' .bascom.out).  Doubles are not modelled (their zeros stay clean).
+programs' .bascom.out).
+
+A double made from such a single keeps them too: CONDS (FRCDBL) clears the four low
+bytes of the double FAC and leaves the single's three where they were, exponent 0
+included, so MKD$ shows them as bytes 4-6 (measured: MBASIC's LOG(1#), computed in
+single precision, is 0,0,0,0,0,0,128,0 in tests/corpus/math_dbl_bytes, as MKS$(LOG(1))
+is 0,0,128,0).  That double is a ``DZero``; double arithmetic's own zeros stay clean.
 """
 
+from fractions import Fraction
 from math import frexp
 
 from .sng import sadd as _sadd
@@ -36,6 +43,22 @@ class SZero(float):
     """A single 0 whose other three bytes are ``low`` (byte 0 | byte 1 << 8 | byte 2 << 16)."""
 
     __slots__ = ("low",)
+
+
+class DZero(Fraction):
+    """A double 0 whose other seven bytes are ``low`` (byte 0 | byte 1 << 8 | ...)."""
+
+    __slots__ = ("low",)
+
+
+def dzero_of(x: float):
+    """CONDS of a single zero: its three bytes become the double's bytes 4-6."""
+    low = x.low if type(x) is SZero else 0
+    if not low:
+        return Fraction(0)
+    z = DZero(0)
+    z.low = low << 32
+    return z
 
 
 def szero(low: int) -> float:

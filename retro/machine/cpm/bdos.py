@@ -50,8 +50,9 @@ class BDOS:
         self._found: list[bytes] = []       # what search first left for search next
         self.calls: dict[int, int] = {}     # function -> how often it was called
         self.table = {
-            0: self._reset, 1: self._conin, 2: self._conout, 6: self._direct, 7: self._iobyte,
-            8: self._set_iobyte, 9: self._print, 10: self._readline, 11: self._status,
+            0: self._reset, 1: self._conin, 2: self._conout, 5: self._list, 6: self._direct,
+            7: self._iobyte, 8: self._set_iobyte, 9: self._print, 10: self._readline,
+            11: self._status,
             12: self._version, 13: self._reset_disks, 14: self._select, 15: self._open,
             16: self._close, 17: self._search_first, 18: self._search_next, 19: self._delete,
             20: self._read_seq, 21: self._write_seq, 22: self._make, 23: self._rename,
@@ -122,6 +123,9 @@ class BDOS:
 
     def _conout(self, de):
         self.out(de & 0xFF)
+
+    def _list(self, de):
+        self.sys.printer.append(de & 0xFF)
 
     def _direct(self, de):
         e = de & 0xFF

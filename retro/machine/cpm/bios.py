@@ -3,10 +3,11 @@
 The jump table at ``BIOS_BASE`` holds the seventeen CP/M 2.2 vectors as real ``JMP``s
 to routine bodies (MBASIC and the BASCOM runtime read the targets and call them
 directly).  Each body is a trap (``OUT TRAP_PORT``, whose cost is given back) and a
-``RET``.  Provided: BOOT and WBOOT (the program ends: a warm boot), CONST, CONIN and
-CONOUT.  The printer, the paper tape and the disk routines are not: our BDOS works on
-host files and never needs them, and a program that calls them stops with an error
-naming the routine.
+``RET``.  Provided: BOOT and WBOOT (the program ends: a warm boot), CONST, CONIN,
+CONOUT, and LIST and LISTST (a printer always ready, whose bytes are kept in the
+system's ``printer``: LPRINT).  The paper tape and the disk routines are not: our BDOS
+works on host files and never needs them, and a program that calls them stops with an
+error naming the routine.
 
 The console reads typed keys from a :class:`Keyboard` and writes to a
 :class:`Console`; with scripted input CONST never says a key is waiting (a key is
@@ -93,7 +94,8 @@ class BIOS:
     def handler(self, index: int):
         name = VECTORS[index]
         own = {"BOOT": self._boot, "WBOOT": self._boot, "CONST": self._const,
-               "CONIN": self._conin, "CONOUT": self._conout}.get(name)
+               "CONIN": self._conin, "CONOUT": self._conout, "LIST": self._list,
+               "LISTST": self._listst}.get(name)
 
         def unprovided():
             raise Unprovided(f"BIOS {name} (vector {index}, {self.sys.bios_vector(index):04X}H) "
@@ -118,3 +120,9 @@ class BIOS:
 
     def _conout(self):
         self.sys.console.write(self.sys.cpu.r[1])
+
+    def _list(self):
+        self.sys.printer.append(self.sys.cpu.r[1])
+
+    def _listst(self):
+        self.sys.cpu.r[7] = 0xFF

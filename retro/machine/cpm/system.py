@@ -96,6 +96,7 @@ class CPM:
         self.bus.cpu = self.cpu
         self.drive = drive
         self.console = console if console is not None else Console()
+        self.printer = bytearray()          # what went to the LIST device (LPRINT)
         self.call_cost = call_cost
         self.bdos = BDOS(self)
         self.bios = BIOS(self)

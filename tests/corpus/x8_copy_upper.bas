@@ -1,0 +1,18 @@
+10 REM copy a text file, upper-casing it, line by line
+20 OPEN "O",#1,"IN.TXT"
+30 FOR I=1 TO 4:READ L$:PRINT #1,L$:NEXT
+40 DATA "the quick brown fox","Jumps over, the lazy dog","","last line 42"
+50 CLOSE
+60 OPEN "I",#1,"IN.TXT":OPEN "O",#2,"OUT.TXT"
+70 WHILE NOT EOF(1)
+80 LINE INPUT #1,L$
+90 U$=""
+100 FOR J=1 TO LEN(L$):C=ASC(MID$(L$,J,1)):IF C>96 AND C<123 THEN C=C-32
+110 U$=U$+CHR$(C):NEXT
+120 PRINT #2,U$
+130 WEND
+140 CLOSE
+150 OPEN "I",#2,"OUT.TXT"
+160 WHILE NOT EOF(2):LINE INPUT #2,L$:PRINT LEN(L$);L$:WEND
+170 CLOSE
+180 KILL "IN.TXT":KILL "OUT.TXT"

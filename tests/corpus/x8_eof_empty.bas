@@ -1,0 +1,11 @@
+10 REM an empty file: EOF at once, INPUT # past end, LOF 0
+20 OPEN "O",#1,"E.DAT":CLOSE #1
+30 OPEN "I",#1,"E.DAT"
+40 PRINT "EOF";EOF(1);"LOF";LOF(1);"LOC";LOC(1)
+50 ON ERROR GOTO 100
+60 LINE INPUT #1,A$
+70 PRINT "read [";A$;"]"
+80 CLOSE:KILL "E.DAT"
+90 END
+100 PRINT "error";ERR;"at";ERL
+110 RESUME 80

@@ -1,0 +1,21 @@
+10 REM Bad file number and Bad file mode trapped with RESUME NEXT
+20 ON ERROR GOTO 500
+30 PRINT #3,"nowhere"
+40 OPEN "O",#1,"BF.DAT"
+50 INPUT #1,A$
+60 PRINT #1,"fine"
+70 CLOSE #1
+80 OPEN "I",#1,"BF.DAT"
+90 PRINT #1,"wrong way"
+100 LINE INPUT #1,A$:PRINT "read:";A$
+110 GET #1,1
+120 CLOSE #1
+130 CLOSE #1
+140 PRINT EOF(1)
+150 OPEN "I",#0,"BF.DAT"
+160 OPEN "I",#16,"BF.DAT"
+170 KILL "BF.DAT"
+180 PRINT "end"
+190 END
+500 PRINT "line";ERL;"error";ERR
+510 RESUME NEXT

@@ -1,0 +1,16 @@
+10 REM Bad record number for record 0 and negative, trapped
+20 ON ERROR GOTO 300
+30 OPEN "R",#1,"BR.DAT",10
+40 FIELD #1,10 AS R$
+50 FOR I=-1 TO 2
+60 LSET R$="rec"+STR$(I)
+70 PUT #1,I
+80 PRINT "put";I
+90 NEXT
+100 GET #1,0
+110 GET #1,40000
+120 GET #1,2:PRINT R$
+130 CLOSE:KILL "BR.DAT"
+140 END
+300 PRINT "ERR";ERR;"at";ERL;"I=";I
+310 RESUME NEXT

@@ -1,0 +1,12 @@
+10 REM ERL inside a subroutine and the line RESUME NEXT returns to
+20 ON ERROR GOTO 500
+30 FOR I=1 TO 3
+40 GOSUB 100
+50 PRINT "back from sub, I=";I
+60 NEXT
+70 END
+100 X=10/(I-2)
+110 PRINT "X=";X
+120 RETURN
+500 PRINT "trapped";ERR;"at";ERL
+510 RESUME NEXT

@@ -1,0 +1,10 @@
+10 REM ON ERROR GOTO 0 in the handler: the error is reported
+20 ON ERROR GOTO 100
+30 PRINT "start"
+40 A$=STRING$(10,"A")
+50 PRINT MID$(A$,0,1)
+60 PRINT "unreached"
+70 END
+100 PRINT "handling";ERR
+110 IF ERR=5 THEN ON ERROR GOTO 0
+120 RESUME NEXT

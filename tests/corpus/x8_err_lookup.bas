@@ -1,0 +1,22 @@
+10 REM a handler that names the error from a table
+20 DIM M$(70)
+30 FOR I=1 TO 8:READ C,T$:M$(C)=T$:NEXT
+40 DATA 5,bad argument,6,too big,9,bad index,11,divide by 0,13,wrong type
+50 DATA 53,no such file,62,end of file,52,bad file number
+60 ON ERROR GOTO 500
+70 FOR T=1 TO 9
+80 ON T GOSUB 110,120,130,140,150,160,170,180,190
+90 NEXT
+100 END
+110 X=SQR(-1):RETURN
+120 X=1E+30*1E+30:RETURN
+130 DIM Z(2):Z(5)=0:RETURN
+140 X=5/0:RETURN
+150 X$=CHR$(300):RETURN
+160 OPEN "I",#1,"NOFILE.XYZ":RETURN
+170 OPEN "O",#1,"E.DAT":CLOSE:OPEN "I",#1,"E.DAT":INPUT #1,A:RETURN
+180 CLOSE:KILL "E.DAT":PRINT #2,"x":RETURN
+190 ERROR 13:RETURN
+500 IF M$(ERR)="" THEN M$(ERR)="code"+STR$(ERR)
+510 PRINT "test";T;":";M$(ERR);" (line";ERL;")"
+520 RESUME NEXT

@@ -1,0 +1,14 @@
+10 REM ERROR n with user codes, messages for known and unknown ones
+20 ON ERROR GOTO 200
+30 FOR C=1 TO 6
+40 READ E
+50 ERROR E
+60 NEXT
+70 PRINT "all done"
+80 ON ERROR GOTO 0
+90 ERROR 222
+100 END
+110 DATA 200,250,53,62,7,255
+200 PRINT "code";ERR;"line";ERL;
+210 IF ERR>=200 THEN PRINT " (mine)" ELSE PRINT " (basic)"
+220 RESUME NEXT

@@ -1,0 +1,12 @@
+10 REM PRINT # USING writes a report to a file, shown afterwards
+20 OPEN "O",#1,"REP.TXT"
+30 FOR I=1 TO 4
+40 READ D$,A
+50 PRINT #1,USING "\       \ $$#,###.##";D$;A
+60 NEXT
+70 DATA Rent,1200,Food,345.67,Fun,-20,Car,12345.5
+80 PRINT #1,USING "Total ######.##";1200+345.67-20+12345.5
+90 CLOSE
+100 OPEN "I",#1,"REP.TXT"
+110 WHILE NOT EOF(1):LINE INPUT #1,L$:PRINT L$:WEND
+120 CLOSE:KILL "REP.TXT"

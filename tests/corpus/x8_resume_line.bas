@@ -1,0 +1,12 @@
+10 REM RESUME to a line: a menu that keeps asking
+20 ON ERROR GOTO 300
+30 PRINT "menu: 1 add  2 list  3 quit"
+40 INPUT "choice";C
+50 ON C GOSUB 100,200
+60 IF C=3 THEN PRINT "bye":END
+70 IF C<1 OR C>3 THEN ERROR 201
+80 GOTO 40
+100 N=N+1:PRINT "added";N:RETURN
+200 FOR I=1 TO N:PRINT "item";I:NEXT:RETURN
+300 IF ERR=201 THEN PRINT "bad choice";C:RESUME 40
+310 PRINT "error";ERR;"at";ERL:RESUME 30

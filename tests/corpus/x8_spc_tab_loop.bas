@@ -1,0 +1,9 @@
+10 REM a bar chart with SPC and TAB
+20 FOR I=1 TO 6
+30 READ L$,V
+40 PRINT L$;TAB(8);"|";STRING$(V,"#");SPC(2);V
+50 NEXT
+60 DATA Mon,5,Tue,12,Wed,0,Thu,30,Fri,7,Sat,44
+70 PRINT TAB(8);"+";STRING$(45,"-")
+80 FOR I=0 TO 4:PRINT TAB(8+I*10);I*10;:NEXT:PRINT
+90 PRINT SPC(5);"five";SPC(5);"five"

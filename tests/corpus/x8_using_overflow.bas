@@ -1,0 +1,11 @@
+10 REM numbers wider than their fields get a % in front
+20 DATA 1,12,123,1234,12345,-1,-12,-123,999.996,99.995
+30 FOR I=1 TO 10
+40 READ X
+50 PRINT USING "###.##|";X;
+60 PRINT USING "+##|";X;
+70 PRINT USING "##-|";X;
+80 PRINT USING "$$#|";X
+90 NEXT
+100 PRINT USING "#,###";1234567
+110 PRINT USING "##";1E+10

@@ -1,0 +1,13 @@
+10 REM WIDTH 20 and long items: where lines break
+20 WIDTH 20
+30 PRINT "12345678901234567890123"
+40 PRINT "abc";"defghijklmnopqrstuvwxyz"
+50 FOR I=1 TO 8:PRINT I*1111;:NEXT:PRINT
+60 PRINT "A","B","C"
+70 PRINT TAB(15);"x";TAB(25);"y"
+80 PRINT SPC(18);"zz"
+90 PRINT "pos";POS(0)
+100 WIDTH 255
+110 PRINT STRING$(100,"-")
+120 WIDTH 80
+130 PRINT "back";POS(0)

@@ -1,0 +1,15 @@
+10 REM WRITE # of every type, then the bytes of the file
+20 A%=-7:B!=1/3:C#=1/3#:D$="say ""hi"""
+30 OPEN "O",#1,"W.DAT"
+40 WRITE #1,A%,B!,C#
+50 WRITE #1,D$,"",1E+20,-1E-20
+60 WRITE #1,
+70 WRITE #1,0,.5,100000!
+80 CLOSE
+90 OPEN "I",#1,"W.DAT"
+100 WHILE NOT EOF(1)
+110 A$=INPUT$(1,#1)
+120 IF A$=CHR$(13) THEN PRINT "<CR>"; ELSE IF A$=CHR$(10) THEN PRINT "<LF>" ELSE PRINT A$;
+130 WEND
+140 CLOSE
+150 WRITE A%,B!,C#,D$
