@@ -47,8 +47,8 @@ KNOWN = {
                                       "CONLO (CONFAC, bintrp.mac), so that byte is the "
                                       "last non-integer constant's (49H of 1E30 in line "
                                       "280 for MKS$(0) in 300; 0CH of 1.1 in m6_zprobe2); "
-                                      "INT/FIX of a single below 1 leave QINT's UNPACK "
-                                      "byte (INT(.5) 80H, INT(.3) 99H); INT(-.5)+1 is 0 "
+                                      "(INT/FIX of a single below 1, QINT's UNPACK byte, "
+                                      "is modelled: fac.int_zero); INT(-.5)+1 is 0 "
                                       "because the constant 1 brought .5's byte 00H. "
                                       "Derived from avwohl/mbasic2025 and these outputs; "
                                       "retro keeps no FAC between operations (a byte that "
@@ -130,8 +130,10 @@ KNOWN = {
     ("m6_wfprobe", "bascom"): "BASCOM's string space 10 bytes larger than retro's: "
                               "lines 70 and 90 as in m6_frebisect (a subscript shared "
                               "across a line's statements, not modelled)",
-    ("m6_zprobe", "mbasic"): "zeros' leftover FAC bytes: INT/FIX's UNPACK byte, the last "
-                             "constant's byte 2 through CONLO (see lm_zero_bytes_more)",
+    ("m6_zprobe", "mbasic"): "zeros' leftover FAC bytes: the last constant's byte 2 "
+                             "through CONLO (INT(-.5)+1, Q-(-1), CINT(T)-1), EXP's "
+                             "underflow and VAL(\"0\")'s 7AH 0AH (see "
+                             "lm_zero_bytes_more; INT/FIX's UNPACK byte is modelled)",
     ("m6_zprobe", "bascom"): "zeros' leftover bytes of BASCOM's folding (-1!+1! keeps "
                              "0,0,80H; 3-3 made single 0,0,20H, 2.5's byte 2 from "
                              "later in its line: the compiler's FAC after scanning the "

@@ -223,3 +223,28 @@ FCB:    DB      0,'GAP     DAT',0,0,0,0
     assert result.reason == "exit", result.message
     data = (tmp_path / "GAP.DAT").read_bytes()
     assert len(data) == 3 * 128 and data[:256] == b"\xe5" * 256
+
+
+def test_a_name_no_file_can_have_is_not_found(tmp_path):
+    """Open, search and delete of such a name find nothing (FFH), as CP/M would: the
+    program goes on; only a make of it is refused."""
+    prog = _com("""
+        MVI     C,15
+        LXI     D,FCB
+        CALL    BDOS
+        CPI     0FFH
+        RNZ
+        MVI     C,19
+        LXI     D,FCB
+        CALL    BDOS
+        CPI     0FFH
+        RNZ
+        MVI     C,2
+        MVI     E,'N'
+        JMP     BDOS
+FCB:    DB      0,0,0,0,0,0,0,0,0,0,0,0
+        DS      24
+""")
+    result = run_com(prog, drive=tmp_path)
+    assert result.reason == "exit" and result.output == b"N"
+    assert list(tmp_path.iterdir()) == []

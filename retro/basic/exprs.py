@@ -365,7 +365,9 @@ class ExprCompiler:
     def _call_fold(self, name: str, fn, args: list[Compiled], type_: str) -> Compiled:
         if fn is not None and all(x.const is not NOCONST for x in args):
             try:
-                return self.const(fn(*(x.const for x in args)), type_)
+                value = fn(*(x.const for x in args))
+                if type(value) is not SZero:    # a zero with bytes is made at run time
+                    return self.const(value, type_)
             except Exception:       # left to run time, where the error is reported
                 pass
         return Compiled(f"{self.prog.builtin(name)}({', '.join(x.code for x in args)})",
@@ -406,6 +408,8 @@ class ExprCompiler:
             t = "int" if name == "SGN" else c.type
             fn = ops.f_abs_bascom if name == "ABS" and self.prog.dialect == "bascom" \
                 else ops.FUNCTIONS[name]
+            if self.prog.dialect == "mbasic" and name in ("INT", "FIX"):
+                fn = ops.f_int_mbasic if name == "INT" else ops.f_fix_mbasic
             return self._call_fold(name, fn, [c], t)
         if name in ("CINT", "CSNG", "CDBL"):
             want = {"CINT": "int", "CSNG": "sng", "CDBL": "dbl"}[name]

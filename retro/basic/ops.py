@@ -271,6 +271,21 @@ def f_fix(x):
     return mbf.fix_d(x)
 
 
+def f_int_mbasic(x):
+    """MBASIC's INT: a single's zero result keeps a byte (retro.numbers.fac.int_zero)."""
+    t = type(x)
+    if t is float or t is SZero:
+        return fac.int_zero(x, mbf.int_s(x))
+    return f_int(x)
+
+
+def f_fix_mbasic(x):
+    t = type(x)
+    if t is float or t is SZero:
+        return fac.int_zero(x, mbf.fix_s(x))
+    return f_fix(x)
+
+
 # ------------------------------------------------------------------ string functions
 def _byte(n, lo=0, hi=255) -> int:
     n = to_i(n)

@@ -114,6 +114,7 @@ class Run(Statements):
             # VAL of a number too big: MBASIC says Overflow and goes on with the largest
             # double (measured); BASCOM stops there
             ns[builtin("VAL")] = self._val_soft
+            ns[builtin("INT")], ns[builtin("FIX")] = ops.f_int_mbasic, ops.f_fix_mbasic
         else:
             ns[builtin("VAL")] = ops.f_val_bascom
         ns[CLOCK] = 0

@@ -88,6 +88,16 @@ def _ebyte(x: float) -> int:
     return frexp(x)[1] + 128
 
 
+def int_zero(x: float, r: float) -> float:
+    """INT or FIX's result ``r`` of the single ``x``: a zero (0 < |x| < 1) keeps QINT's
+    UNPACK, which set the hidden bit of the FAC's top mantissa byte; the two below it are
+    0 (measured: INT(.5) 0,0,80H; INT(.3) and FIX(-.3) 0,0,99H; FIX(.001) 0,0,83H in
+    tests/corpus/lm_zero_bytes_more and m6_zprobe)."""
+    if r or not x:
+        return r
+    return szero(_unpacked(x) & 0xFF0000)
+
+
 def neg(x: float) -> float:
     """NEG: the sign bit flips, also a zero's."""
     if x:

@@ -238,6 +238,16 @@ class BDOS:
             check(raw, self.sys.caller())
         return Pattern(raw)
 
+    def _lookup(self, fcb: int) -> Pattern | None:
+        """The pattern of a name looked for (open, search, delete), or None for a name
+        no file of the folder can have (blanks inside, control characters, nothing at
+        all): CP/M finds no such entry (BASCOM's KILL "" deletes an FCB of NULs; measured
+        in tests/corpus/x8_bad_filename).  Only a make of such a name is refused."""
+        try:
+            return self._pattern(fcb)
+        except NameRefused:
+            return None
+
     def _file(self, fcb: int):
         """The host file an FCB names (no wildcards), or None."""
         pattern = self._pattern(fcb)
@@ -276,7 +286,9 @@ class BDOS:
         # CP/M 2.2 clears the module number (S2) before an open or a make: BASCOM's KILL
         # opens an FCB whose S2 byte is left over from its stack.
         self.sys.mem[fcb + 14] = 0
-        pattern = self._pattern(fcb)
+        pattern = self._lookup(fcb)
+        if pattern is None:
+            return FAILED
         found = self.sys.drive.glob(pattern) if pattern.wild else [
             (pattern.raw, p) for p in [self.sys.drive.find(pattern.raw)] if p is not None]
         if not found:
@@ -296,7 +308,9 @@ class BDOS:
 
     def _matches(self, fcb: int) -> list[bytes]:
         mem = self.sys.mem
-        pattern = self._pattern(fcb)
+        pattern = self._lookup(fcb)
+        if pattern is None:
+            return []
         every_extent = mem[fcb] == 0x3F or mem[fcb + 12] == 0x3F
         out = []
         for raw, path in self.sys.drive.glob(pattern):
@@ -320,7 +334,8 @@ class BDOS:
         return DIRECTORY_CODE
 
     def _delete(self, fcb):
-        found = self.sys.drive.glob(self._pattern(fcb))
+        pattern = self._lookup(fcb)
+        found = self.sys.drive.glob(pattern) if pattern is not None else []
         for _raw, path in found:
             path.unlink()
         return DIRECTORY_CODE if found else FAILED
