@@ -200,6 +200,7 @@ ADDRESS_OFF = {
     "x7_rnd_write_crlf": "file",  # ours -24 bytes (PRINT # after WRITE # filled it)
     "x7_rnd_input_nums": "file",  # ours -25 bytes (INPUT # past a random record)
     "b8_rt_sqr_neg": "line",  # ours +33 bytes (R1=(-B+SQR(D))/(2*A) of D<0)
+    "b8_sqr_bits": "line",  # ours -10 bytes (EXP(X/10)'s Overflow among three MKS$)
     "b8_bitmask": "pow",  # ours +2 bytes (M%=2^B%'s Overflow at B%=15)
     "x7_rnd_customer_update": "file",  # ours +2 bytes (WRITE # after INPUT # read all)
     "m8_rpn": "line",  # ours -2 bytes (R=A/B in a subroutine ON ... GOSUB reaches)

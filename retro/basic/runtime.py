@@ -242,6 +242,13 @@ class Run(Statements):
         ns[CLOCK] += compiled.startup       # BRUN's start-up (retro/basic/startup.py)
         self.code = compiled.code
         exec(self.code, ns)
+        if self.dialect == "bascom":
+            # BASCOM's DEF FN is made by the compiler: a call before its line has run
+            # calls it (measured: tests/corpus/b8_fn_before_def); a second DEF is FD
+            made = {k.rpartition("_")[0]: k for k in ns if k.startswith("FNIMPL_")}
+            for fn in compiled.functions.values():
+                if fn.defined and fn.impl in made:
+                    ns[fn.pyname] = ns[made[fn.impl]]
 
     # ------------------------------------------------------------ the run
     @property

@@ -1,0 +1,7 @@
+10 REM LEFT$, RIGHT$ AND MID$ BEYOND THE ENDS
+20 A$="ROBOT"
+30 FOR N=0 TO 7 STEP 2
+40 PRINT N;"[";LEFT$(A$,N);"][";RIGHT$(A$,N);"][";MID$(A$,N+1);"][";MID$(A$,2,N);"]"
+50 NEXT N
+60 PRINT MID$(A$,6);"|";MID$(A$,9,2);"|"
+70 END

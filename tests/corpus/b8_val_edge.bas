@@ -1,0 +1,7 @@
+10 REM VAL OF ODD STRINGS
+20 FOR I=1 TO 9
+30 READ A$
+40 PRINT "[";A$;"]";VAL(A$)
+50 NEXT I
+60 DATA "12.5","-","+3","1E","1D3",".",". 5","123456789012"," - 4"
+70 END
