@@ -193,8 +193,18 @@ class ExprCompiler:
         key, type_ = self.prog.resolve(e.name)
         # the subscripts first: BASCOM lists their errors before the array's ND
         # (measured: PRINT UCASE$("x") is TM, then ND)
-        subs = [self.as_type(s, "int") for s in e.subscripts]
+        single = None
+        if len(e.subscripts) == 1 and self.prog.dialect == "bascom" and \
+                "T" not in self.prog.switches:
+            c = self.compile(e.subscripts[0])
+            if c.type == "sng" and c.const is NOCONST:
+                single = c.code         # GET1S: get1(TO_I(x)) in one call (ops.py)
+            subs = [self.convert(c, "int").code]
+        else:
+            subs = [self.as_type(s, "int") for s in e.subscripts]
         arr = self.prog.array(key, len(e.subscripts))
+        if single is not None:
+            return Compiled(f"GET1S({arr}, {single})", type_)
         if len(subs) == 1:
             return Compiled(f"{arr}.get1({subs[0]})", type_)
         return Compiled(f"{arr}.get(({', '.join(subs)},))", type_)

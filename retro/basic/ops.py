@@ -583,9 +583,24 @@ def bascom_double_effects(doubles) -> dict:
         return to_i(x)
     to_i_bascom.__name__ = "to_i"
 
+    def get1_s(arr, x):
+        # arr.get1(TO_I(x)) for a single x (exprs._Index), to_i_bascom's whole-number
+        # test and get1's bounds test written out: TEACH's every A%(I) is one call
+        t = type(x)
+        if t is float or t is SZero:
+            if -32768.0 <= x < 32768.0:
+                n = trunc(x)
+                if n == x:
+                    b = arr.bounds
+                    if b is not None and len(b) == 1 and arr.lo <= n <= b[0]:
+                        return arr.data[n]
+                    return arr.get((n,))
+        return arr.get1(to_i_bascom(x))
+
     out = {builtin(name): wrap(FUNCTIONS[name], clear) for name in ("INT", "FIX")}
     out[builtin("STR$")] = wrap(fmt_bascom, clear)
     out["FMT"] = wrap(fmt_bascom, clear)
     out["WN"] = lambda x: fmt_bascom(x).lstrip(" ")
     out["TO_I"] = to_i_bascom
+    out["GET1S"] = get1_s
     return out

@@ -96,10 +96,12 @@ class PlantLink:
         return self._samples
 
     def _sample_to(self, tstates: int) -> None:
-        t = tstates / self.machine.clock_hz
+        # before every bus access: the clock's rate read straight, not through the
+        # machine's clock_hz property (a second Python call on each of TEACH's 37,319)
         nxt = self._next_sample
-        if nxt > t:
+        if nxt > tstates / self.machine.clock.hz:
             return
+        t = tstates / self.machine.clock.hz
         times = []
         while nxt <= t:
             times.append(nxt)
