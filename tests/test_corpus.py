@@ -216,7 +216,9 @@ ADDRESS_OFF = {
 WARM_BOOTS = {"call_zero", "call_args_unlinked"}
 # BASCOM only: an IF whose THEN or ELSE holds a statement the compiler ignores with SI
 # (TRON, TROFF without /D, ERASE) jumps to a label it lost, 0000H (statements._if)
-BASCOM_WARM_BOOTS = {"m7_troff2"}
+BASCOM_WARM_BOOTS = {"m7_troff2", "b8_tron_else", "b8_tron_else2", "b8_tron_goto",
+                     "b8_tron_late", "b8_tron_then", "b8_tron_then2", "b8_tron_true",
+                     "b8_erase_then"}
 # Cases whose typed input holds a ^C: the run ends as interrupted, status 130 (README)
 INTERRUPTED = {"b7_ctrlc_e"}
 

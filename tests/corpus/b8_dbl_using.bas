@@ -1,0 +1,8 @@
+10 REM PRINT USING OF DOUBLE VALUES WITH MANY DIGITS
+20 A#=1234567.890123#
+30 PRINT USING "##########.######";A#
+40 PRINT USING "#.##############";1#/3#
+50 PRINT USING "##.##^^^^";A#
+60 PRINT USING "$$###,###.##";A#/10#
+70 PRINT USING "###.##-";-A#/100000#
+80 END
