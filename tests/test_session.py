@@ -43,8 +43,12 @@ RUNS = {
 # likewise by its own (golden files made again), TEACH's not (no single typed); the
 # t8_ variants' fixes (IF A%(I) > 127 THEN A%(I) = A%(I) - 255 52 T more untaken and
 # 144 T less taken, E% = E% - 255 20 T less, IF E%(I) = 0 37 T less, IF I = 14 17 T more
-# for I = 15: TEACH's log moves from 2030 on, test_teach_real_vs_retro passing)
-TEACH_EVENTS_SHA256 = "8dbae8cbb65f66c7cf2377085e60460ce0162f09c7e16917dbfb4cbea16bfd78"
+# for I = 15: TEACH's log moves from 2030 on, test_teach_real_vs_retro passing); PRINT
+# of a single by its six digits (rt.FOUT.digit.hi / digit, bascom_print_lines.csv) and a
+# number after a string item 66 T more: TEACH's PRINT "POSITION ";I 220-525 T less, its
+# log earlier from the first POSITION on (CONTROL's and SQBODE's logs unchanged),
+# test_teach_real_vs_retro passing
+TEACH_EVENTS_SHA256 = "1affee125c411a21c4f5166e210b6a280c7f26b13fcc502e49bb596745fc9629"
 
 
 @pytest.mark.parametrize("name", sorted(RUNS))

@@ -14,7 +14,7 @@ from retro.basic import sngfn as sfn
 from retro.basic import sngio as sio
 from retro.linetrace import _common, read_lines
 from retro.tools import fit_sngcost
-from retro.tools.fit_sngcost import MEASURED, PRINT_LINE, samples
+from retro.tools.fit_sngcost import MEASURED, _print_a_line, print_samples, samples
 
 ROWS = samples()
 _P = sc._P
@@ -35,7 +35,7 @@ def _model(statement: str, v: dict) -> int | None:
     if statement.startswith("C=") and statement.endswith("(A)"):
         return sfn.fn_value_cost(statement[2:5], v["A"])[1] + sc.LINE1
     if statement == "PRINT A":
-        return sio.print_number(v["A"]) + PRINT_LINE
+        return sio.print_number(v["A"]) + _print_a_line()
     if statement == "A=Z%":
         return sc.csng(v["Z%"]) + sc.LINE1
     if statement == "Z%=A":
@@ -364,3 +364,20 @@ def test_input_of_more_than_seven_digits(tmp_path):
         errs.append((ours - measured) / measured)
         assert abs(errs[-1]) <= 0.026, (r, ours)
     assert (sum(e * e for e in errs) / len(errs)) ** 0.5 <= 0.009
+
+
+def test_print_of_a_single_by_its_digits(tmp_path):
+    """bascom_print_lines.csv: PRINT "POSITION ";I (TEACH's 2545), PRINT "PLACE ROBOT IN
+    POSITION ";I (1080) and PRINT A for whole numbers 1 to 65536, halves and negatives,
+    run as a program: every line within 0.15 % (the six digits' units: rt.FOUT.digit.hi
+    for the first two, rt.FOUT.digit for the others)."""
+    rows = _string_rows("bascom_print_lines.csv")
+    lines, n = [], 100
+    for r in rows:
+        lines += [f"{n} {r['setup']}", f"{n + 1} {r['statement']}"]
+        n += 10
+    got = _run_lines(tmp_path, "\n".join(lines + [f"{n} END"]) + "\n")
+    assert len(rows) == len(print_samples()) == 47
+    for k, r in enumerate(rows):
+        ours, measured = got[101 + 10 * k], int(r["tstates"])
+        assert abs(ours - measured) <= 0.0015 * measured, (r, ours)

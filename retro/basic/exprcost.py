@@ -492,9 +492,10 @@ def terms(c, e) -> tuple[int, list[str]]:
     return removed, out
 
 
-def charge_print_item(c, item, static: int) -> bool:
+def charge_print_item(c, item, static: int, after_str: bool = False) -> bool:
     """A PRINT item charged as the runtime spends it (True), else False: a string
-    literal by its characters, a single by its value (sngio.print_number).
+    literal by its characters, a single by its value (sngio.print_number),
+    PRINT.num.afterstr more after a string item (``after_str``).
     ``static``: the item's expression as the profile charges it (its loads)."""
     if c.dialect != "bascom":
         return False
@@ -506,7 +507,7 @@ def charge_print_item(c, item, static: int) -> bool:
     got = _pair(c, item, leaves)
     if got is None:
         return False
-    c.em.cost(p["PRINT.num"] + static - got[0])
+    c.em.cost(p["PRINT.num"] + static - got[0] + (p["PRINT.num.afterstr"] if after_str else 0))
     c.em.emit(f"{CLOCK} += {_site(f'SC_.printed({src(got[1])})', leaves)}")
     return True
 

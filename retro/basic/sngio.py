@@ -39,8 +39,11 @@ def fout_features(x: float) -> dict[str, int]:
             ax = fout.mul10(ax)
             up += 1
     digits = fout.sng_digits(abs(x))[0]
+    # the six digits made by subtracting powers of ten, one loop per unit: the first two
+    # cost about twice the others' (rt.FOUT.digit.hi, rt.FOUT.digit)
     return {"base": 1, "mul10": up, "div10": down, "ops": muls,
-            "digit": sum(map(int, digits)), "char": len(text) + 1, "exp": int("E" in text),
+            "digit.hi": sum(map(int, digits[:2])), "digit": sum(map(int, digits[2:])),
+            "char": len(text) + 1, "exp": int("E" in text),
             "neg": int(x < 0), "whole": int(float(x).is_integer())}
 
 

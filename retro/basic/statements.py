@@ -354,6 +354,7 @@ def _print(c, s: m.Print):
 def _print_items(c, items: list, dest: str):
     """Each item of a PRINT in turn; the last one (a separator keeps the line open)."""
     last = None
+    after_str = False
     for item in items:
         last = item
         if isinstance(item, tuple):
@@ -369,9 +370,10 @@ def _print_items(c, items: list, dest: str):
             continue
         if c.dialect == "mbasic" and c.stack_users:
             _stack_check(c, _sizer(c).need([item], mbstack.START["other"]))
-        if not exprcost.charge_print_item(c, item, expr_cost(c, item)[0]):
+        if not exprcost.charge_print_item(c, item, expr_cost(c, item)[0], after_str):
             charge(c, "PRINT.item", item)
         x = c.exprs.compile(item)
+        after_str = x.type == "str"
         if x.type == "str":
             c.em.emit(f"{dest}.item({c.exprs.consumed(x)})")
         else:

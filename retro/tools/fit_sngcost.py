@@ -32,6 +32,14 @@ MEASURED = DATA / "measured" / "bascom_sng_lines.csv"
 PRINT_LINE = 2225      # bascom_float_lines.csv: PRINT "" (the statement and its newline)
 
 
+def _print_a_line() -> int:
+    """What the compiled PRINT A charges besides sngio.print_number: PRINT, PRINT.num
+    and A's load (exprcost.charge_print_item)."""
+    from ..basic.timing import load
+    p = load("bascom")
+    return p["PRINT"] + p["PRINT.num"] + p["load.sng"]
+
+
 def samples(path: Path = MEASURED):
     """(statement, {name: value}, tstates) of every measured row."""
     with open(path, newline="") as f:
@@ -122,16 +130,41 @@ def fit(rows):
         _report(f"{name}", [(sfn.fn_value_cost(n, *a)[1] + sc.LINE1, t)
                             for n, a, t in fns if n == name])
 
-    prints = [(v["A"], t) for s, v, t in rows if s == "PRINT A"]
+    prints = [(v["A"], t) for s, v, t in rows if s == "PRINT A"] + print_samples()
     feats = [sio.fout_features(x) for x, _ in prints]
-    out["rt.FOUT."] = _lstsq(feats, [t - PRINT_LINE - f.pop("ops", 0)
+    out["rt.FOUT."] = _lstsq(feats, [t - _print_a_line() - f.pop("ops", 0)
                                      for f, (_, t) in zip(feats, prints)])
     sio._FOUT.clear()
     sio._FOUT.update(out["rt.FOUT."])
-    _report("PRINT A", [(sio.print_number(x) + PRINT_LINE, t) for x, t in prints])
+    _report("PRINT A", [(sio.print_number(x) + _print_a_line(), t) for x, t in prints])
 
     out["rt.FIN."] = fit_fin()
     return out
+
+
+def print_samples() -> list[tuple[float, int]]:
+    """(x, tstates of PRINT x) from bascom_print_lines.csv: PRINT A as it is, PRINT
+    "...";I less its string item (PRINT.str, PRINT.num.afterstr: 1036 T, measured there)
+    and the literal's characters (PRINT.char each)."""
+    out = []
+    with open(MEASURED.parent / "bascom_print_lines.csv", newline="") as f:
+        for r in csv.DictReader(x for x in f if not x.startswith("#")):
+            x = float(parse_constant(r["setup"].split("=")[1])[0])
+            lit = r["statement"].split('"')[1] if '"' in r["statement"] else None
+            out.append((x, int(r["tstates"]) - (0 if lit is None else 1036 + 530 * len(lit))))
+    return out
+
+
+def fit_fout(rows) -> dict[str, int]:
+    """rt.FOUT.* alone (``--fout-only``), as fit() fits it."""
+    prints = [(v["A"], t) for s, v, t in rows if s == "PRINT A"] + print_samples()
+    feats = [sio.fout_features(x) for x, _ in prints]
+    line = _print_a_line()
+    coef = _lstsq(feats, [t - line - f.pop("ops", 0) for f, (_, t) in zip(feats, prints)])
+    sio._FOUT.clear()
+    sio._FOUT.update(coef)
+    _report("PRINT A", [(sio.print_number(x) + line, t) for x, t in prints])
+    return coef
 
 
 def fit_fin_double() -> dict[str, int]:
@@ -222,12 +255,18 @@ def main(argv=None) -> int:
     p.add_argument("--write", action="store_true", help="write the rows into timing.csv")
     p.add_argument("--fin-only", action="store_true",
                    help="fit (and write) only INPUT's reading, the rt.FIN rows")
+    p.add_argument("--fout-only", action="store_true",
+                   help="fit and print only PRINT of a single, the rt.FOUT rows (not "
+                        "written)")
     p.add_argument("--fin-double", action="store_true",
                    help="fit and print only the double path of INPUT's reading, the "
                         "rt.FINDBL rows (not written)")
     args = p.parse_args(argv)
     if args.fin_double:
         print("rt.FINDBL.", fit_fin_double())
+        return 0
+    if args.fout_only:
+        print("rt.FOUT.", fit_fout(samples()))
         return 0
     out = {"rt.FIN.": fit_fin()} if args.fin_only else fit(samples())
     for prefix, coef in out.items():
