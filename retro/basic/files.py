@@ -38,12 +38,18 @@ class SeqOut:
         self.sink = _Sink()
         self.con = Console(out=self.sink, lines=iter(()), echo=False, width=255)
         self.mode = "O"
+        self.killed = False     # KILLed while open: CP/M's close finds no entry
 
     def data(self) -> bytes:
         self.con.flush()
         return self.sink.getvalue().replace("\n", "\r\n").encode("latin-1")
 
     def close(self) -> None:
+        if self.killed:
+            # CP/M 2.2's close of a written file looks for its directory entry and,
+            # KILLed, finds none: both runtimes say Disk full (measured on retro's
+            # CP/M, which closes as DRI's BDOS does: m6_killopen, x8_kill_open_file)
+            raise BasicError("DF")
         data = self.data() + b"\x1a"
         data += b"\x1a" * (-len(data) % RECORD)
         self.path.write_bytes(data)
@@ -283,26 +289,38 @@ class Files:
                         self.field_keys[key] = (f, offset, width)
         self.open_files[n] = f
 
-    def close(self, numbers) -> None:
+    def close(self, numbers, quiet: bool = False) -> None:
+        """CLOSE: each file's data written; a close CP/M refuses (a file KILLed while
+        open) is Disk full once the rest are closed, but not with ``quiet`` (MBASIC's
+        END, measured: m6_killopen2)."""
         self.known.update(numbers)
+        failed = None
         for n in (numbers or sorted(self.open_files)):
             f = self.open_files.pop(n, None)
             if f is None:
                 continue
             if hasattr(f, "close"):
-                f.close()
+                try:
+                    f.close()
+                except BasicError as exc:
+                    failed = exc
             for key in [k for k, v in self.field_keys.items() if v[0] is f]:
                 del self.field_keys[key]
             if f.mode == "R" and f.fields:
                 self.closed_fields[n] = f.fields
             if f.mode == "R":
                 self.closed_buffers[n] = bytes(f.buffer)
+        if failed is not None and not quiet:
+            raise failed
 
     def kill(self, name: str) -> None:
         path = self.path(name)
         if not path.exists():
             raise BasicError("FF")
         # an open file is not looked for (measured, both: OPEN then KILL is no error)
+        for f in self.open_files.values():
+            if isinstance(f, SeqOut) and f.path == path:
+                f.killed = True
         path.unlink()
 
     def rename(self, old: str, new: str) -> None:
@@ -524,5 +542,5 @@ class Files:
             self._refresh(f)
         return text
 
-    def close_all(self) -> None:
-        self.close([])
+    def close_all(self, quiet: bool = False) -> None:
+        self.close([], quiet)

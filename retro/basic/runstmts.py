@@ -97,6 +97,9 @@ class Statements:
             # MBASIC's CLEAR resets the stack: a RETURN after it has no GOSUB (measured:
             # lm_clear2); and it forgets every DEF FN (m6_clearvars: UF after CLEAR)
             ns[STACK].clear()
+            # and its ON ERROR GOTO (measured: a 1/0 after CLEAR is the plain Division
+            # by zero warning, tests/corpus/x8_clear_in_loop; BASCOM's trap stays)
+            self.trap = None
             for fn in self.compiled.functions.values():
                 ns[fn.pyname] = self._undefined_fn
             if self.strings is not None:

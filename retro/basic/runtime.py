@@ -302,7 +302,11 @@ class Run(Statements):
         try:
             self._loop()
         except ProgramEnd as end:
-            self._finish(quiet=end.quiet)
+            try:
+                self._finish(quiet=end.quiet)
+            except BasicError as err:     # BASCOM's END closing a file CP/M refuses
+                self._report(err, None)
+                return Outcome("error", None, self._error_text(err, None))
             return Outcome("end")
         except ProgramStop as stop:
             self._stopped(stop.line)
@@ -368,12 +372,15 @@ class Run(Statements):
         return f"^C: Break in {line}" if line is not None else "^C: Break"
 
     def _finish(self, quiet: bool = False) -> None:
-        self.files.close_all()
         if quiet:
-            pass
+            self.files.close_all(quiet=self.dialect == "mbasic")
         elif self.dialect == "bascom":
             self.con.newline()        # the runtime's CRLF when the program ends
+            # then its files closed: a close CP/M refuses is an error (Disk Full after
+            # that CRLF, measured: m6_killopen2); MBASIC's END says nothing of it
+            self.files.close_all()
         else:
+            self.files.close_all(quiet=True)
             self.con.newline_if_needed()   # MBASIC's CRLF before "Ok"
         self.con.flush()
 

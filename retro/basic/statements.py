@@ -420,14 +420,27 @@ def _input(c, s: m.Input):
         types.append(c.resolve(t.name)[1])
     if s.line_input and types and types[0] != "str":
         raise CompileFault("TM")
-    if s.file is not None and c.dialect == "mbasic" and len(types) > 1:
+    if s.file is not None and c.dialect == "mbasic" and (
+            len(types) > 1 or not isinstance(s.targets[0], m.Var)):
         # MBASIC assigns each item as it reads it: an error later in the list leaves
-        # the ones before it set (BASCOM sets none; measured: x7_rnd_input_past)
+        # the ones before it set (BASCOM sets none; measured: x7_rnd_input_past).  It
+        # finds an element (its subscripts made and checked) before it reads the item,
+        # so a bad subscript leaves the item unread (measured: the real MBASIC's
+        # INPUT #1,V(N) past DIM V(5) under RESUME NEXT never reaches the file's end)
         number = file_number(c, s.file)
         for t, type_ in zip(s.targets, types):
-            c.em.emit(f"_in = FILES.input({number}, {(type_,)!r}, False)")
-            assign(c, t, lambda _t: "SST(_in[0])" if _t == "str" else "_in[0]",
-                   c.current_line, untie=True)
+            read = f"_in = FILES.input({number}, {(type_,)!r}, {s.line_input!r})"
+            value = "SST(_in[0])" if type_ == "str" else "_in[0]"
+            if isinstance(t, m.Var):
+                c.em.emit(read)
+                assign(c, t, lambda _t, v=value: v, c.current_line, untie=True)
+                continue
+            subs = [c.exprs.as_type(e, "int") for e in t.subscripts]
+            arr = c.array(c.resolve(t.name)[0], len(subs))
+            c.em.emit(f"_ak = {arr}.slot1({subs[0]})" if len(subs) == 1
+                      else f"_ak = {arr}.slot(({', '.join(subs)},))")
+            c.em.emit(read)
+            c.em.emit(f"{arr}.data[_ak] = {value}")
         return
     if s.file is not None:
         c.em.emit(f"_in = FILES.input({file_number(c, s.file)}, {tuple(types)!r}, "

@@ -1,0 +1,17 @@
+10 REM CLEAR inside a program forgets variables and ON ERROR; a file keeps a count
+20 ON ERROR GOTO 200
+30 OPEN "O",#1,"CNT.DAT":PRINT #1,1:CLOSE
+40 OPEN "I",#1,"CNT.DAT":INPUT #1,N:CLOSE
+50 PRINT "pass";N;"A=";A
+60 A=99
+70 IF N>=2 THEN 110
+80 OPEN "O",#1,"CNT.DAT":PRINT #1,N+1:CLOSE
+90 CLEAR
+100 GOTO 40
+110 KILL "CNT.DAT"
+120 PRINT "A is";A;"before 1/0"
+130 X=1/0
+140 PRINT "after"
+150 END
+200 PRINT "trapped";ERR
+210 RESUME NEXT

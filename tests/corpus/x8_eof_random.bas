@@ -1,0 +1,10 @@
+10 REM EOF and LOC on a random file while reading it
+20 OPEN "R",#1,"ER.DAT",32
+30 FIELD #1,32 AS R$
+40 FOR I=1 TO 6:LSET R$="record"+STR$(I):PUT #1,I:NEXT
+50 CLOSE:OPEN "R",#1,"ER.DAT",32:FIELD #1,32 AS R$
+60 FOR I=1 TO 8
+70 GET #1,I
+80 PRINT I;"LOC";LOC(1);"EOF";EOF(1);LEFT$(R$,9)
+90 NEXT
+100 CLOSE:KILL "ER.DAT"

@@ -1,0 +1,16 @@
+10 REM reading records into an array too small, errors trapped (/D checks them)
+20 ON ERROR GOTO 200
+30 DIM V(5)
+40 OPEN "O",#1,"V.DAT":FOR I=1 TO 8:PRINT #1,I*1.5:NEXT:CLOSE
+50 OPEN "I",#1,"V.DAT"
+60 N=0
+70 WHILE NOT EOF(1)
+80 LINE INPUT #1,L$:N=N+1:V(N)=VAL(L$)
+90 WEND
+100 CLOSE
+110 FOR I=1 TO 5:PRINT V(I);:NEXT:PRINT
+120 PRINT "read";N
+130 KILL "V.DAT"
+140 END
+200 PRINT "ERR";ERR;"N=";N
+210 RESUME NEXT

@@ -1,0 +1,15 @@
+10 REM ERL and ERR kept after RESUME; a handler counting errors
+20 ON ERROR GOTO 200
+30 DIM A(3)
+40 FOR I=1 TO 6
+50 A(I)=I*I
+60 NEXT
+70 PRINT "errors";N;"last ERR";ERR;"ERL";ERL
+80 X$=LEFT$("abc",-1)
+90 PRINT "X$=[";X$;"]"
+100 Y=CINT(40000)
+110 PRINT "Y=";Y
+120 PRINT "final ERR";ERR;"ERL";ERL
+130 END
+200 N=N+1:PRINT "#";N;":";ERR;ERL
+210 RESUME NEXT

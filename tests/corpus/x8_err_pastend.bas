@@ -1,0 +1,14 @@
+10 REM read numbers until Input past end is trapped
+20 OPEN "O",#1,"NUMS.DAT"
+30 FOR I=1 TO 7:PRINT #1,I*I;:NEXT:CLOSE
+40 ON ERROR GOTO 200
+50 OPEN "I",#1,"NUMS.DAT"
+60 S=0:N=0
+70 INPUT #1,X
+80 S=S+X:N=N+1
+90 GOTO 70
+100 PRINT "sum";S;"of";N;"mean";S/N
+110 CLOSE:KILL "NUMS.DAT"
+120 END
+200 IF ERR=62 THEN PRINT "end of data, line";ERL:RESUME 100
+210 ON ERROR GOTO 0

@@ -1,0 +1,9 @@
+10 REM RESUME 0 retries the statement, like RESUME
+20 ON ERROR GOTO 100
+30 K=0
+40 PRINT "try";K;":";SQR(K-2)
+50 PRINT "ok at K=";K
+60 END
+100 PRINT "[ERR";ERR;"K=";K;"]"
+110 K=K+1
+120 RESUME 0

@@ -1,0 +1,17 @@
+10 REM string function errors a new user makes, trapped one by one
+20 ON ERROR GOTO 300
+30 A$="HELLO"
+40 PRINT LEFT$(A$,300)
+50 PRINT MID$(A$,256)
+60 PRINT STRING$(-1,"x")
+70 PRINT ASC("")
+80 PRINT CHR$(-1)
+90 PRINT VAL("12abc")
+100 PRINT INSTR(0,A$,"L")
+110 PRINT SPACE$(256)
+120 PRINT A$+STRING$(251,"!")
+130 PRINT RIGHT$(A$,0);"|"
+140 PRINT "end"
+150 END
+300 PRINT "line";ERL;"ERR";ERR
+310 RESUME NEXT

@@ -1,0 +1,12 @@
+10 REM LPOS with the printer's default width: where does it wrap?
+20 FOR I=1 TO 150
+30 LPRINT "x";
+40 IF I MOD 10=0 THEN PRINT I;LPOS(0)
+50 NEXT
+60 LPRINT
+70 FOR I=1 TO 12:LPRINT 12345678;:NEXT
+80 PRINT "after numbers";LPOS(1)
+90 LPRINT:LPRINT ,,,,,,"z";
+100 PRINT "commas";LPOS(0)
+110 LPRINT SPC(200);
+120 PRINT "spc";LPOS(0)

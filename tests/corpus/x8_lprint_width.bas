@@ -1,0 +1,17 @@
+10 REM LPRINT and WIDTH LPRINT; printer output not on the console
+20 WIDTH LPRINT 30
+30 LPRINT "report header"
+40 FOR I=1 TO 5:LPRINT I;:NEXT:LPRINT
+50 PRINT "LPOS";LPOS(0)
+60 LPRINT "abc";
+70 PRINT "LPOS";LPOS(0)
+80 LPRINT STRING$(40,"=");
+90 PRINT "LPOS after long";LPOS(0)
+100 LPRINT USING "##.##";3.14159;
+110 PRINT "LPOS after using";LPOS(0)
+120 LPRINT TAB(20);"x";
+130 PRINT "LPOS after tab";LPOS(0)
+140 LPRINT "a","b";
+150 PRINT "LPOS after comma";LPOS(0);POS(0)
+160 LPRINT
+170 PRINT "done";LPOS(0)

@@ -1,0 +1,10 @@
+10 REM long PRINT # lines are not wrapped; reading them back
+20 OPEN "O",#1,"PW.DAT"
+30 FOR I=1 TO 30:PRINT #1,I;:NEXT:PRINT #1,
+40 PRINT #1,STRING$(100,"a");STRING$(100,"b")
+50 PRINT #1,TAB(100);"x"
+60 PRINT #1,"a",,"b"
+70 CLOSE
+80 OPEN "I",#1,"PW.DAT"
+90 WHILE NOT EOF(1):LINE INPUT #1,L$:PRINT LEN(L$);RIGHT$(L$,5):WEND
+100 CLOSE:KILL "PW.DAT"

@@ -1,0 +1,10 @@
+10 REM RESUME NEXT from an error inside a FOR loop on a multi-statement line
+20 ON ERROR GOTO 100
+30 FOR I=-2 TO 2:PRINT I;:PRINT 10/I;:PRINT "|";:NEXT I
+40 PRINT
+50 FOR J=1 TO 3:A$=STRING$(J*100,"x"):B$=A$+A$:PRINT LEN(B$);:NEXT
+60 PRINT
+70 PRINT "done"
+80 END
+100 PRINT "[E";ERR;"]";
+110 RESUME NEXT

@@ -1,0 +1,12 @@
+10 REM OPEN "O" on an existing file starts it again from empty
+20 FOR K=1 TO 2
+30 OPEN "O",#1,"OW.DAT"
+40 FOR I=1 TO 3*K:PRINT #1,"pass";K;"line";I:NEXT
+50 CLOSE
+60 NEXT
+70 OPEN "O",#1,"OW.DAT":CLOSE
+80 OPEN "I",#1,"OW.DAT":PRINT "empty:";EOF(1):CLOSE
+90 OPEN "O",#1,"OW.DAT":PRINT #1,"last":CLOSE
+100 OPEN "I",#1,"OW.DAT"
+110 WHILE NOT EOF(1):LINE INPUT #1,A$:PRINT A$:WEND:CLOSE
+120 KILL "OW.DAT"

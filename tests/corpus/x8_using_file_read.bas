@@ -1,0 +1,11 @@
+10 REM numbers written with PRINT # USING, read back with INPUT #
+20 OPEN "O",#1,"UF.DAT"
+30 FOR I=1 TO 5
+40 PRINT #1,USING "###.## ";I*1.25;-I/3;I*1000
+50 NEXT
+60 PRINT #1,USING "**$#,###.##";1234.5
+70 CLOSE
+80 OPEN "I",#1,"UF.DAT"
+90 FOR I=1 TO 5:INPUT #1,A,B,C:PRINT A;B;C:NEXT
+100 INPUT #1,D$:PRINT "[";D$;"]"
+110 CLOSE:KILL "UF.DAT"
