@@ -247,7 +247,8 @@ class Session:
         spec = self.spec
         try:
             return basic.parse_program(text, spec.name, lex451=spec.dialect == "bascom"
-                                       and "4" in spec.bascom_switches)
+                                       and "4" in spec.bascom_switches,
+                                       bascom=spec.dialect == "bascom")
         except basic.ParseError as exc:
             raise UsageError(f"{spec.name}: {exc}") from None
 

@@ -142,7 +142,7 @@ def compile_chained(run, text: str, name: str, entry: int | None):
 
     switches = "".join("/" + s for s in sorted(run.compiled.switches))
     try:
-        program = parse_program(text, name)
+        program = parse_program(text, name, bascom=run.dialect == "bascom")
         return compile_program(program, run.dialect, switches, entry=entry)
     except (CompileError, LinkError, ParseError, ValueError) as exc:
         raise NotModelled(f"CHAIN to {name}: it does not compile ({exc})") from None

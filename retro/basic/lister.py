@@ -15,7 +15,7 @@ out again.  Measured with the real MBASIC 5.21 (tests/corpus/m6_cmd_list*):
 from __future__ import annotations
 
 from ..numbers import fout
-from .tokens import _NUMBER, TokenizeError, split_line_number, tokenize
+from .tokens import _NUMBER, TokenizeError, go_word, split_line_number, tokenize
 
 
 def _number(text: str, tok) -> str:
@@ -48,11 +48,9 @@ def _end(text: str, tok) -> int:
         while j < len(text) and text[j].isdigit():
             j += 1
         return j
-    up = text[col:col + 6].upper()
-    if up.startswith("GO TO"):
-        return col + 5
-    if up.startswith("GO SUB"):
-        return col + 6
+    go = go_word(text, col)
+    if go:
+        return col + go[1]
     return col + (1 if tok.value == "?" else max(1, len(str(tok.value))))
 
 

@@ -44,7 +44,7 @@ def _number_bytes(value, kind: str) -> int:
 def crunched_bytes(text: str) -> int:
     """Bytes of one line's statement text once crunched (without link, number, end)."""
     # the cruncher's tables only where a program is compiled (a cached one is not)
-    from .tokens import _NUMBER, LINE_NUMBER_KEYWORDS, _end_of_data, _match_keyword
+    from .tokens import _NUMBER, LINE_NUMBER_KEYWORDS, _end_of_data, _match_keyword, go_word
     n = 0
     i, end = 0, len(text)
     line_numbers = False
@@ -71,8 +71,8 @@ def crunched_bytes(text: str) -> int:
                 i = j
                 line_numbers = False
                 continue
-            length = 5 if text[i:i + 5].upper() == "GO TO" else (
-                6 if text[i:i + 6].upper() == "GO SUB" else len(word))
+            go = go_word(text, i)
+            length = go[1] if go else len(word)
             if word == "REM":
                 return n + 1 + (end - i - length)
             # ELSE gets a hidden ':' before it, WHILE a '+' token after it (the 5.21

@@ -485,12 +485,13 @@ class ParseError(Exception):
         self.line_index = line_index
 
 
-def parse_statements(text: str) -> list:
-    """The statements of one line's text; a syntax error gives a trailing ``Bad``."""
+def parse_statements(text: str, bascom: bool = False) -> list:
+    """The statements of one line's text; a syntax error gives a trailing ``Bad``;
+    ``bascom``: tokenised as BASCOM reads GO TO (tokens.go_word)."""
     try:
-        toks = tokenize(text)
+        toks = tokenize(text, bascom)
     except TokenizeError as exc:
-        return _salvage(text, exc.col)
+        return _salvage(text, exc.col, bascom)
     except (ValueError, ArithmeticError):
         return [m.Bad("SN", text)]
     try:
@@ -506,15 +507,15 @@ def _parse_tokens(toks: list[Tok]) -> list:
     return _TRANSFORMER.transform(_lark().parse(toks))
 
 
-def _salvage(text: str, col: int) -> list:
+def _salvage(text: str, col: int, bascom: bool = False) -> list:
     """Statements before the column where tokenising failed, then the error."""
     head = text[:col]
     cut = head.rfind(":")
-    good = parse_statements(head[:cut]) if cut > 0 else []
+    good = parse_statements(head[:cut], bascom) if cut > 0 else []
     if any(isinstance(s, m.Bad) for s in good):
         return good
     try:
-        first = tokenize(head[cut + 1:])[:1]
+        first = tokenize(head[cut + 1:], bascom)[:1]
     except (TokenizeError, ValueError, ArithmeticError):
         first = []
     # BASCOM: a function's name where a statement begins (LEN%=3) is UC
@@ -522,9 +523,11 @@ def _salvage(text: str, col: int) -> list:
     return good + [m.Bad(code, text)]
 
 
-def parse_program(source: str, name: str = "<program>", lex451: bool = False) -> m.Program:
+def parse_program(source: str, name: str = "<program>", lex451: bool = False,
+                  bascom: bool = False) -> m.Program:
     """Parse a whole program text (LF or CRLF, optional ^Z end); ``lex451``: with
-    BASIC-80 4.51's lexical conventions (BASCOM's /4: lex451.py)."""
+    BASIC-80 4.51's lexical conventions (BASCOM's /4: lex451.py); ``bascom``: GO TO
+    read as BASCOM reads it (tokens.go_word)."""
     if lex451:
         from .lex451 import respell
     else:
@@ -545,7 +548,7 @@ def parse_program(source: str, name: str = "<program>", lex451: bool = False) ->
             raise ParseError(f"line {index + 1}: line number {number} is above 65529", index)
         # Typed in again, a line number replaces the earlier line (MBASIC does so).
         lines[number] = m.Line(number, text.rstrip("\r"),
-                               parse_statements(respell(text.rstrip("\r"))))
+                               parse_statements(respell(text.rstrip("\r")), bascom))
         if number <= last:
             out_of_order.append(lines[number])      # BASCOM: a sequence error (SQ)
         last = max(last, number)

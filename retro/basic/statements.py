@@ -305,7 +305,8 @@ def jump_to_line(c, number: int) -> None:
 # ---------------------------------------------------------------- assignment, output
 def _let(c, s: m.Let):
     if c.dialect == "bascom" and bascom_reserved(s.target.name):
-        raise CompileFault("UC")            # AS=1: no statement BASCOM knows
+        # AS=1: no statement BASCOM knows; GO=5: GO wants its TO or SUB (l8_go_govar)
+        raise CompileFault("SN" if s.target.name == "GO" else "UC")
     key, type_ = c.resolve(s.target.name)
     if isinstance(s.target, m.Var):
         c.scalar(key)           # MBASIC makes the variable before it works out the value

@@ -12,7 +12,8 @@ The rules, learned from the cruncher (KRUNCH) of MBASIC 5.21:
   is the routine's number (``USR1(X)``).
 * Otherwise the run is a variable name: letters, digits and dots, with no further
   keyword search inside it (``BTHEN`` is one name), plus an optional type character.
-* ``GO TO`` and ``GO SUB`` with one space are GOTO and GOSUB; ``?`` is PRINT; ``'`` is
+* ``GO`` then spaces then ``TO`` is GOTO, ``GO SUB`` with one space GOSUB (BASCOM: any
+  spaces or tabs before either; GO alone is its reserved word); ``?`` is PRINT; ``'`` is
   ``:REM``; after ``REM`` the rest of the line and after ``DATA`` the rest of the
   statement are kept as text.
 * After GOTO, GOSUB, THEN, ELSE, RESTORE, RUN, LIST, RESUME, ERL (and while only
@@ -80,7 +81,7 @@ def keyword_dollar(name: str) -> bool:
 # Words BASCOM 5.30's compiler reserves that MBASIC 5.21's table lacks (measured: AS=1,
 # BASE=1, SUB=1 and AS%=1 are UC, PRINT AS is SN; ASX, AS1, BASE$ are names:
 # tests/corpus/b7_kw_bascom)
-BASCOM_WORDS = {"AS", "BASE", "SUB"}
+BASCOM_WORDS = {"AS", "BASE", "SUB", "GO"}     # GO=5 and PRINT GO: SN (l8_go_govar)
 
 
 def bascom_reserved(name: str) -> bool:
@@ -119,13 +120,36 @@ class TokenizeError(ValueError):
         self.char = char
 
 
-def _match_keyword(text: str, i: int) -> str | None:
-    """The reserved word starting at text[i], by MBASIC's rules, or None for a name."""
+def go_word(text: str, i: int, bascom: bool = False) -> tuple[str, int] | None:
+    """GOTO or GOSUB spelt ``GO TO``/``GO SUB`` at text[i], with its length, or None.
+
+    Measured (tests/corpus/l8_go*): MBASIC takes GO, any number of spaces and TO, but
+    GO SUB only with one space, and no tab; BASCOM takes any spaces and tabs before
+    either.  The TO or SUB must end there (``GO TO30`` is GO and the name TO30)."""
+    if text[i:i + 2].upper() != "GO":
+        return None
+    j = i + 2
+    while j < len(text) and (text[j] == " " or bascom and text[j] == "\t"):
+        j += 1
+    if j == i + 2:
+        return None
+    for word, rest in (("GOTO", "TO"), ("GOSUB", "SUB")):
+        k = j + len(rest)
+        if text[j:k].upper() != rest or text[k:k + 1].isalnum() or text[k:k + 1] == ".":
+            continue
+        if word == "GOSUB" and not bascom and j != i + 3:
+            return None
+        return word, k - i
+    return None
+
+
+def _match_keyword(text: str, i: int, bascom: bool = False) -> str | None:
+    """The reserved word starting at text[i], by MBASIC's rules (``bascom``: BASCOM's
+    for GO TO), or None for a name."""
     first = text[i].upper()
-    if text[i:i + 5].upper() == "GO TO":
-        return "GOTO"
-    if text[i:i + 6].upper() == "GO SUB":
-        return "GOSUB"
+    go = go_word(text, i, bascom)
+    if go:
+        return go[0]
     for word in RESERVED.get(first, ()):
         n = len(word)
         if text[i:i + n].upper() != word:
@@ -146,8 +170,9 @@ def _match_keyword(text: str, i: int) -> str | None:
     return None
 
 
-def tokenize(text: str) -> list[Tok]:
-    """Tokens of one program line's statement text (the line number already removed).
+def tokenize(text: str, bascom: bool = False) -> list[Tok]:
+    """Tokens of one program line's statement text (the line number already removed);
+    ``bascom``: GO TO and GO SUB as BASCOM reads them (go_word).
 
     One pass over the text, as MBASIC's CRUNCH makes it; its cases share the position and
     the line-number state, so it stays one function."""
@@ -176,7 +201,7 @@ def tokenize(text: str) -> list[Tok]:
             line_numbers = False
             continue
         if c.isalpha():
-            word = _match_keyword(text, i)
+            word = _match_keyword(text, i, bascom)
             if word is None:
                 j = i + 1
                 while j < n and (text[j].isalnum() or text[j] == "."):
@@ -187,8 +212,8 @@ def tokenize(text: str) -> list[Tok]:
                 i = j
                 line_numbers = False
                 continue
-            length = 5 if text[i:i + 5].upper() == "GO TO" else (
-                6 if text[i:i + 6].upper() == "GO SUB" else len(word))
+            go = go_word(text, i, bascom)
+            length = go[1] if go else len(word)
             name = terminal_name(word)
             if word == "REM":
                 toks.append(Tok("REM", text[i + length:], i))

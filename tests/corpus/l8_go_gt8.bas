@@ -1,0 +1,3 @@
+10 GO        TO 30
+20 PRINT "NO":END
+30 PRINT "TO8"
