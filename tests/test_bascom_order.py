@@ -102,11 +102,13 @@ def test_shapes_call_sequences():
     # (an integer y - R of (x + y) - R is one integer unit; a constant minus a sum
     # takes the sum's constants), 577 after; 400 more drawn afterwards (--seed 9):
     # 383 before, 385 after; ((x + y) - R1) - R2 read as (x + y) - (R2 + R1)
-    # (b8_notch's filter line): 578 and 387, and 594 and 391 of the random sets
+    # (b8_notch's filter line): 578 and 387, and 594 and 391 of the random sets; a
+    # subtracted computed first term taken from the first positive variable before it
+    # (derived from the failures of both sets, so neither is held out for it): 581, 389
     ok, bad = probe.compare(probe.read_rows(MEASURED / "bascom_order_shapes.csv"))
-    assert ok + len(bad) == 600 and ok >= 578, bad
+    assert ok + len(bad) == 600 and ok >= 581, bad
     ok, bad = probe.compare(probe.read_rows(MEASURED / "bascom_order_shapes_heldout.csv"))
-    assert ok + len(bad) == 400 and ok >= 387, bad
+    assert ok + len(bad) == 400 and ok >= 389, bad
 
 
 def test_shapes_rules():
@@ -115,6 +117,8 @@ def test_shapes_rules():
     assert _order("3-(20+B)") == "-17.0-B"
     assert _order(".1-(D-2/.1)") == "20.100000381469727-D"
     assert _order("7-C/C+7") == "(7-(C/C))+7.0"
+    assert _order("100+(A+D-A%)") == "((D-CSNG(A%))+A)+100.0"
+    assert _order("7+(B-A%)") == "(7-CSNG(A%))+B"
     # a second subtraction comes before the first (b8_notch, BASCOM P,P=P)
     assert _order("B0*X+B1*X1+B2*X2-A1*Y1-A2*Y2") == \
         "((((B0*X)+(B1*X1))-(A2*Y2))-(A1*Y1))+(B2*X2)"
@@ -134,4 +138,4 @@ def test_shapes_values_against_the_real_bits():
     exprs, made = shapes.value_program(200, 10, 4)
     assert made == src
     ok, total, bad = values.compare(exprs, real, values.run_retro(src, True), 4)
-    assert total == 800 and ok >= 795, bad
+    assert total == 800 and ok >= 796, bad     # 796 with the lead of 100+(A+D-A%)

@@ -34,9 +34,10 @@ computes.  The rules, derived from the compiler's listings of random expressions
   (``7-C/C+7``).  Drawn from 600 expressions of those shapes
   (``retro/data/measured/bascom_order_shapes.csv``, ``tools/bascom_order_shapes.py``).
 * Sums: the computed terms first, in order (a subtracted first one is taken from the
-  chain's first variable or constant: ``1-D-A%`` is ``(1-A%)-D``), then the simple
-  terms in order, then the constants, folded into one and added last (``2+A+3`` is
-  ``A+5``).
+  chain's first variable or constant: ``1-D-A%`` is ``(1-A%)-D``, but from the first
+  variable before it when there is one: ``100+(A+D-A%)`` is ``((D-A%)+A)+100``), then
+  the simple terms in order, then the constants, folded into one and added last
+  (``2+A+3`` is ``A+5``).
 * Products: the constants folded into one factor K (a divisor as its reciprocal); the
   divisors multiplied together into one when there are two or more of them or one is
   computed (``A/B/C`` is ``A/(B*C)``).  Then, when a computed factor is on top: the
@@ -146,6 +147,7 @@ class _Order:
     def __init__(self, typer: _Typer, keep=()):
         self.t = typer
         self.keep = {k for k in keep}
+        self.minuends: set = set()     # ids of the constants c of c - R (minus)
 
     # ------------------------------------------------------------------ walking
     def expr(self, e):
@@ -247,10 +249,13 @@ class _Order:
         self.terms(right, t, not sign, sub)
         ks = [(s, u) for s, u in sub if isinstance(u, m.Num)]
         if not ks or any(u.overflow for _, u in ks):
-            out.append((sign, self.constant(c)))
+            k = self.constant(c)
+            self.minuends.add(id(k))
+            out.append((sign, k))
             out.extend(reversed(sub) if turn else sub)
             return
         k = self.fold_sum([(sign, self.constant(c))] + ks, t)
+        self.minuends.add(id(k))
         rest = [x for x in sub if not isinstance(x[1], m.Num)]
         out.append((False, k))
         out.extend(reversed(rest) if turn else rest)
@@ -268,10 +273,17 @@ class _Order:
             return k if k is not None else self.as_written(e)
         first_s, first = seq[0]
         if first_s:
-            # a subtracted first term: taken from the chain's first positive leaf
-            lead = next(((s, u) for s, u in terms if not s and isinstance(
-                u, (m.Var, m.Index, m.Num)) and (isinstance(u, m.Num) or self.simple(u, t))),
-                None)
+            # a subtracted first term: taken from the chain's first positive leaf; a
+            # computed one from the first positive variable before it, if any
+            # (100+(A+D-A%) is D-A%+A+100, 7+(B-A%) 7-A%+B)
+            leaves = [(s, u) for s, u in terms if not s and isinstance(
+                u, (m.Var, m.Index, m.Num)) and (isinstance(u, m.Num) or self.simple(u, t))]
+            lead = leaves[0] if leaves else None
+            if comp:
+                at = next(i for i, (s, u) in enumerate(terms) if not isinstance(u, m.Num)
+                          and not self.simple(self.unit(u, t), t))
+                lead = next((x for x in terms[:at] if x in leaves
+                             and not isinstance(x[1], m.Num)), lead)
             if lead is None:
                 tree = m.Unary("-", first)
             else:
