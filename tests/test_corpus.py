@@ -208,6 +208,8 @@ ADDRESS_OFF = {
     "m8_overflow": "line",  # ours -19 bytes (I%=P/1E35 of a huge P: Overflow)
     "l8_julian": "line",  # ours +4 bytes (a DEF FN's body: $STMA/$FADE temporaries)
     "l8_rpn": "line",  # ours -1 byte (LINE INPUT with a prompt; LEN(L$)>0 in WHILE)
+    "m8_powers": "line",  # ours -5 bytes (I%=2^15: Overflow)
+    "m8_strfuncs": "line",  # ours +2 bytes (PRINT ASC(""); Illegal function call)
 }
 
 

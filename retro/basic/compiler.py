@@ -77,6 +77,7 @@ class ProgramCompiler:
         self.traps = _uses(program, m.OnError)
         self.uses_tron = _uses(program, m.Trace)
         self.stack_users = _uses(program, m.Gosub) or _uses(program, m.OnGoto)
+        self.mb_sizer = None        # MBASIC: the stack's Sizer (statements._sizer)
         # MBASIC makes a variable when the run first stores into it; a program that
         # asks FRE (or VARPTR, an Illegal function call for one not made) keeps count
         # of which it has made (MADE_)

@@ -84,9 +84,11 @@ def salvage_tokens(parse, toks: list[Tok]) -> list:
             good += (_print_items_before(parse, chunk) + _input_before(parse, chunk)
                      + _write_items_before(parse, chunk))
             if (len(chunk) > 1 and chunk[0].type == "LET" and chunk[1].type == "EQ"
-                    or chunk and chunk[0].type in _NOT_STATEMENTS):
+                    or chunk and chunk[0].type in _NOT_STATEMENTS
+                    or chunk and chunk[0].type == "NUMBER"):
                 # BASCOM: no statement begins so (measured: LET = 5, b6_comp4; LEN%=3,
-                # STEP%=4, INPUT$="I", b6_p_kwtype*; END!=2.5 and NAME=5 are SN)
+                # STEP%=4, INPUT$="I", b6_p_kwtype*; END!=2.5 and NAME=5 are SN; a
+                # number, as after DATA 08:15's colon, m8_kw7, m8_kw8, m8_timetab)
                 code = "UC"
             elif ([t.type for t in chunk[:3]] == ["LINE", "INPUT", "NAME"]
                   and len(chunk) > 3 and chunk[3].type == "NAME"):

@@ -103,7 +103,7 @@ def compile_statements(c, stmts: list, line: m.Line, in_branch: bool = False) ->
 
 def _sizer(c) -> mbstack.Sizer:
     """The program's mbstack.Sizer (its names' types, its DEF FN bodies), made once."""
-    if getattr(c, "mb_sizer", None) is None:
+    if c.mb_sizer is None:
         bodies = {s.name: s.expr for line in c.program.lines for s in _all(line.statements)
                   if isinstance(s, m.DefFn)}
 
