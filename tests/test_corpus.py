@@ -53,7 +53,8 @@ KNOWN = {
                                       "Derived from avwohl/mbasic2025 and these outputs; "
                                       "retro keeps no FAC between operations (a byte that "
                                       "every single, double and constant would set); also "
-                                      "EXP's underflow and VAL(\"0\") (7AH 0AH below it)",
+                                      "VAL(\"0\") (7AH 0AH below it; EXP's underflow, "
+                                      "x*LOG2(e)'s bytes, is modelled)",
     ("lm_zero_bytes_more", "bascom"): "zeros' leftover bytes of BASCOM's constant "
                                       "folding: the compiler's own FADD/FMULT/FDIV "
                                       "leave MBASIC's bytes (1.5-1.5 keeps 0,0,C0H; "
@@ -129,9 +130,10 @@ KNOWN = {
                               "lines 70 and 90 as in m6_frebisect (a subscript shared "
                               "across a line's statements, not modelled)",
     ("m6_zprobe", "mbasic"): "zeros' leftover FAC bytes: the last constant's byte 2 "
-                             "through CONLO (INT(-.5)+1, Q-(-1), CINT(T)-1), EXP's "
-                             "underflow and VAL(\"0\")'s 7AH 0AH (see "
-                             "lm_zero_bytes_more; INT/FIX's UNPACK byte is modelled)",
+                             "through CONLO (INT(-.5)+1, FIX(Q)+1, INT(2.5)-2, "
+                             "CINT(T)-1) and VAL(\"0\")'s 7AH 0AH (see "
+                             "lm_zero_bytes_more; INT/FIX's UNPACK byte and EXP's "
+                             "underflow are modelled)",
     ("m6_zprobe", "bascom"): "zeros' leftover bytes of BASCOM's folding (-1!+1! keeps "
                              "0,0,80H; 3-3 made single 0,0,20H, 2.5's byte 2 from "
                              "later in its line: the compiler's FAC after scanning the "

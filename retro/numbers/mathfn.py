@@ -287,7 +287,14 @@ def _log(run: _Run, x: float) -> float:
 
 
 def _exp(run: _Run, x: float) -> float:
-    return _exp2(run, run.mul(_LOG2E, x))
+    y = run.mul(_LOG2E, x)
+    r = _exp2(run, y)
+    if y < 0 and _expbyte(y) >= 0o210:
+        # |x * LOG2(e)| >= 128: the zero is ZERO's, which leaves the FAC's mantissa
+        # bytes, and the FAC then holds x * LOG2(e) (measured: EXP(-89), EXP(-90),
+        # EXP(-100) in tests/corpus/m6_zprobe, lm_zero_bytes_more; BASCOM's are clean)
+        return fac.szero(fac.low_bytes(y))
+    return r
 
 
 def _exp2(run: _Run, y: float) -> float:
