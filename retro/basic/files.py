@@ -32,11 +32,27 @@ class _Sink(io.StringIO):
     """What PRINT # writes: text kept until CLOSE."""
 
 
+class _FileConsole(Console):
+    """PRINT # to a sequential file: a line without a width.  MBASIC's TAB counts its
+    column as a byte there, (n - 1) mod 256 (measured: PRINT #1,"x";TAB(300);"y"
+    puts y in column 43, BASCOM's in 44; tests/corpus/x8_tab_file)."""
+
+    byte_tab = False
+
+    def tab(self, n: int) -> None:
+        if not self.byte_tab:
+            return super().tab(n)
+        target = (max(n, 1) - 1) % 256
+        if self.col > target:
+            self.newline()
+        self.write(" " * (target - self.col))
+
+
 class SeqOut:
     def __init__(self, path: Path):
         self.path = path
         self.sink = _Sink()
-        self.con = Console(out=self.sink, lines=iter(()), echo=False, width=255)
+        self.con = _FileConsole(out=self.sink, lines=iter(()), echo=False, width=255)
         self.mode = "O"
         self.killed = False     # KILLed while open: CP/M's close finds no entry
 
@@ -258,6 +274,7 @@ class Files:
         path = self.path(name)
         if mode == "O":
             f = SeqOut(path)
+            f.con.byte_tab = self.dialect == "mbasic"
             path.write_bytes(b"")
         elif mode == "I":
             if not path.exists():

@@ -1,0 +1,12 @@
+10 REM an error in a subroutine called from the handler's RESUME target
+20 ON ERROR GOTO 200
+30 FOR I=1 TO 3
+40 PRINT "pass";I;
+50 IF I=2 THEN ERROR 240
+60 PRINT "ok"
+70 NEXT
+80 PRINT "ERR";ERR;"ERL";ERL
+90 END
+200 PRINT "handler";ERR;ERL
+210 IF ERR=240 THEN RESUME 60
+220 RESUME NEXT

@@ -1,0 +1,9 @@
+10 REM validate typed numbers with ON ERROR and RESUME to the INPUT line
+20 ON ERROR GOTO 100
+30 INPUT "Age";A%
+40 IF A%<0 THEN ERROR 200
+50 PRINT "age in days";A%*365!
+60 IF A%<>0 THEN 30
+70 END
+100 IF ERR=200 THEN PRINT "negative!":RESUME 30
+110 PRINT "error";ERR:RESUME 30

@@ -1,0 +1,8 @@
+10 REM numbers printed to a file and read back: what precision survives
+20 OPEN "O",#1,"NR.DAT"
+30 FOR I=1 TO 6:READ X#:PRINT #1,X#;CSNG(X#):NEXT
+40 DATA 3.141592653589793,1E-10,123456789,0.1,-2.5E+20,1.000001
+50 CLOSE
+60 OPEN "I",#1,"NR.DAT"
+70 FOR I=1 TO 6:INPUT #1,A#,B:PRINT A#;B;A#-B:NEXT
+80 CLOSE:KILL "NR.DAT"
