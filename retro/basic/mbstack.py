@@ -45,7 +45,7 @@ and MID$'s several formulas).
 
 from __future__ import annotations
 
-from . import model as m
+from .lazymodel import model as m  # not at a run's start (lazymodel.py)
 
 RESERVE = 58            # 2 * NUMLEV: GETSTK keeps this much below SP free
 STACK_SIZE = 512        # INIT's default (an eighth of free memory, at most 512)
