@@ -103,14 +103,25 @@ VARIANTS = {
     "t8_edges_swing": (0, "NO\n4\n0\n0\n0\n0\nYES\n2\n", None, None, {"script": (
         ((128, 128, 128), (127, 127, 127), (1, 254, 0), (128, 127, 255)),
         (0.011, 0.008, 0.006))}),
+    # fifteen positions so taught (14: TEACH's GOSUB 9000, axis 4), four close-coupled
+    "t8_edges15": (0, "NO\n15\n" + "0\n" * 15 + "NO\n1\n", None, None, {"script": (
+        ((0, 127, 128), (255, 1, 254), (127, 128, 1), (128, 254, 127), (1, 0, 255),
+         (254, 255, 0), (64, 192, 32), (200, 50, 100), (10, 245, 2), (126, 129, 130),
+         (129, 126, 125), (3, 252, 253), (90, 100, 140), (230, 101, 213), (91, 101, 140)),
+        (0.005, 0.006, 0.007))}),
+    # a stiff arm, noisy pots, the saved routine twice: with the control, then removed
+    "t8_stiff_noisy": (71, "YES\nNO\n1\nYES\nYES\n1\n", None, None, {
+        "axis1.fully_extended.zeta": 0.3, "axis1.fully_extended.wn": 12.4,
+        "pots.noise_v_rms": 0.03}),
 }
 
-# edges_script: the typed zero key's reads of a taught routine of up to six positions
-# (lines 1110-1130) come at 0.168, 0.198, 0.229, 0.260, 0.291 and 0.322 s (retro's run,
-# the real program's within 0.1 ms); the bytes change between them, and the motion loop
-# (from 0.352 s) finds the last position's bytes until the first ramp at EDGE_START
-TEACH_READS = (0.183, 0.214, 0.244, 0.275, 0.306)
-TEACH_REST = 0.337   # after the last read, before the motion loop (0.352 s)
+# edges_script: the typed zero key's reads of a taught routine (lines 1110-1130) come,
+# in the real program as in retro, at 0.168, 0.201, 0.235, 0.269, 0.303, 0.337, 0.371,
+# 0.405, 0.439, 0.471, 0.504, 0.537, 0.570, 0.603 and 0.636 s (a read every 33 ms); the
+# bytes change half way between them (TEACH_READS: after read k), and after the last
+# read, before the motion loop (33 ms after it), a byte 80H gives way to 83H
+TEACH_READS = (0.1847, 0.2183, 0.252, 0.2857, 0.3198, 0.3539, 0.3878, 0.4218, 0.4552,
+               0.4879, 0.5207, 0.5536, 0.5864, 0.6193, 0.650)
 EDGE_START = 0.5
 EDGE_HOLD = 9.0      # s held after the slowest ramp: past the 50-cycle dither and the pause
 
@@ -160,12 +171,13 @@ def edges_script(tmp: Path, spec, seconds: float = 300) -> Path:
     rows = [(0.0, ch, byte_to_volts(positions[0][ch - 1])) for ch in (1, 2, 3)]
     for k, at in enumerate(TEACH_READS[:len(positions) - 1]):
         rows += [(at, ch, byte_to_volts(positions[k + 1][ch - 1])) for ch in (1, 2, 3)]
+    rest_at = TEACH_READS[len(positions) - 1]
     # a byte 80H read on pass after pass drives the valve both ways: ADC08 sets only
     # the low byte of E%, and E% = -127 (FF81H) then reads 80H as -128 (3115: +127),
     # the next pass as -127; so the motion loop never rests on 80H (83H instead: TEACH's
     # -124, inside the window of a -127 target)
     rest = [[0x83 if b == 0x80 else b for b in p] for p in positions]
-    rows += [(TEACH_REST, ch, byte_to_volts(rest[-1][ch - 1])) for ch in (1, 2, 3)]
+    rows += [(rest_at, ch, byte_to_volts(rest[-1][ch - 1])) for ch in (1, 2, 3)]
     t, now = EDGE_START, list(rest[-1])
     k = 0
     while t < seconds:
