@@ -100,8 +100,8 @@ def test_input_lines_by_their_typed_text(tmp_path):
     bascom_input1_lines.csv and bascom_fin_lines.csv's grid: 207 lines) run as
     programs: the reading's path (digits as an integer or a single, the point, the
     exponent, the scaling, signs) with its single operations by value, the glue fitted,
-    each line within 1 % of the real program's; the four of more than seven digits,
-    which the runtime reads on in double precision (rt.FINDBL.*), within 2.6 %."""
+    each line within 1 % of the real program's (the four of more than seven digits,
+    which the runtime reads on in double precision, by rt.FINDBL.*)."""
     rows = fit_sngcost.fin_samples()
     assert len(rows) == 207 and sum(map(sio.fin_in_double, (r[0] for r in rows))) == 4
     for types, statement in ((("sng", "sng"), "INPUT D,X"), (("sng",), "INPUT F")):
@@ -110,7 +110,7 @@ def test_input_lines_by_their_typed_text(tmp_path):
         got = _run_lines(tmp_path, source + "9999 END\n", "".join(s + "\n" for s, _ in mine))
         for k, (typed, measured) in enumerate(mine):
             ours = got[100 + 10 * k]
-            bound = 0.026 if sio.fin_in_double(typed) else 0.01
+            bound = 0.01
             assert abs(ours - measured) <= bound * measured, (statement, typed, ours, measured)
 
 
@@ -353,7 +353,7 @@ def test_input_of_more_than_seven_digits(tmp_path):
     """bascom_fin_dbl_lines.csv: INPUT F of 75 numbers of 8 to 17 digits, which the
     runtime reads on in double precision (each digit a DMULT by 10 and a DADD, each
     place down a DMULT by 0.1, the DMULTs by the bytes and bits of the value: the
-    rt.FINDBL rows, fitted): every line within 2.6 %, and 0.9 % RMS."""
+    rt.FINDBL rows, fitted): every line within 0.6 %, and 0.2 % RMS."""
     rows = _string_rows("bascom_fin_dbl_lines.csv")
     source = "".join(f"{r['line']} INPUT F\n" for r in rows)
     end = int(rows[-1]["line"]) + 10
@@ -362,8 +362,8 @@ def test_input_of_more_than_seven_digits(tmp_path):
     for r in rows:
         ours, measured = got[int(r["line"])], int(r["tstates"])
         errs.append((ours - measured) / measured)
-        assert abs(errs[-1]) <= 0.026, (r, ours)
-    assert (sum(e * e for e in errs) / len(errs)) ** 0.5 <= 0.009
+        assert abs(errs[-1]) <= 0.006, (r, ours)
+    assert (sum(e * e for e in errs) / len(errs)) ** 0.5 <= 0.002
 
 
 def test_print_of_a_single_by_its_digits(tmp_path):

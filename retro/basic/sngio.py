@@ -184,9 +184,9 @@ def fin_path(text: str, types: tuple = ("sng", "sng")) -> tuple[dict[str, int], 
 
 
 def _dmult(f: dict, x) -> None:
-    """A DMULT looping over the double ``x``'s seven mantissa bytes: its non-zero bytes
-    and the bits set in them (rt.FINDBL.mbyte, mbit)."""
-    m = _ddec(x)[2] >> 8
+    """A DMULT looping over the double ``x``'s seven mantissa bytes (56 bits): its
+    non-zero bytes and the bits set in them (rt.FINDBL.mbyte, mbit)."""
+    m = _ddec(x)[2]
     nz = bits = 0
     while m:
         b = m & 0xFF
