@@ -109,12 +109,6 @@ KNOWN = {
                               "scaled subscripts kept in T:01, T:02 for the SWAP, not "
                               "modelled; SWAP's own code guessed), the data 4 bytes "
                               "more (T:01, T:02)",
-    ("x8_lprint_fit", "bascom"): "BASCOM's LPRINT , that starts its statement after a "
-                                 "console PRINT ends the printer's line instead of "
-                                 "padding to the next zone (measured with the LIST "
-                                 "bytes: LPRINT \"12345\";:PRINT 5;:LPRINT , gives CR LF, "
-                                 "without the PRINT 9 spaces); why is not derived, so "
-                                 "console.Printer pads always",
     ("m6_frebisect", "bascom"): "BASCOM's string space 10 bytes larger than retro's: IF "
                                 "W$(I)=W$ THEN C(I)=C(I)+1 keeps I's subscript in T:01 "
                                 "across the test and C(I)'s address for its own update "
@@ -195,6 +189,7 @@ ADDRESS_OFF = {
     "m6_killopen2": "file",  # ours -87 bytes (END's close of a file KILLed while open:
                              # where the program's end call returns, not modelled)
     "file_kill_open": "file",  # ours -88 bytes (as m6_killopen2)
+    "x8_lprint_fit": "line",  # ours +51 bytes (LPRINT's calls, sized as PRINT's)
     "x6_width_lprint_small": "line",  # ours -12 bytes (WIDTH LPRINT's code)
     "m7_datecalc": "deffn",  # ours +2 bytes (Overflow inside a DEF FN)
     "m7_fnstr": "deffn",  # ours +4 bytes (STRING$ of a negative count in a DEF FN)

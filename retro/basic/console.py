@@ -289,23 +289,43 @@ class Printer(Console):
 
     Measured through the real binaries' LIST bytes (``retro oracle``; LPOS and the
     printed text of tests/corpus/x8_lprint_*): MBASIC prints to it as to the console.
-    The BASCOM runtime does too for numbers, TAB and SPC, but a string goes out
-    without a new line first when it does not fit (it wraps where it reaches the
-    width), and a comma pads to the next 14-column zone even past the last zone,
-    wrapping as characters do."""
+    The BASCOM runtime's new line before an item that does not fit (a number, a
+    string) and for a comma past the last zone is sent only when the *console's*
+    column is not 0, as if it asked the console whether it stands at the left
+    margin; else the item goes out and wraps where it reaches the width, and the
+    comma pads to the next 14-column zone (measured with the LIST bytes:
+    LPRINT "12345";:PRINT 5;:LPRINT , under WIDTH LPRINT 20 gives CR LF, without the
+    PRINT, or after a bare PRINT, 9 spaces; tests/corpus/x8_lprint_*).
+    ``console``: that console."""
 
-    def __init__(self):
+    def __init__(self, console: Console | None = None):
         super().__init__(out=io.StringIO(), echo=False, width=132)
+        self.console = console
+
+    def _console_off_margin(self) -> bool:
+        return self.console is not None and bool(self.console.col)
+
+    def number(self, text: str) -> None:
+        if self.mbasic:
+            super().number(text)
+            return
+        if self.col + len(text) + 1 > self.width and self._console_off_margin():
+            self.newline()
+        self.write(text + " ")
 
     def item(self, text: str) -> None:
         if self.mbasic:
             super().item(text)
-        else:
-            self.write(text)
+            return
+        if self.col + len(text) > self.width and self._console_off_margin():
+            self.newline()
+        self.write(text)
 
     def comma(self) -> None:
         if self.mbasic:
             super().comma()
+        elif self.col >= self.last_zone and self._console_off_margin():
+            self.newline()
         else:
             self.write(" " * (ZONE - self.col % ZONE))
 

@@ -80,7 +80,7 @@ class Run(Statements):
         self.con = console
         console.mbasic = dialect == "mbasic"     # MBASIC's OUTDO (console.py)
         # LPRINT's printer (console.Printer); what it prints is kept in ``printer.out``
-        self.printer = Printer()
+        self.printer = Printer(console)
         self.printer.mbasic = console.mbasic
         self.machine = machine
         self.rnd = mathfn.Rnd()
