@@ -109,20 +109,6 @@ KNOWN = {
                               "scaled subscripts kept in T:01, T:02 for the SWAP, not "
                               "modelled; SWAP's own code guessed), the data 4 bytes "
                               "more (T:01, T:02)",
-    ("m6_frebisect", "bascom"): "BASCOM's string space 10 bytes larger than retro's: IF "
-                                "W$(I)=W$ THEN C(I)=C(I)+1 keeps I's subscript in T:01 "
-                                "across the test and C(I)'s address for its own update "
-                                "($LFHA .. $FASM: line 70 76 bytes real, 88 modelled), "
-                                "and THEN N=N+1: W$(N)=W$: C(N)=1 pushes N's (line 90 "
-                                "53 real, 57): a subscript shared across a line's "
-                                "statements, not modelled",
-    ("m6_wordfreq", "bascom"): "BASCOM's string space 14 bytes larger than retro's: the "
-                               "subscripts shared across an IF's test and its THEN, and "
-                               "across a PRINT's items (lines 70, 90, 120 as in "
-                               "m6_frebisect), not modelled",
-    ("m6_wfprobe", "bascom"): "BASCOM's string space 10 bytes larger than retro's: "
-                              "lines 70 and 90 as in m6_frebisect (a subscript shared "
-                              "across a line's statements, not modelled)",
     ("m6_zprobe", "mbasic"): "zeros' leftover FAC bytes: the last constant's byte 2 "
                              "through CONLO (INT(-.5)+1, FIX(Q)+1, INT(2.5)-2, "
                              "CINT(T)-1) and VAL(\"0\")'s 7AH 0AH (see "
@@ -155,16 +141,14 @@ ADDRESS_WHY = {
     "line": "which call of the line stops, or a size codesize guesses (an HL reused)",
 }
 ADDRESS_OFF = {
-    "l7_h17": "line",  # ours -16 bytes (T(I)=I*1.5: the value kept by $STMA DB 81 while the
-                       # element's address is made, $LTMA then; its temporary in the data)
-    "l7_h4": "line",  # ours +12 bytes (READ V(I):T=T+V(I): PUSH H keeps V(I)'s address)
+    "l7_h4": "line",  # ours +7 bytes (its sizes exact now; PRINT 100*V(1)/T's divide is
+                      # V(1)/T first, bascomplan's order, not modelled for a PRINT item)
     "l7_bits": "line",  # ours -2 bytes (A% AND B%, ... with A% kept in DE across the items)
     "l7_menu": "line",  # ours +13 bytes (IF C<1 OR C>4 OR C<>INT(C): relations as values)
     "l7_e17": "line",  # ours +13 bytes (EXP(89)'s Overflow in PRINT EXP(88);EXP(89))
     "l7_e9": "line",  # ours -3 bytes (CHR$(256) after STRING$(3,B$);STRING$(2,65))
     "l7_usr1": "usr",  # ours -24 bytes (X=USR(5))
     "b7_using3": "line",  # ours +6 bytes (PRINT USING of a string into a # field)
-    "b7_errtxt5n": "line",  # ours +5 bytes (Y=LOG(X-10) of 0, no /E)
     "b6_intdivs": "line",  # ours +26 bytes (A%\B% by zero after C\D, C MOD D)
     "b6_powint": "pow",  # ours +46 bytes
     "b6_mathbits": "line",  # ours -10 bytes

@@ -19,12 +19,9 @@ from retro.cli import main as cli_main
 DATA = Path(__file__).resolve().parent / "data" / "bascom_data_layout.json"
 PROGRAMS = json.loads(DATA.read_text())
 
-# symbol -> why, for the programs (by their first line) where the model is off
-OFF = {
-    ("10 P=10000:R=.075/12:N=36", "C!"): "X=C-(D-B) is compiled as (C+B)-D, so C "
-                                         "comes before D: BASCOM's own reordering",
-    ("10 P=10000:R=.075/12:N=36", "D!"): "see C!",
-}
+# (first line, symbol) -> why, for the programs where the model is off (none now: the
+# X=C-(D-B) of 10 P=10000:... is named in bascomplan's order, (C+B)-D)
+OFF: dict = {}
 
 
 def _model(src: str):

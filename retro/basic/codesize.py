@@ -108,6 +108,7 @@ class Sizer(FileSizer, ExprSizer):
         self.prev_stmt = None                      # the statement sized before
         self.bc = self.bc_next = None              # a file number BC holds (codesizefiles)
         self.hl_frames: list = []
+        self.keep: dict = {}                       # subscripts kept across statements
 
     # ---- types
     # ---- statements
@@ -246,7 +247,20 @@ class Sizer(FileSizer, ExprSizer):
             if planned is not None:
                 return planned + 5                 # CALL $FASO DW V
             return self.fac(e) + conv + 5          # CALL $FASO DW V
-        return self.fac(e) + conv + self.address(tgt) + 3
+        if _self_update(self, tgt, e):
+            # A(I)=A(I)+1: the element's address made once, its value loaded from it
+            # (CALL $LFHA), the result stored back there, CALL $FASM (m6_frebisect's
+            # C(I)=C(I)+1)
+            return self.fac(e) + conv + 3
+        n = self.fac(e) + conv + self.address(tgt) + 3
+        if all(isinstance(x, m.Var) and self.etype(x) in ("sng", "dbl")
+               for x in tgt.subscripts):
+            # the subscript's CINA takes the FAC: the value waits in a temporary,
+            # CALL $STMA DB 81 .. CALL $LTMA DB 81, then $FASM (a probe's A(I)=I*I,
+            # l7_h17's T(I)=I*1.5; a computed subscript's code is otherwise, l7_h12)
+            self.stmt_temps += 1
+            n += 8
+        return n
 
     def s_Print(self, s: m.Print) -> int:
         n = 3                                      # CALL $PR0A
@@ -447,6 +461,35 @@ MATH_LIBS = {
 }
 
 
+def _self_update(sizer, tgt, e) -> bool:
+    """``C(I)=C(I)+1`` (a single or double element of variable subscripts, and its
+    value the element and a memory operand): BASCOM addresses the element once.  A
+    computed subscript or operand is kept otherwise (l7_h12's S(P-1)=S(P-1)+S(P):
+    PUSH H, temporaries), not modelled here."""
+    if not isinstance(tgt, m.Index) or not all(isinstance(x, m.Var) for x in tgt.subscripts):
+        return False
+    if not isinstance(e, m.Binary) or e.op not in ("+", "-", "*", "/"):
+        return False
+    key = repr(tgt)
+    for a, b in ((e.left, e.right), (e.right, e.left)):
+        if repr(a) == key and sizer._fmem(b, sizer.etype(b)):
+            return True
+    return False
+
+
+def _holds(e, key: str) -> bool:
+    """Does the expression use the element whose repr is ``key``?"""
+    if isinstance(e, m.Index):
+        return repr(e) == key or any(_holds(x, key) for x in e.subscripts)
+    if isinstance(e, m.Binary):
+        return _holds(e.left, key) or _holds(e.right, key)
+    if isinstance(e, m.Unary):
+        return _holds(e.operand, key)
+    if isinstance(e, (m.Func, m.FnCall)):
+        return any(_holds(x, key) for x in e.args)
+    return False
+
+
 def has_code(line: m.Line) -> bool:
     return any(not isinstance(s, (m.Rem, m.Data, m.Dim, m.DefType)) for s in line.statements)
 
@@ -486,11 +529,148 @@ def auto_arrays(sizer: Sizer) -> int:
                if name not in sizer.dimmed)
 
 
+_CHAIN_STMTS = (m.Let, m.Print, m.Read)
+
+
+def _subscript_uses(sizer: Sizer, x, out: list) -> None:
+    """Each element whose one subscript is a single variable (CINA'd), as
+    ``(repr of the subscript, the array's type)``, in the statement ``x``."""
+    if isinstance(x, m.Index):
+        if (len(x.subscripts) == 1 and isinstance(x.subscripts[0], m.Var)
+                and sizer.vtype(x.subscripts[0].name) == "sng"
+                and sizer.vtype(x.name) != "int"):     # integer elements: ``reused``
+            out.append((repr(x.subscripts[0]), sizer.vtype(x.name)))
+        for y in x.subscripts:
+            _subscript_uses(sizer, y, out)
+    elif isinstance(x, (list, tuple)):
+        for y in x:
+            _subscript_uses(sizer, y, out)
+    elif hasattr(x, "__dataclass_fields__") and not isinstance(x, m.If):
+        for f in x.__dataclass_fields__:
+            _subscript_uses(sizer, getattr(x, f), out)
+
+
+def _assigns(s) -> set:
+    """The scalars a statement stores into (as reprs of their Var)."""
+    if isinstance(s, m.Let) and isinstance(s.target, m.Var):
+        return {repr(m.Var(s.target.name))}
+    if isinstance(s, (m.Read, m.Input)):
+        return {repr(m.Var(t.name)) for t in s.targets if isinstance(t, m.Var)}
+    return set()
+
+
+def line_keep(sizer: Sizer, line: m.Line) -> dict:
+    """A subscript BASCOM computes once for the statements of a line that use it: the
+    CINA of a single variable named as the one subscript of elements in two or more of
+    the line's statements (one use in each; the variable not stored into between) is
+    kept, PUSH H after its first use and POP H at the next (m6_frebisect's line 90:
+    THEN N=N+1: W$(N)=W$: C(N)=1), or SHLD T:01 and LHLD T:01 when an IF's test lies
+    between (line 70: IF W$(I)=W$ THEN C(I)=C(I)+1); scaled already when every use is
+    of one type (l7_h4's READ V(I):T=T+V(I): DAD H DAD H PUSH H .. POP H).  A statement
+    of another kind (a FOR's label, a NEXT's jump, a GOSUB) ends every chain.
+    Returns subscript repr -> its state, which ExprSizer.address counts down."""
+    chains: dict = {}          # repr -> [uses: list of (block, type)], open
+    done: list = []
+    values: dict = {}          # an element's value kept across a PRINT's items
+
+    def close(key):
+        uses = chains.pop(key, None)
+        if uses is not None and len(uses) > 1:
+            done.append((key, uses))
+
+    def walk(stmts, block):
+        for s in stmts:
+            if isinstance(s, m.If):
+                here: list = []
+                _subscript_uses(sizer, s.cond, here)
+                if not _one_each(here, chains, close, block):
+                    return False
+                for branch, name in ((s.then, "then"), (s.orelse, "else")):
+                    if isinstance(branch, list):
+                        if name == "else":
+                            for key in [k for k, u in chains.items()
+                                        if any(b == "then" for b, _ in u)]:
+                                close(key)
+                        if not walk(branch, name):
+                            return False
+                continue
+            if not isinstance(s, _CHAIN_STMTS):
+                for key in list(chains):
+                    close(key)
+                continue
+            if isinstance(s, m.Print) and s.file is None and s.using is None:
+                _print_items_keep(sizer, s, chains, close, block, values)
+                continue
+            here = []
+            if isinstance(s, m.Let) and _self_update(sizer, s.target, fold(s.expr)):
+                _subscript_uses(sizer, s.expr, here)   # A(I)=A(I)+1: one address
+            else:
+                _subscript_uses(sizer, s, here)
+            _one_each(here, chains, close, block)
+            for key in _assigns(s):
+                close(key)
+        return True
+
+    walk(line.statements, "main")
+    for key in list(chains):
+        close(key)
+    keep = dict(values)
+    for key, uses in done:
+        types = {t for _, t in uses}
+        blocks = [b for b, _ in uses]
+        keep[key] = {"left": len(uses), "n": len(uses),
+                     "temp": len(set(blocks)) > 1, "scaled": len(types) == 1}
+    return keep
+
+
+def _print_items_keep(sizer, s: m.Print, chains, close, block, values) -> None:
+    """A PRINT's items are the chain's steps one by one (m6_wordfreq's PRINT W$(I);C(I):
+    CINA, PUSH H, .. POP H); a single element printed in two items is loaded once and
+    its value kept in a temporary (l7_h4's PRINT V(I);100*V(I)/T: CALL $STMA DB 81 after
+    the first, CALL $LTMA DB 81 for the second)."""
+    exprs = [it[1] if isinstance(it, tuple) else it for it in s.items
+             if not isinstance(it, tuple) or it[0] in ("expr", "tab", "spc")]
+    seen: dict = {}
+    for k, e in enumerate(exprs):
+        found: dict = {}
+        _elements(e, found)
+        for key in found:
+            seen.setdefault(key, set()).add(k)
+    twice = {key for key, ks in seen.items() if len(ks) > 1
+             and sizer.vtype(key.split("'")[1]) in ("sng", "dbl")}
+    for key in twice:
+        values[("value", key)] = {"left": len(seen[key]), "n": len(seen[key])}
+    for e in exprs:
+        here: list = []
+        _subscript_uses(sizer, e, here)
+        twice_subs = {_sub_repr(key.split("subscripts=", 1)[1]) for key in twice}
+        _one_each([u for u in here if u[0] not in twice_subs], chains, close, block)
+
+
+def _one_each(here, chains, close, block) -> bool:
+    """Add a statement's uses to the open chains: a subscript it uses twice is its own
+    (the statement's kept values: codesizeexpr's ``shared``) and ends the chain."""
+    counts: dict = {}
+    for key, _t in here:
+        counts[key] = counts.get(key, 0) + 1
+    for key, t in here:
+        if counts[key] > 1:
+            close(key)
+            continue
+        chains.setdefault(key, []).append((block, t))
+    return True
+
+
 def line_bytes(sizer: Sizer, line: m.Line, after=None) -> int:
     """The line's bytes; ``after(statement, its offset in the line, its bytes)`` is
     called after each statement (erraddr.py's walk)."""
     n = 0
     sizer.hl = sizer.bc_next = None        # a line is a jump's target
+    try:
+        sizer.keep = line_keep(sizer, line)
+    except (AttributeError, TypeError, ValueError, KeyError, IndexError,
+            ZeroDivisionError, OverflowError, RecursionError):
+        sizer.keep = {}                    # a shape the walk does not know: none kept
     for s in line.statements:
         sizer.bc, sizer.bc_next = sizer.bc_next, None
         if not isinstance(s, m.Print):     # a PRINT's calls keep HL (h1: PRINT X;:

@@ -118,6 +118,20 @@ class ExprSizer:
                 return 1 + 4                       # POP H, LXI D,A DAD D
             self.pushed.add(key)
             return self.int_hl(e.subscripts[0]) + 1 + 1 + 4   # DAD H PUSH H LXI D,A DAD D
+        kept = getattr(self, "keep", {}).get(repr(e.subscripts[0])) \
+            if len(e.subscripts) == 1 else None
+        scale = {"int": 1, "sng": 2, "dbl": 3, "str": 5}[self.vtype(e.name)]
+        if kept is not None and kept["left"] > 0:
+            # kept across the line's statements (codesize.line_keep)
+            first = kept["left"] == kept["n"]
+            kept["left"] -= 1
+            if kept["temp"]:
+                self.int_temps = max(self.int_temps, 1)        # T:01 in the data
+            save = 3 if kept["temp"] else 1                    # SHLD T:01 / PUSH H
+            if first:
+                return self.int_hl(e.subscripts[0]) + scale + save + 4
+            again = 0 if kept["temp"] or not kept["left"] else 1   # PUSH H once more
+            return save + again + (0 if kept["scaled"] else scale) + 4
         n = 0
         for i, s in enumerate(e.subscripts):
             n += self.int_hl(s)
@@ -126,7 +140,6 @@ class ExprSizer:
                 self.guessed += 1
         # times the element's bytes: DAD H (2), DAD H DAD H (4), CALL $IMUG DB 3,0 (a
         # string's descriptor, 3), then LXI D,A DAD D
-        scale = {"int": 1, "sng": 2, "dbl": 3, "str": 5}[self.vtype(e.name)]
         return n + scale + 4
 
     # ---- integers into HL
@@ -259,7 +272,15 @@ class ExprSizer:
         if isinstance(e, m.Index):
             if all(isinstance(s, m.Num) for s in e.subscripts):
                 return 5
-            return self.address(e) + 3             # CALL $LFMH (guessed)
+            kept = getattr(self, "keep", {}).get(("value", repr(e)))
+            if kept is not None and kept["left"] > 0:
+                # printed again in the PRINT: CALL $STMA DB t after the first load,
+                # CALL $LTMA DB t for the next (codesize._print_items_keep)
+                first = kept["left"] == kept["n"]
+                kept["left"] -= 1
+                self.stmt_temps += 1 if first else 0
+                return self.address(e) + 3 + 4 if first else 4
+            return self.address(e) + 3             # CALL $LFHA
         if isinstance(e, m.Unary):
             if e.op == "-" and self.is_mem(e.operand):
                 self.mem_const(e.operand, t)
@@ -339,11 +360,19 @@ class ExprSizer:
         if e.op == "*" and isinstance(right, m.Num) and _pow2(right.value) and lt == "sng" \
                 and float(right.value).is_integer() and isinstance(fold(e.left), m.Var):
             return 6                               # CALL $FSLA DW X DB k: X*2^k (a probe's)
-        if lm:
+        if lm and e.op == "-" and not rm and isinstance(fold(e.left), m.Num):
+            # 1-Z^2: the reversed subtract takes its constant negated, as the plan's
+            # G step does (TRIDENT2's pool holds -1 and a single 1.0)
+            self.mem_const(m.Num(-fold(e.left).value, fold(e.left).kind), t)
+        elif lm:
             self.mem_const(e.left, t)
         if rm and e.op == "/" and isinstance(right, m.Num) and right.value:
             # a divide by a constant is a multiply by its inverse, made at compile time
             self.mem_const(m.Num(1 / float(right.value), t), t)
+        elif rm and e.op == "-" and isinstance(right, m.Num):
+            # X-10 is CALL $FADA DW X DW -10: the constant negated (b7_errtxt5n's
+            # LOG(X-10); m6_wfprobe's pool holds -1 for LEFT$(T$,P-1))
+            self.mem_const(m.Num(-right.value, right.kind), t)
         elif rm:
             self.mem_const(e.right, t)
         if lm and rm:
@@ -597,6 +626,7 @@ def fold(e):
 _TREE_OPS = {"+": "add", "-": "sub", "*": "mul", "/": "div", "^": "pow"}
 _PLAN_FNS = {"SIN", "COS", "ATN", "EXP", "LOG", "SQR", "TAN"}
 _STEP = {"A": 7, "C": 5, "G": 5, "E": 4, "ST": 4, "LD": 4, "UM": 5, "NEG": 3}
+_STEP_TAIL = {"A": 4, "C": 2, "G": 2, "E": 1}    # an operation's bytes after its CALL
 TEMP_BYTES = 8                     # each of a statement's $FT% temporaries, in the data
 
 
@@ -643,6 +673,7 @@ def planned_bytes(sizer, e) -> int | None:
     if not steps or len(steps) == 1:
         return None
     n, hl, temps = 0, None, 0
+    sites = getattr(sizer, "plan_sites", None)   # erraddr's: each step's CALL's return
     for st in steps:
         kind = st[0]
         if kind in ("FN", "ABS"):
@@ -653,13 +684,22 @@ def planned_bytes(sizer, e) -> int | None:
             hl = want
             if kind == "FN":
                 sizer.libs.add(st[1])
+            if sites is not None:
+                sites.append((st[1] if kind == "FN" else "ABS", n))
             continue
         if kind == "ST":
             temps = max(temps, st[1])
         n += _STEP[kind]
-        for o in st[2:]:
+        if sites is not None and kind in _STEP_TAIL:
+            # the DW or DB operands after the CALL; ^'s routines fail after them
+            sites.append((st[1], n - (0 if st[1] == "pow" else _STEP_TAIL[kind])))
+        for k, o in enumerate(st[2:]):
             if isinstance(o, tuple) and o[0] == "k":
-                sizer.mem_const(m.Num(o[1], "sng"), "sng")
+                # a constant subtracted is added negated (CALL $FADA DW X DW -10);
+                # a constant the FAC is subtracted from too (G: TRIDENT2's 1-Z^2, whose
+                # pool holds -1 and one 1.0, the IF's)
+                neg = st[1] == "sub" and kind in ("A", "C", "G") and k == len(st) - 3
+                sizer.mem_const(m.Num(-o[1] if neg else o[1], "sng"), "sng")
             elif isinstance(o, tuple) and o[0] == "x":
                 pass
     sizer.fac_temps = max(sizer.fac_temps, temps)

@@ -215,8 +215,29 @@ class _Walk(ExprSizer):
             self.target(s.target)          # (an element's address first: CALL $FASI)
             self.expr(s.expr)
             return
+        if t == "sng" and self._planned(s.expr):
+            self.target(s.target)
+            return
         self.expr(s.expr)
         self.target(s.target)
+
+    def _planned(self, e) -> bool:
+        """A single expression BASCOM computes by its own plan (bascomplan.py) names
+        its variables in the plan's order (``C-(D-B)`` as ``(C+B)-D``: C, B, D)."""
+        from .bascomplan import plan
+        from .codesizeexpr import _tree
+        leaves: list = []
+        tree = _tree(self, e, leaves)
+        if tree is None or tree[0] in ("k", "x"):
+            return False
+        steps = plan(tree, leaves)
+        if not steps:
+            return False
+        for st in steps:
+            for o in st[1:]:
+                if isinstance(o, tuple) and o[:1] == ("x",):
+                    self.scalar(leaves[o[1]])
+        return True
 
     def s_If(self, s: m.If) -> None:
         self.expr(s.cond)
@@ -292,7 +313,8 @@ def bascom_data(program: m.Program, fac_temps: int = 0, int_temps: int = 0) -> D
         for s in stmts:
             try:
                 w.stmt(s)
-            except (AttributeError, TypeError, ValueError):
+            except (AttributeError, TypeError, ValueError, KeyError, IndexError,
+                    ZeroDivisionError, OverflowError, RecursionError):
                 pass            # a shape the walk does not know: its names come later
     lay = w.lay
     if int_temps:           # 8 bytes before T:01 even with no $FT% named (04113408's)

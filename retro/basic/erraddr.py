@@ -188,6 +188,29 @@ class _Recorder(Sizer):
         return total + head
 
 
+_PLAN_OPS = {"add": "+", "sub": "-", "mul": "*", "div": "/", "pow": "^"}
+
+
+def _let(self, s: m.Let) -> int:
+    """LET: a single expression BASCOM computes by a plan (codesizeexpr.planned_bytes)
+    has its steps' sites noted too, each a node of its own (the plan's code starts the
+    statement)."""
+    self.plan_sites = []
+    try:
+        n = Sizer.s_Let(self, s)
+        x = m.Var("X")
+        for what, end in self.plan_sites:
+            node = m.Func(what, [x]) if what not in _PLAN_OPS else m.Binary(
+                _PLAN_OPS[what], x, x)
+            self.ends.append((node, end, "plan"))
+    finally:
+        self.plan_sites = None
+    return n
+
+
+_Recorder.s_Let = _let
+
+
 def _def_fn(self, s: m.DefFn) -> int:
     """DEF FN: its body's code after the JMP over it."""
     entry = self.frames[-1][0] + self.frames[-1][1]
@@ -297,7 +320,7 @@ def _statement_sites(rec: _Recorder, base: int, out: dict) -> None:
                 out.setdefault(code, at - rec.line_at)      # line (err_in_def_fn)
         for code in ("/0", "OV", "FC", "TM", "LS"):
             if code not in out and _can_raise(rec, e, code) and not _cannot_fail(e, code):
-                out[code] = base + end - _tail(rec, e)
+                out[code] = base + end - (_tail(rec, e) if _how != "plan" else 0)
 
 
 def layout_with_errors(program: m.Program, data_bytes: int, switches=frozenset()) -> dict:
