@@ -90,11 +90,6 @@ KNOWN = {
                                "A(11)=121 sets the FOR's I (the real prints 121 and "
                                "A(121)'s 0, and the loop ends); for an array "
                                "DIMmed by its use retro keeps such elements aside",
-    ("a8_vp_kinds", "mbasic"): "MBASIC's VARPTR: its variables' real addresses (after "
-                               "the program's text, in the order the run makes them) "
-                               "are not modelled; retro gives its own (24576 on)",
-    ("a8_deffn_vp", "mbasic"): "MBASIC's VARPTR: see a8_vp_kinds",
-    ("a8_autodim_vp", "mbasic"): "MBASIC's VARPTR: see a8_vp_kinds",
     ("m7_errlist", "bascom"): "A(7)=100 past DIM A(5) sets the FOR's I, as the real "
                               "program's data area has it (datalayout.py), but then "
                               "PRINT I;A(I) reads A(100), 400 bytes on: the compiled "

@@ -24,7 +24,7 @@ MEMORY = {"free": 29763, "used": 0}
 
 class BasicArray:
     __slots__ = ("name", "type", "bounds", "data", "zero", "checked", "stray", "strides", "lo",
-                 "nbytes", "common", "outside")
+                 "nbytes", "common", "outside", "made")
 
     def __init__(self, name: str, type_: str, zero, checked):
         self.name = name
@@ -39,6 +39,7 @@ class BasicArray:
         self.nbytes = 0
         self.common = False          # BASCOM: came through a CHAIN's COMMON, DIMmed
         self.outside = None          # BASCOM: the data area (dataview.DataView)
+        self.made = 0                # MBASIC: the order the run made the arrays in
 
     def dim(self, bounds: tuple[int, ...]) -> None:
         if self.common and bounds == self.bounds:
@@ -59,6 +60,7 @@ class BasicArray:
                 raise BasicError("OM")
             MEMORY["used"] += nbytes
             self.nbytes = nbytes
+            self.made = MEMORY["made"] = MEMORY.get("made", 0) + 1
         self.lay_out(bounds)
 
     def lay_out(self, bounds: tuple[int, ...]) -> None:

@@ -434,7 +434,7 @@ class ExprCompiler:
             value = self.compile(target).code
             if isinstance(target, m.Var):
                 return Compiled(f"VARPTR_({self.prog.scalar(key)!r}, {type_!r})", "int")
-            if isinstance(target, m.Index) and self.prog.dialect == "bascom":
+            if isinstance(target, m.Index):
                 subs = ", ".join(self.as_type(e, "int") for e in target.subscripts)
                 arr = self.prog.array(key, len(target.subscripts))
                 return Compiled(f"VARPTR_({arr!r}, {type_!r}, {value}, ({subs},))", "int")

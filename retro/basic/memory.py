@@ -113,6 +113,11 @@ def crunched_bytes(text: str) -> int:
     return n
 
 
+# where MBASIC's variables start, less the program text's bytes (measured: VARPTR of
+# the first variable made is 4 on, tests/corpus/a8_vp_kinds, a8_deffn_vp, a8_autodim_vp)
+MBASIC_VARTAB = 25036
+
+
 def program_bytes(lines) -> int:
     """Bytes the program's text takes (``lines``: of model.Line)."""
     return sum(5 + crunched_bytes(ln.text) for ln in lines)

@@ -175,9 +175,18 @@ class Statements:
                 return addr if addr < 32768 else addr - 65536
         if self.machine is None or name is None:
             raise BasicError("FC")
-        if self.dialect == "mbasic" and name not in self.ns.get("MADE_", (name,)):
+        if self.dialect == "mbasic" and subs is None and name not in self.ns.get(
+                "MADE_", (name,)):
             raise BasicError("FC")      # not made yet (measured: VARPTR(X) first, m7_peekpoke)
-        addr = self.machine.address(name, type_, self)
+        if self.dialect == "mbasic" and "MADE_" in self.ns:
+            addr = self._mbasic_varptr(name, type_, subs)
+            if subs is not None:        # an element's bytes as they are now
+                arr = self.ns[name]
+                self.machine.memory[addr:addr + SIZE[type_]] = to_bytes(arr.get(subs), type_) \
+                    if type_ != "str" else bytes((len(arr.get(subs)) & 0xFF, 0, 0))
+                return addr if addr < 32768 else addr - 65536
+        else:
+            addr = self.machine.address(name, type_, self)
         if type_ != "str":
             self.machine.memory[addr:addr + SIZE[type_]] = to_bytes(self.ns[name], type_)
             self.pinned[addr] = (name, type_)
@@ -186,6 +195,37 @@ class Statements:
             # tests/corpus/lm_varptr); the address after it is not modelled
             self.machine.memory[addr] = len(self.ns[name]) & 0xFF
         return addr if addr < 32768 else addr - 65536
+
+    def _mbasic_varptr(self, name: str, type_: str, subs) -> int:
+        """MBASIC's VARPTR: its variables lie after the program's text, each made in
+        turn (MADE_, in the order the run made them: a header of 4 bytes and the name's
+        characters past two, then the value), then its arrays in the order they were
+        made (a header of 7, the name's extra characters and 2 a subscript).  The base
+        is measured: the first variable made is at 25040 plus the text's bytes
+        (tests/corpus/a8_vp_kinds, a8_deffn_vp, a8_autodim_vp)."""
+        from ..numbers.values import SIZE
+        made = self.ns["MADE_"]
+        addr = memory.MBASIC_VARTAB + self.compiled.text_bytes
+        if subs is None:
+            for py, n in made.items():
+                if py == name:
+                    return addr + n - memory.VALUE_BYTES[type_]
+                addr += n
+            raise BasicError("FC")
+        addr += sum(made.values())
+        arr = self.ns.get(name)
+        if arr is None:
+            raise BasicError("FC")
+        if arr.bounds is None:
+            arr.get(subs)               # DIMmed 10 at its first use
+        for v in self.ns.values():
+            if isinstance(v, arrays.BasicArray) and v.bounds is not None and v.made < arr.made:
+                addr += v.nbytes
+        flat = arr.slot(subs)           # checked: Subscript out of range
+        offset = arr._offset(subs)
+        del flat
+        return (addr + 7 + memory.name_extra(arr.name) + 2 * len(arr.bounds)
+                + offset * SIZE[type_])
 
     def _end(self, past_last_line: bool = False):
         if past_last_line and self.in_trap and self.dialect == "mbasic":
