@@ -179,6 +179,11 @@ ADDRESS_OFF = {
     "b8_rt_sqr_neg": "line",  # ours +33 bytes (R1=(-B+SQR(D))/(2*A) of D<0)
     "b8_sqr_bits": "line",  # ours -10 bytes (EXP(X/10)'s Overflow among three MKS$)
     "b8_bitmask": "pow",  # ours +2 bytes (M%=2^B%'s Overflow at B%=15)
+    "a8_err_kept": "line",  # ours +6 bytes (B$(I)="X":A(I)=A(I)+1:PRINT B$(I);A(I): the
+                            # CINA pushed, I*3 in T:01, I*4 pushed again: line_keep's
+                            # one kept value a chain is short of it, -3 and -6 in two lines)
+    "a8_err_kept2": "line",  # ours +5 bytes (PRINT V(2);V(2)*3;V(1)/T: the kept element's
+                             # value and the items' code, 5 bytes off; not derived)
     "x7_rnd_customer_update": "file",  # ours +2 bytes (WRITE # after INPUT # read all)
     "m8_rpn": "line",  # ours -2 bytes (R=A/B in a subroutine ON ... GOSUB reaches)
     "m8_overflow": "line",  # ours -19 bytes (I%=P/1E35 of a huge P: Overflow)

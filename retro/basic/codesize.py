@@ -358,6 +358,8 @@ class Sizer(FileSizer, ExprSizer):
                 return self.int_hl(s.start) + 3
             self.guessed += 1
             self.loops.append(("int", False, False))
+            if not isinstance(s.end, m.Num):
+                self.temps += 2                    # LHLD N% SHLD 10F% (a8_vp_late)
             return self.int_hl(s.start) + 3 + (0 if isinstance(s.end, m.Num) else
                                                self.int_hl(s.end) + 3) + 3
         # BASCOM keeps in nnF! a limit or a STEP that is not a constant as written:

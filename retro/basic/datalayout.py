@@ -250,8 +250,15 @@ class _Walk(ExprSizer):
         for x, part in ((s.end, "lim"), (s.step, "step")):
             if x is None:
                 continue
-            if isinstance(x, m.Num) or t == "int":
+            if isinstance(x, m.Num):
                 self.expr(x)
+                continue
+            if t == "int":                 # LHLD N% SHLD 10F% (a8_vp_late)
+                self.expr(x)
+                if part == "lim":
+                    self.fors += 1
+                    it = self.lay.add("for", f"{self.fors % 16:X}{self.fors // 16}F%", t, 2)
+                    it.part = (self.for_index - 1, part)
                 continue
             first = self.is_mem(x) and (self.etype(x) != "int" or isinstance(x, m.Num))
             if not first:
