@@ -242,6 +242,11 @@ class ProgramCompiler:
         if self.dialect == "bascom":
             # measured: 20 then 10 is SQ at line 10 (MBASIC just puts the lines in order)
             self.errors[:0] = [(ln.number, "SQ", ln.text) for ln in program.out_of_order]
+            # a line with no number: SN, listed first with none (l8_ll_direct)
+            self.errors[:0] = [(None, "SN", text) for text in program.unnumbered]
+        elif program.load_stop:
+            self.load_messages.append(program.load_stop)     # and nothing runs:
+            self.constants["LOADSTOP_"] = "error"            # the run ends in error
         if self.warnings == len(self.errors):
             self.errors = []                 # warnings only: the program compiles
         if any(code not in ("UL", "SI") for _, code, _ in self.errors):

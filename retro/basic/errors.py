@@ -99,6 +99,7 @@ BASCOM_COMPILE = {
     "ND": "Array not dimensioned",
     "FD": "Function already defined",
     "SQ": "Sequence error (a line number not above the one before it)",
+    "LL": "Line too long (over 252 characters)",
 }
 
 

@@ -394,6 +394,8 @@ class Program:
     source_name: str = "<program>"
     out_of_order: list = field(default_factory=list)   # lines whose number was not above
                                                        # the one before them in the text
+    unnumbered: list = field(default_factory=list)     # BASCOM: lines with no number (SN)
+    load_stop: str | None = None    # MBASIC: what stopped its load of the file, if any
 
     def line_numbers(self) -> list[int]:
         return [ln.number for ln in self.lines]

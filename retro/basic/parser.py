@@ -523,6 +523,25 @@ def _salvage(text: str, col: int, bascom: bool = False) -> list:
     return good + [m.Bad(code, text)]
 
 
+def _linget(raw: str) -> tuple[int, str]:
+    """MBASIC's line number of a line whose digits pass 65529: the digits up to the one
+    that would pass it; the rest is the line's text (measured: 65530 PRINT is line 6553,
+    ``0 PRINT``, a Syntax error when it runs; tests/corpus/l8_ln*)."""
+    s = raw.lstrip(" \t")
+    number = j = 0
+    while j < len(s) and s[j].isdigit() and number * 10 + int(s[j]) <= 65529:
+        number = number * 10 + int(s[j])
+        j += 1
+    return number, s[j:]
+
+
+# The longest program line each reads (measured, tests/corpus/l8_ll_*): MBASIC's line
+# buffer holds 255 characters, a longer line is "Line buffer overflow" and its load
+# stops; BASCOM lists a line of over 252 as LL (line too long).
+MBASIC_LINE_MAX = 255
+BASCOM_LINE_MAX = 252
+
+
 def parse_program(source: str, name: str = "<program>", lex451: bool = False,
                   bascom: bool = False) -> m.Program:
     """Parse a whole program text (LF or CRLF, optional ^Z end); ``lex451``: with
@@ -536,16 +555,35 @@ def parse_program(source: str, name: str = "<program>", lex451: bool = False,
     source = source.split("\x1a", 1)[0]
     lines: dict[int, m.Line] = {}
     out_of_order: list[m.Line] = []
+    unnumbered: list[str] = []
     last = -1
     for index, raw in enumerate(source.splitlines()):
         if not raw.strip():
             continue
         number, text = split_line_number(raw)
+        if not bascom and len(raw) > MBASIC_LINE_MAX:
+            # MBASIC's load stops there and nothing runs (l8_ll_*)
+            return m.Program([lines[k] for k in sorted(lines)], source_name=name,
+                             load_stop=f"Line buffer overflow in {number or 0}")
+        if number is None and bascom:
+            unnumbered.append(raw)                  # BASCOM: SN, listed without a number
+            continue
+        if number is None and not bascom:
+            return m.Program([lines[k] for k in sorted(lines)], source_name=name,
+                             load_stop="Direct statement in file")
         if number is None:
             raise ParseError(f"line {index + 1}: a program line must start with a line number",
                              index)
+        if bascom and len(raw) > BASCOM_LINE_MAX:
+            lines[number] = m.Line(number, text, [m.Bad("LL", text)])
+            last = max(last, number)
+            continue
+        if number > 65529 and bascom:                # SN, listed with its number
+            lines[number] = m.Line(number, text, [m.Bad("SN", text)])
+            last = max(last, number)
+            continue
         if number > 65529:
-            raise ParseError(f"line {index + 1}: line number {number} is above 65529", index)
+            number, text = _linget(raw)
         # Typed in again, a line number replaces the earlier line (MBASIC does so).
         lines[number] = m.Line(number, text.rstrip("\r"),
                                parse_statements(respell(text.rstrip("\r")), bascom))
@@ -553,4 +591,4 @@ def parse_program(source: str, name: str = "<program>", lex451: bool = False,
             out_of_order.append(lines[number])      # BASCOM: a sequence error (SQ)
         last = max(last, number)
     return m.Program([lines[k] for k in sorted(lines)], source_name=name,
-                     out_of_order=out_of_order)
+                     out_of_order=out_of_order, unnumbered=unnumbered)

@@ -298,6 +298,8 @@ class Run(Statements):
             self.con.newline()
         if "LOADSTOP_" in self.compiled.constants:      # the load stopped: nothing runs
             self.con.flush()
+            if self.compiled.constants["LOADSTOP_"] == "error":     # its message an error's
+                return Outcome("error", None, self.compiled.load_messages[-1])
             return Outcome("end")
         try:
             self._loop()

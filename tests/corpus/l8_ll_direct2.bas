@@ -1,0 +1,4 @@
+10 PRINT "TEN"
+
+   
+30 PRINT "THIRTY"

@@ -1,0 +1,3 @@
+10 DIM A(3)
+20 A(3) = 1: PRINT A(3)
+30 PRINT A(-1)
