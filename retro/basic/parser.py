@@ -571,9 +571,6 @@ def parse_program(source: str, name: str = "<program>", lex451: bool = False,
         if number is None and not bascom:
             return m.Program([lines[k] for k in sorted(lines)], source_name=name,
                              load_stop="Direct statement in file")
-        if number is None:
-            raise ParseError(f"line {index + 1}: a program line must start with a line number",
-                             index)
         if bascom and len(raw) > BASCOM_LINE_MAX:
             lines[number] = m.Line(number, text, [m.Bad("LL", text)])
             last = max(last, number)
