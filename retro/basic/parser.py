@@ -557,7 +557,7 @@ def parse_program(source: str, name: str = "<program>", lex451: bool = False,
     out_of_order: list[m.Line] = []
     unnumbered: list[str] = []
     last = -1
-    for index, raw in enumerate(source.splitlines()):
+    for raw in source.splitlines():
         if not raw.strip():
             continue
         number, text = split_line_number(raw)
