@@ -116,6 +116,14 @@ KNOWN = {
     ("m6_zprobe2", "mbasic"): "MKS$(0): the integer constant 0 brings CONLO's byte 2, "
                               "0CH here (1.1's, and at the start what MBASIC's RAM held; "
                               "see lm_zero_bytes_more)",
+    ("m8_fordeep", "bascom"): "GOSUB recursion without /E runs the return addresses over "
+                              "the compiled program's data: at level 19390 the real "
+                              "PRINT shows those bytes (d@d@...) where L was; retro "
+                              "stops where the stack meets the code (see "
+                              "mem_gosub_mbasic_plain)",
+    ("m8_dimparen", "bascom"): "DIM A(10),B(5 with its parenthesis missing: the real "
+                               "compiler says BS at the DIM and takes A as DIMmed (no ND "
+                               "at A(1)=1); retro's SN then ND; not modelled",
     ("m6_zprobe2", "bascom"): "MKS$(0) and Y=0 after X=1.1*3 keep 0,0,40H in BASCOM: "
                               "the integer made single at compile time keeps the "
                               "compiler's FAC byte 2 (3.0's, as 1.1*3 was folded); "
@@ -191,6 +199,7 @@ ADDRESS_OFF = {
     "l8_rpn": "line",  # ours -1 byte (LINE INPUT with a prompt; LEN(L$)>0 in WHILE)
     "m8_powers": "line",  # ours -5 bytes (I%=2^15: Overflow)
     "m8_strfuncs": "line",  # ours +2 bytes (PRINT ASC(""); Illegal function call)
+    "m8_expover": "line",  # ours -13 bytes (10^N of N=40: Overflow in a PRINT)
 }
 
 

@@ -44,7 +44,7 @@ _TYPE = TAG_TYPE
 
 def request(run, name: str, line, all_: bool, merge: bool, delete, fresh=False) -> None:
     """CHAIN_: find the program (File not found when it is not there) and raise.
-    ``fresh``: RUN "file" (``"keep"``: RUN "file",R)."""
+    ``fresh``: RUN "file" (``"keep"``: RUN "file",R; ``"merge"``: MERGE "file")."""
     bascom = run.dialect == "bascom"
     if fresh == "keep":
         raise NotModelled("RUN \"file\",R: which open files MBASIC keeps, and how, is "
@@ -66,6 +66,10 @@ def request(run, name: str, line, all_: bool, merge: bool, delete, fresh=False) 
         path = source
     elif not path.exists():
         raise BasicError("FF")
+    if fresh == "merge":
+        raise NotModelled(f"MERGE \"{name}\" in a program: MBASIC merges {path.name}'s lines "
+                          "and goes back to its command level; retro ends the run here (a "
+                          "missing file is File not found, as measured: m8_merge)")
     data = path.read_bytes()
     if data[:1] == b"\xff":
         raise NotModelled(f"CHAIN to {path.name}: a program MBASIC saved tokenized; "

@@ -41,12 +41,14 @@ def _chain(c, s: m.Chain):
     """CHAIN [MERGE] name [,line][,ALL][,DELETE a-b]: the run goes on in another program
     (retro/basic/chain.py).  BASCOM's compiler takes only CHAIN name (measured: a line,
     ALL and MERGE are SN)."""
+    if s.alone and c.dialect == "bascom":
+        raise CompileFault("UC")        # MERGE: no statement BASCOM knows (m8_merge)
     if c.dialect == "bascom" and (s.merge or s.line is not None or s.all or s.delete
                                   or s.keep):
         raise CompileFault("SN")        # measured too: RUN "file",R (m7_runfile2)
     charge(c, "FILE.open", s.name, s.line)
     line = _int(c, s.line) if s.line is not None else "None"
-    run = ("keep" if s.keep else True) if s.run else False
+    run = ("keep" if s.keep else True) if s.run else "merge" if s.alone else False
     c.em.emit(f"CHAIN_({_str(c, s.name)}, {line}, {s.all!r}, {s.merge!r}, {s.delete!r}, "
               f"{run!r})")
     if s.run and c.em.indent == 1:

@@ -17,8 +17,9 @@ under ON ERROR, the depth and ERL at Out of memory, for 276 statements of 40 sha
 each shape inside 4 to 8 parentheses so that the 6 bytes a parenthesis takes and the 5
 of a GOSUB entry pin its need to the byte; tests/corpus/m8_stk*):
 
-- a GOSUB entry 5 bytes (token, line number, text pointer), a FOR entry 19 (single
-  index: the limit and step 4 bytes each) or 15 (integer);
+- a GOSUB entry 5 bytes (token, line number, text pointer), a FOR entry 19, an
+  integer index's too (its limit and step are 2 bytes each, but the entry still
+  takes the 4 of a single's step: measured, tests/corpus/m8_fordeep);
 - ``ROOM``: 506 bytes are free to the checks at a statement with nothing stacked
   (the 512 less NEWSTT's dummy entry and the stack's bottom);
 - a pending operator: its left operand's value (integer 2, single 4, double 8) and 8
@@ -51,10 +52,11 @@ RESERVE = 58            # 2 * NUMLEV: GETSTK keeps this much below SP free
 STACK_SIZE = 512        # INIT's default (an eighth of free memory, at most 512)
 BOTTOM = 6              # of it, taken below the first statement's SP
 GOSUB_ENTRY = 5
-FOR_ENTRY = {"int": 15, "sng": 19}
+FOR_ENTRY = {"int": 19, "sng": 19}
 GOSUB_NEED = 2 + 2 * 3 + RESERVE     # NEWSTT's return, then GETSTK with C=3
 FOR_NEED = 2 * 8 + RESERVE           # the FOR's GETSTK with C=8, its text pointer popped
 CHECK = 2                            # LPOPER's GETSTK: C=1
+CLEAR_LEAST = RESERVE + 20           # CLEAR ,,n with n below this: Out of memory
 
 VALUE = {"int": 2, "sng": 4, "dbl": 8}
 # precedences as MBASIC's OPTAB has them: a child of lower precedence was in parentheses

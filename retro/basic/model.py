@@ -343,6 +343,7 @@ class Chain(Stmt):
     delete: tuple | None = None      # DELETE a-b: (a, b), lines dropped before a MERGE
     run: bool = False                # RUN "file": nothing goes on, the files close
     keep: bool = False               # RUN "file",R: the files stay open
+    alone: bool = False              # MERGE "file" as a statement of its own
 
 
 @dataclass(slots=True)

@@ -268,6 +268,9 @@ class _ToModel(Transformer):
     def kill_stmt(self, _k, name):
         return m.Kill(name)
 
+    def merge_stmt(self, _m, name):
+        return m.Chain(name, merge=True, alone=True)
+
     def chain_stmt(self, _c, merge, name, *rest):
         args: list = []                      # what follows each comma (None: nothing)
         for x in rest:

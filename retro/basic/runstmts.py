@@ -68,6 +68,8 @@ class Statements:
     def _clear(self, top=None, stack=None) -> None:
         """CLEAR: numbers 0, strings empty, arrays gone, files closed.  MBASIC's
         ``top`` and ``stack`` (CLEAR ,top,stack) move what FRE counts."""
+        if stack is not None and self.dialect == "mbasic" and int(stack) < mbstack.CLEAR_LEAST:
+            raise BasicError("OM")      # CLEAR: a stack too small to ask for (m8_stkclr2)
         if top is not None:
             self.mem_top = int(top) & 0xFFFF
         if stack is not None:

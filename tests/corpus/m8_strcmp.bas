@@ -1,0 +1,8 @@
+10 REM STRING COMPARISONS AND SORT ORDER
+20 FOR I=1 TO 6
+30 READ A$,B$
+40 R$="=":IF A$<B$ THEN R$="<" ELSE IF A$>B$ THEN R$=">"
+50 PRINT CHR$(34);A$;CHR$(34);" ";R$;" ";CHR$(34);B$;CHR$(34)
+60 NEXT I
+70 DATA APPLE,APPLES,Zebra,apple,"A ",A,abc,ABC,10,9,"",A
+80 PRINT ("A"="A");("A"<"B")*2;("B"<"A")
