@@ -52,6 +52,25 @@ def cina(v: float) -> int:
     return CINA_ONE + CINA_BIT * (e if e > 0 else 0)
 
 
+class _CinaByValue(dict):
+    """``cina`` of each value seen, kept (it is a function of the value alone): the run's
+    ``CINA_`` is this dict's ``__getitem__``, a lookup without a Python call (TEACH
+    converts its index I 35,821 times, to 18 values).  At most 4,096 values are kept."""
+
+    __slots__ = ()
+
+    def __missing__(self, v):
+        k = cina(v)
+        if len(self) < 4096:
+            self[v] = k
+        return k
+
+
+def cina_by_value():
+    """A run's ``CINA_``: ``cina``, its values kept (``_CinaByValue``)."""
+    return _CinaByValue().__getitem__
+
+
 def abi(v: int) -> int:
     """$ABI (CALL and RET included): ABS of the integer ``v``."""
     return ABI_POS if v >= 0 else ABI_NEG
