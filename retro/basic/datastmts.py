@@ -208,6 +208,10 @@ def _def_fn(c, s: m.DefFn):
     conv = {"int": "TO_I", "sng": "TO_S", "dbl": "TO_D", "str": ""}
     head = "".join(f"    {p} = {conv[t]}({p})\n" for p, t in zip(params.values(), param_types)
                    if conv[t])
+    if c.dialect == "bascom" and c.switches & {"D", "E", "X"}:
+        # the body's code keeps its own line number: an error in it is at the DEF's
+        # line, ERL too (measured: tests/corpus/b8_oe_fn; runtime._line_of)
+        head += f"    _defline = {c.current_line}\n"
     # each DEF its own body: a second DEF FNA replaces the first only when it runs
     impl = f"{fn.impl}_{len(sources)}"
     sources.append(f"def {impl}({', '.join(params.values())}):\n{head}    return {body}\n")

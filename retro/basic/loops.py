@@ -127,6 +127,8 @@ def _for_names(c, f: m.For) -> dict:
 
 def _for(c, s: m.For):
     key, type_ = c.resolve(s.var)
+    if type_ == "str" and c.dialect == "bascom":
+        raise CompileFault("SN")        # measured: FOR A$=1 TO 5 (b8_ce_for_str)
     if type_ == "str" or (type_ == "dbl" and c.dialect == "mbasic"):
         raise CompileFault("TM")        # BASCOM takes a double index, MBASIC does not
     if c.dialect == "bascom" and id(s) in c.loop_info.reused_var:

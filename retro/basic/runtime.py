@@ -397,6 +397,8 @@ class Run(Statements):
                 i = tb.tb_lineno - 1
                 if 0 <= i < len(where) and where[i]:
                     line = where[i]
+            elif "_defline" in tb.tb_frame.f_locals:      # a BASCOM DEF FN's body
+                line = tb.tb_frame.f_locals["_defline"]
             tb = tb.tb_next
         return line
 

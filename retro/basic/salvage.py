@@ -30,7 +30,7 @@ _NOT_STATEMENTS = {terminal_name(w) for w in (
     "EOF", "FRE", "FIX", "HEX$", "INPUT$", "INSTR", "INT", "INP", "LEFT$", "LEN", "LOG",
     "LOC", "LOF", "MKI$", "MKS$", "MKD$", "OCT$", "PEEK", "POS", "RIGHT$", "RND", "SGN",
     "SIN", "SQR", "SPACE$", "STR$", "STRING$", "TAN", "USR", "VAL", "VARPTR", "STEP",
-    "TO", "LPOS", "MERGE")}
+    "TO", "LPOS", "MERGE", "THEN")}   # THEN: measured, b8_ce_then_else
 
 
 def salvage_tokens(parse, toks: list[Tok]) -> list:
