@@ -47,8 +47,10 @@ RUNS = {
 # of a single by its six digits (rt.FOUT.digit.hi / digit, bascom_print_lines.csv) and a
 # number after a string item 66 T more: TEACH's PRINT "POSITION ";I 220-525 T less, its
 # log earlier from the first POSITION on (CONTROL's and SQBODE's logs unchanged),
-# test_teach_real_vs_retro passing
-TEACH_EVENTS_SHA256 = "1affee125c411a21c4f5166e210b6a280c7f26b13fcc502e49bb596745fc9629"
+# test_teach_real_vs_retro passing; rt.INSTR.oldempty -430 (was -436: the real TEACH's
+# INPUT R1$, U$, T$ and 18 lines of bascom_string3_lines.csv): TEACH's log 6 T later from
+# 534 on, test_teach_real_vs_retro passing
+TEACH_EVENTS_SHA256 = "78c0b42dbeeed4fce0a32fc6328f6a68f8ac6dbdbcea9b6223b7d342ccdc0b4a"
 
 
 @pytest.mark.parametrize("name", sorted(RUNS))
