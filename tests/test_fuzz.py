@@ -53,7 +53,8 @@ PHRASES = ["DEF FN", "DEF FNA(X)=", "DEF USR", "DEF USR0=", "LINE INPUT", "LINE 
            "FIELD #1,10 AS", "GET #1,", "PUT #1,", "CLOSE #1", "MID$(A$,2)=", "INPUT$(1)",
            "ON I GOTO", "ON I GOSUB", "FOR I=1 TO", "NEXT I", "WHILE", "WEND", "CLEAR ,,",
            "WIDTH 20", "WAIT 1,2", "OUT 1,2", "POKE", "CALL X", "SWAP A,B", "ERASE A",
-           "RANDOMIZE 1", "RESTORE 10", "KILL \"F\"", "NAME \"F\" AS \"G\""]
+           "RANDOMIZE 1", "RESTORE 10", "KILL \"F\"", "NAME \"F\" AS \"G\"", "MERGE \"F\"",
+           "CLEAR ,,50"]
 WORDS = sorted({w for ws in RESERVED.values() for w in ws} | set(MANUAL)) + PHRASES + list(
     "+-*/^\\=<>(),;:#\"'?") + [
     "A", "B%", "C$", "D#", "I", "10", "1.5", "1E3", "32767", "40000", ".5", "&H1F", " "]
