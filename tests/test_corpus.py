@@ -85,11 +85,6 @@ KNOWN = {
                           "MBASIC's program text",
     ("m7_pu3", "mbasic"): "PRINT USING \"\" prints 256 bytes of MBASIC's memory "
                           "before its trapped error (see m7_pu1)",
-    ("b8_rt_nodim", "bascom"): "A(11) past A's implicit DIM of 10 in unchecked code "
-                               "is the variable BASCOM lays out after the array: "
-                               "A(11)=121 sets the FOR's I (the real prints 121 and "
-                               "A(121)'s 0, and the loop ends); for an array "
-                               "DIMmed by its use retro keeps such elements aside",
     ("m7_errlist", "bascom"): "A(7)=100 past DIM A(5) sets the FOR's I, as the real "
                               "program's data area has it (datalayout.py), but then "
                               "PRINT I;A(I) reads A(100), 400 bytes on: the compiled "

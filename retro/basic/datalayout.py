@@ -308,15 +308,36 @@ class _Walk(ExprSizer):
         pass
 
 
+def _first_arrays(w: _Walk, x) -> None:
+    """Lay out each array the statement ``x`` uses, in the text's order."""
+    if isinstance(x, m.Index):
+        w.array(x.name, len(x.subscripts))
+        for y in x.subscripts:
+            _first_arrays(w, y)
+    elif isinstance(x, (list, tuple)):
+        for y in x:
+            _first_arrays(w, y)
+    elif hasattr(x, "__dataclass_fields__") and not isinstance(x, m.DefFn):
+        for f in x.__dataclass_fields__:
+            _first_arrays(w, getattr(x, f))
+
+
 def bascom_data(program: m.Program, fac_temps: int = 0, int_temps: int = 0) -> DataLayout:
     """The program's data area as BASCOM lays it out (see the module's docstring);
     ``fac_temps``, ``int_temps``: the $FT% and T:nn temporaries codesize counts."""
     w = _Walk()
     for ln in program.lines:
-        # a line's DIMs lay their arrays out before its code names anything
-        # (N=3:DIM A(1) puts A first)
+        # a line's arrays are laid out as the compiler reads the line, before its code
+        # names any scalar: its DIMs' (N=3:DIM A(1) puts A first), then those its
+        # statements use without a DIM, in the text's order (b8_rt_nodim: A(I)=I*I
+        # puts A before I)
         stmts = [s for s in ln.statements if isinstance(s, m.Dim)]
         stmts += [s for s in ln.statements if not isinstance(s, m.Dim)]
+        for s in stmts:
+            if isinstance(s, m.Dim):
+                w.stmt(s)
+            else:
+                _first_arrays(w, s)
         for s in stmts:
             try:
                 w.stmt(s)
