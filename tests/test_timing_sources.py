@@ -1,6 +1,7 @@
 """No cost that the four listings' runs charge under BASCOM is a median or an assumption:
 every bascom-5.30a row of retro/data/timing.csv whose source says "median" or "assumed"
-is raised by 10,000 T in a fresh process, and CONTROL, SQBODE, TRIDENT2 (1,100, and
+is raised by 10,000 T in a fresh process, and CONTROL and SQBODE (each with other answers
+too: direction 2, T1 = 0, fractions, a negative, 12345678), TRIDENT2 (1,100, and
 .5,64, 3,400, 2.97,386 in one run), TEACH's saved routine (the whole routine, the
 close-coupled stop included) and TEACH with a routine taught (N = 2.5, the zero key 0
 and an empty line, a NO refused for T%, T% = -1 and 1.6, R1$ = YESS) must run to the
@@ -22,14 +23,17 @@ for k in json.loads(sys.argv[1]):
     costs[k] = costs.get(k, costs.get("other", 0)) + 10000
 from retro.session import RunSpec, Session
 out = {}
-for name, typed, secs in (("CONTROL", ["1", "240", "79", "2000", "240", "79"], 3600),
-                          ("SQBODE", ["1", "11", "3"], 3600), ("TRIDENT2", ["1,100"], 3600),
-                          ("TRIDENT2", [".5,64", "3,400", "2.97,386"], 3600),
-                          ("TEACH", ["YES", "NO", "1"], 120),
-                          ("TEACH", ["NO", "2.5", "0", "", "NO", "NO", "-1", "YES", "YES",
-                                     "1.6", "NO", "NO", "YESS"], 30)):
+RUNS = (("CONTROL", ["1", "240", "79", "2000", "240", "79"], 3600),
+        ("CONTROL", ["2", "0", "79.5", "-3", "1E3", ".4", "1", "12345678", "1", "1", "1", "1"],
+         3600),
+        ("SQBODE", ["1", "11", "3"], 3600), ("SQBODE", ["3", "2.5", "2"], 3600),
+        ("TRIDENT2", ["1,100"], 3600), ("TRIDENT2", [".5,64", "3,400", "2.97,386"], 3600),
+        ("TEACH", ["YES", "NO", "1"], 120),
+        ("TEACH", ["NO", "2.5", "0", "", "NO", "NO", "-1", "YES", "YES", "1.6", "NO", "NO",
+                   "YESS"], 30))
+for k, (name, typed, secs) in enumerate(RUNS):
     r = Session(RunSpec(name, inputs=typed, max_virtual_seconds=secs)).run()
-    out[name + str(len(typed))] = [
+    out[f"{name}{k}"] = [
         r.tstates, [(e.tstates, e.port, e.value) for e in r.events][-50:], len(r.events)]
 print(json.dumps(out))
 """
