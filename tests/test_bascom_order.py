@@ -89,7 +89,7 @@ def test_values_against_the_real_bits():
     exprs = values.pick(r, 200, sets)
     assert values.program(exprs, sets) == src
     ok, total, bad = values.compare(exprs, real, values.run_retro(src, True), 4)
-    assert total == 800 and ok >= 795, bad
+    assert total == 800 and ok >= 797, bad      # 795 before b8_hysteresis's rule
     # the rules before bascomorder (exprs.BASCOM_ORDER off) got 632 of them (646 with
     # exprsite's plans of 11587a7)
     old, _, _ = values.compare(exprs, real, values.run_retro(src, False), 4)
@@ -104,11 +104,13 @@ def test_shapes_call_sequences():
     # 383 before, 385 after; ((x + y) - R1) - R2 read as (x + y) - (R2 + R1)
     # (b8_notch's filter line): 578 and 387, and 594 and 391 of the random sets; a
     # subtracted computed first term taken from the first positive variable before it
-    # (derived from the failures of both sets, so neither is held out for it): 581, 389
+    # (derived from the failures of both sets, so neither is held out for it): 581, 389;
+    # a product's spread constant joins the sum's constants (from b8_hysteresis, both
+    # sets held out for it): 584, 392
     ok, bad = probe.compare(probe.read_rows(MEASURED / "bascom_order_shapes.csv"))
-    assert ok + len(bad) == 600 and ok >= 581, bad
+    assert ok + len(bad) == 600 and ok >= 584, bad
     ok, bad = probe.compare(probe.read_rows(MEASURED / "bascom_order_shapes_heldout.csv"))
-    assert ok + len(bad) == 400 and ok >= 389, bad
+    assert ok + len(bad) == 400 and ok >= 392, bad
 
 
 def test_shapes_rules():
@@ -119,6 +121,8 @@ def test_shapes_rules():
     assert _order("7-C/C+7") == "(7-(C/C))+7.0"
     assert _order("100+(A+D-A%)") == "((D-CSNG(A%))+A)+100.0"
     assert _order("7+(B-A%)") == "(7-CSNG(A%))+B"
+    assert _order("T+.05*(H%*30-(T-10))*.2") == \
+        "(((CSNG(H%*30)-T)*0.010000000707805157)+T)+0.10000000894069672"
     # a second subtraction comes before the first (b8_notch, BASCOM P,P=P)
     assert _order("B0*X+B1*X1+B2*X2-A1*Y1-A2*Y2") == \
         "((((B0*X)+(B1*X1))-(A2*Y2))-(A1*Y1))+(B2*X2)"

@@ -53,7 +53,9 @@ computes.  The rules, derived from the compiler's listings of random expressions
   ending with a constant, ``(t+c)*K`` as ``t*K + c*K`` (``t*k1`` times K as
   ``t*(k1*K)``), when no simple factor is left, or one and K has no divisor in it
   (``(B+10)/A*3`` is ``(B*3+30)/A``, ``(I-24)/5`` is ``I*(1/5) + (-24)*(1/5)``: the
-  folding exprs.py's ``_linear`` measured through MKS$).
+  folding exprs.py's ``_linear`` measured through MKS$); in a sum, the constant so
+  spread joins the sum's constants, added last (``T+.05*(H%*30-(T-10))*.2`` adds T,
+  then .1: tests/corpus/b8_hysteresis).
 
 What the rules do not cover (the tests' floors count them): integer terms merged in
 other places (``A%+(B#-C)-...``), single terms of a double chain summed in single
@@ -264,7 +266,18 @@ class _Order:
         terms: list = []
         self.terms(e, t, False, terms, top=True)
         consts = [(s, u) for s, u in terms if isinstance(u, m.Num)]
-        rest = [(s, self.unit(u, t)) for s, u in terms if not isinstance(u, m.Num)]
+        rest = []
+        for s, u in terms:
+            if isinstance(u, m.Num):
+                continue
+            v = self.unit(u, t)
+            if (isinstance(u, m.Binary) and u.op in _MUL and isinstance(v, m.Binary)
+                    and v.op == "+" and isinstance(v.right, m.Num)):
+                # a product's constant spread into it joins the sum's constants
+                # (T+.05*(H%*30-(T-10))*.2 adds T, then .1: b8_hysteresis)
+                consts.append((s, v.right))
+                v = v.left
+            rest.append((s, v))
         comp = [(s, u) for s, u in rest if not self.simple(u, t)]
         simp = [(s, u) for s, u in rest if self.simple(u, t)]
         seq = comp + simp
