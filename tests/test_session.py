@@ -49,7 +49,9 @@ RUNS = {
 # log earlier from the first POSITION on (CONTROL's and SQBODE's logs unchanged),
 # test_teach_real_vs_retro passing; rt.INSTR.oldempty -430 (was -436: the real TEACH's
 # INPUT R1$, U$, T$ and 18 lines of bascom_string3_lines.csv): TEACH's log 6 T later from
-# 534 on, test_teach_real_vs_retro passing
+# 534 on, test_teach_real_vs_retro passing; a PRINT alone as PRINT "" (PRINT.empty, the
+# real SQBODE's 100 and 110): SQBODE's golden log 1,940 T later from its first OUT after
+# the INPUTs, 4 T from the real program's (TEACH's and CONTROL's unchanged)
 TEACH_EVENTS_SHA256 = "78c0b42dbeeed4fce0a32fc6328f6a68f8ac6dbdbcea9b6223b7d342ccdc0b4a"
 
 

@@ -347,6 +347,8 @@ def _print(c, s: m.Print):
         _print_using(c, s, dest)
         return
     charge(c, "PRINT")
+    if not s.items and dest == "CON" and c.dialect == "bascom":
+        c.em.cost(c.profile["PRINT.empty"])     # PRINT alone costs what PRINT "" does
     last = _print_items(c, s.items, dest)
     if not (isinstance(last, tuple) and last[0] in ("comma", "semi")):
         c.em.emit(f"{dest}.newline()")
