@@ -171,6 +171,7 @@ ADDRESS_OFF = {
     "m6_killopen2": "file",  # ours -87 bytes (END's close of a file KILLed while open:
                              # where the program's end call returns, not modelled)
     "file_kill_open": "file",  # ours -88 bytes (as m6_killopen2)
+    "x8_lineinput_random": "file",  # ours -33 bytes (INPUT # from a random buffer)
     "x8_lprint_fit": "line",  # ours +51 bytes (LPRINT's calls, sized as PRINT's)
     "x6_width_lprint_small": "line",  # ours -12 bytes (WIDTH LPRINT's code)
     "m7_datecalc": "deffn",  # ours +2 bytes (Overflow inside a DEF FN)

@@ -244,8 +244,9 @@ class Console:
             if "\x03" in line:
                 self.ctrl_c(typed=False)
                 raise UserBreak()
+            line, bells = self._fit(line)
             if self.echo:                          # stdout is not the terminal: the transcript
-                self.write(line)
+                self.write(line + bells)
                 if not keep_line:
                     self.newline()
                 self.flush()
@@ -267,13 +268,23 @@ class Console:
                 self.write(line[:line.index("\x03")])
             self.ctrl_c(typed=False)
             raise UserBreak()
+        line, bells = self._fit(line)
         if self.echo:
-            self.write(line)
+            self.write(line + bells)
             if not keep_line:
                 self.newline()
         else:
             self.col = 0
         return line
+
+    def _fit(self, line: str) -> tuple[str, str]:
+        """The typed line as the input buffer keeps it, and the BELs sent for the keys
+        past it: MBASIC keeps 255 characters, the BASCOM runtime 254 (measured: a line
+        of 300 typed at LINE INPUT, tests/corpus/x8_input_long_line)."""
+        room = 255 if self.mbasic else 254
+        if len(line) <= room:
+            return line, ""
+        return line[:room], "\a" * (len(line) - room)
 
     def ctrl_c(self, typed: bool) -> None:
         """^C: echoed as ``^C`` and a line end (MBASIC's CTRLPT), unless the terminal it

@@ -214,7 +214,16 @@ def _def_fn(c, s: m.DefFn):
         head += f"    _defline = {c.current_line}\n"
     # each DEF its own body: a second DEF FNA replaces the first only when it runs
     impl = f"{fn.impl}_{len(sources)}"
-    sources.append(f"def {impl}({', '.join(params.values())}):\n{head}    return {body}\n")
+    if c.dialect == "bascom":
+        # BASCOM's function body is code of the DEF's line: an error in it is trapped
+        # with ERL that line, and RESUME NEXT goes on after the DEF (measured: FOR
+        # I=-1 TO 1: PRINT FNL(I) with DEF FNL(X)=LOG(X) two lines up starts the loop
+        # again, tests/corpus/x8_fn_resume)
+        sources.append(f"def {impl}({', '.join(params.values())}):\n{head}    try:\n"
+                       f"        return {body}\n    except (BasicError_, MathError) as _e:\n"
+                       f"        raise FNERR_(_e, {c.em.owner!r}, {c.current_line!r})\n")
+    else:
+        sources.append(f"def {impl}({', '.join(params.values())}):\n{head}    return {body}\n")
     c.em.emit(f"{fn.pyname} = {impl}")
 
 

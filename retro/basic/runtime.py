@@ -122,7 +122,8 @@ class Run(Statements):
         ns[STACK] = []
         ns[BREAK], ns[END] = self._brk, self._end
         ns.update(
-            MathError=MathError, CON=console, INPUT=self._input, READ=self._read,
+            MathError=MathError, BasicError_=BasicError, FNERR_=self._fn_error,
+            CON=console, INPUT=self._input, READ=self._read,
             RESTORE_=self._restore, ERR=self._err, STOP=self._stop, RET=self._ret,
             USING=self._using, ONERR_=self._onerr, RESUME_=self._resume,
             ERROR_=self._error_stmt, F_ERR=lambda: self.err, F_ERL=lambda: float(self.erl),
@@ -461,8 +462,10 @@ class Run(Statements):
         """An error under ON ERROR GOTO: note ERR, ERL and the statement, go to the handler."""
         owner = self.compiled.owners.get(b)
         entries = self.compiled.stmt_entries
-        self.resume_stmt = owner if owner is not None else 0
         line = err.line
+        if getattr(err, "fn_owner", None) is not None:     # BASCOM: in a DEF FN's body
+            owner, line = err.fn_owner, err.fn_line
+        self.resume_stmt = owner if owner is not None else 0
         if line is None and owner is not None and owner < len(entries):
             line = entries[owner][1]
         self.err_code = err.code
@@ -470,6 +473,15 @@ class Run(Statements):
         self.erl = line if line is not None else 65535
         self.in_trap = True
         return self.trap
+
+    def _fn_error(self, exc: BaseException, owner, line) -> BaseException:
+        """BASCOM: an error in a DEF FN's body, as the DEF's statement's (its ERL and
+        where RESUME goes on); the error itself as it would be."""
+        if not isinstance(exc, BasicError):
+            exc = _as_basic_error(exc, None)
+        if getattr(exc, "fn_owner", None) is None:
+            exc.fn_owner, exc.fn_line = owner, line
+        return exc
 
     def _onerr(self, label) -> None:
         if label is None and self.in_trap:

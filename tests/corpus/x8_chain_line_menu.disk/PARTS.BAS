@@ -1,0 +1,7 @@
+10 COMMON C
+1000 PRINT "part zero":END
+1100 PRINT "part one":END
+1200 PRINT "part two, C=";C
+1210 OPEN "O",#1,"P.DAT":PRINT #1,"from part two":CLOSE
+1220 OPEN "I",#1,"P.DAT":LINE INPUT #1,A$:CLOSE:KILL "P.DAT":PRINT A$
+1230 END
