@@ -196,6 +196,8 @@ ADDRESS_OFF = {
     "m8_powers": "line",  # ours -5 bytes (I%=2^15: Overflow)
     "m8_strfuncs": "line",  # ours +2 bytes (PRINT ASC(""); Illegal function call)
     "m8_expover": "line",  # ours -13 bytes (10^N of N=40: Overflow in a PRINT)
+    "m8_fnstr": "deffn",  # ours -9 bytes (FNR$("") in a DEF FN: Illegal function call)
+    "m8_mathfns": "pow",  # ours +1 byte ((-8)^(1/3): Illegal function call)
 }
 
 

@@ -405,6 +405,12 @@ class Statements:
         while i >= 0:
             e = stack[i]
             if type(e) is int:
+                if self.dialect == "bascom":
+                    # BASCOM's NEXT is inline code: a GOSUB's return address left on
+                    # the stack (RESUME n from inside the subroutine) does not hide its
+                    # loop (measured: m8_trapsub); retro drops the stale entries
+                    i -= 1
+                    continue
                 i = -1
                 break
             if key is None or e.key == key:
