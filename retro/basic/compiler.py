@@ -200,6 +200,14 @@ class ProgramCompiler:
         if stops:
             self.constants["LOADSTOP_"] = True
 
+    def note_load_stop(self, message: str) -> None:
+        """MBASIC: its load of the file stopped with ``message``, an error; nothing
+        runs (``LOADSTOP_`` "error" tells the run)."""
+        if "LOADSTOP_" in self.constants:
+            return
+        self.load_messages.append(message)
+        self.constants["LOADSTOP_"] = "error"
+
     def label_of_line(self, number: int) -> int | None:
         return self.line_labels.get(number)
 
@@ -245,8 +253,7 @@ class ProgramCompiler:
             # a line with no number: SN, listed first with none (l8_ll_direct)
             self.errors[:0] = [(None, "SN", text) for text in program.unnumbered]
         elif program.load_stop:
-            self.load_messages.append(program.load_stop)     # and nothing runs:
-            self.constants["LOADSTOP_"] = "error"            # the run ends in error
+            self.note_load_stop(program.load_stop)            # and nothing runs
         if self.warnings == len(self.errors):
             self.errors = []                 # warnings only: the program compiles
         if any(code not in ("UL", "SI") for _, code, _ in self.errors):

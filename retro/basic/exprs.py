@@ -177,7 +177,10 @@ class ExprCompiler:
                 if e.overflow == "hex":
                     raise CompileFault("SN")    # &H10000: not a constant to BASCOM
                 raise CompileFault("/0" if self.prog.div0_seen else "OV")
-            self.prog.note_load_overflow(stops=e.overflow in ("hard", "hex"))
+            if e.overflow == "octal":           # &O8: MBASIC's load stops, in error
+                self.prog.note_load_stop("Syntax error")
+            else:
+                self.prog.note_load_overflow(stops=e.overflow in ("hard", "hex"))
         return self.const(e.value, e.kind)
 
     def _Str(self, e: m.Str) -> Compiled:

@@ -93,6 +93,9 @@ def crunched_bytes(text: str) -> int:
                 continue
             try:
                 value, kind, j = fin.parse_constant(text, i)
+            except fin.BadOctal:                 # &O8: the load stops there
+                value, kind = 0, "int"
+                j = i + _NUMBER.match(text, i).end() - i
             except Overflow as exc:
                 if not hasattr(exc, "result"):   # a % constant out of range: its bytes
                     value, kind = 32767, "int"    # are never made (the load stops)

@@ -491,6 +491,8 @@ class Statements:
                     self.ns[CLOCK] += sngio.FIRST_STRING
             try:
                 return parse_input(text, types, self.dialect == "bascom")
+            except fin.BadOctal:             # MBASIC: &O8 typed is a Syntax error
+                raise BasicError("SN", line) from None
             except ValueError:
                 pass
             except Overflow as exc:
@@ -546,6 +548,9 @@ class Statements:
             self._print_soft(exc)
             v = exc.value
             return fin.convert(v, "dbl" if isinstance(v, Fraction) else "sng", type_)
+        except fin.BadOctal:            # MBASIC: &O8 is FIN's Syntax error, in the READ's
+            self.data_ptr -= 1          # line (l8_oct_readoct)
+            raise BasicError("SN") from None
         except ValueError:
             self.data_ptr -= 1          # the pointer stays on the bad item (measured)
             # ERL: the DATA's line in MBASIC, the READ's in BASCOM (tests/corpus/lm_data*)

@@ -242,14 +242,14 @@ def tokenize(text: str, bascom: bool = False) -> list[Tok]:
                 toks.append(Tok("LINENUM", int(text[i:j]), i))
                 i = j
                 continue
-            toks.append(_constant(text, i))
+            toks.append(_constant(text, i, bascom))
             i = toks[-1].col_end
             line_numbers = False
             continue
         if c == "&":
             # one out of range (&H10000) stops MBASIC's load with Overflow, as 32768%
             # does; BASCOM calls it SN (measured: tests/corpus/b7_ce_const)
-            tok = _constant(text, i)
+            tok = _constant(text, i, bascom)
             if len(tok.value) > 2 and tok.value[2] == "hard":
                 tok.value = (tok.value[0], tok.value[1], "hex")
             toks.append(tok)
@@ -269,13 +269,18 @@ def tokenize(text: str, bascom: bool = False) -> list[Tok]:
 _NUMBER = re.compile(r"&[HhOo]?[0-9A-Fa-f]*|[0-9. ]*(?:[EDed][+-]?[0-9 ]*)?[%!#]?")
 
 
-def _constant(text: str, i: int) -> Tok:
+def _constant(text: str, i: int, bascom: bool = False) -> Tok:
     """A numeric constant; one out of range is kept as the largest number with a third
     item in its value, ``'overflow'`` (MBASIC says Overflow when it loads the line;
-    BASCOM refuses it)."""
+    BASCOM refuses it); an octal one with an 8 or 9 as 0 with ``'octal'`` (MBASIC's
+    load stops with Syntax error; BASCOM ends the constant before the 8)."""
     try:
-        value, kind, j = fin.parse_constant(text, i)
+        value, kind, j = fin.parse_constant(text, i, bascom)
         tok = Tok("NUMBER", (value, kind), i)
+    except fin.BadOctal:
+        tok = Tok("NUMBER", (0, "int", "octal"), i)
+        tok.col_end = i + _NUMBER.match(text, i).end() - i
+        return tok
     except Overflow as exc:
         if not hasattr(exc, "result"):
             # a % constant out of range (or a bad &H/&O): MBASIC stops loading the

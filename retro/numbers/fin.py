@@ -44,8 +44,16 @@ def _char(text: str, i: int) -> str:
     return text[i] if i < len(text) else ""
 
 
-def _octcns(text: str, i: int):
-    """OCTCNS, ``i`` just after the '&'.  Returns (int, endpos)."""
+class BadOctal(ValueError):
+    """An 8 or 9 among an octal constant's digits: MBASIC's Syntax error (when it
+    loads the line, or at the INPUT or VAL that read it)."""
+
+
+def _octcns(text: str, i: int, bascom: bool = False):
+    """OCTCNS, ``i`` just after the '&'.  Returns (int, endpos).  ``bascom``: BASCOM's
+    octal digits, which end at a blank or an 8 or 9 (measured: &O8 is 0 then 8, &O 7
+    is 0 then 7, VAL("&O 7") is 0; MBASIC skips the blanks and calls the 8 a Syntax
+    error: tests/corpus/l8_oct*)."""
     j = _skip(text, i)
     c = _char(text, j).upper()
     v = 0
@@ -67,12 +75,12 @@ def _octcns(text: str, i: int):
             j += 1
         end = j
         while True:
-            k = _skip(text, j)
+            k = j if bascom else _skip(text, j)
             c = _char(text, k)
-            if not c or c not in _DIGITS:
+            if not c or c not in _DIGITS or bascom and c in "89":
                 break
             if c in "89":
-                raise ValueError("Syntax error")
+                raise BadOctal("Syntax error")
             v = v * 8 + int(c)
             if v > 0xFFFF:
                 raise Overflow(None)
@@ -82,18 +90,19 @@ def _octcns(text: str, i: int):
     return v, end
 
 
-def _fin(text: str, pos: int, double: bool, tenth: bool = False):
+def _fin(text: str, pos: int, double: bool, tenth: bool = False, bascom: bool | None = None):
     """The FIN state machine.  Returns (value, kind, endpos, overflowed).
 
     ``tenth``: the BASCOM runtime's FIN, which scales a double down by multiplying it
     by the double 0.1 (DMULT by 0CCCC...CDH, rounded up) once per place instead of
     MBASIC's DDIV10: all 150 VALs of random digit strings of 1 to 22 digits, with and
     without E, measured byte for byte (MKD$) on the real BRUN 5.30, agree so; MBASIC's
-    DDIV10 gives 51 of them.  (The digits are taken in as MBASIC takes them.)"""
+    DDIV10 gives 51 of them.  (The digits are taken in as MBASIC takes them.)
+    ``bascom``: BASCOM's octal digits (_octcns), by default as ``tenth``."""
     i = _skip(text, pos)
     c = _char(text, i)
     if c == "&":
-        v, end = _octcns(text, i + 1)
+        v, end = _octcns(text, i + 1, tenth if bascom is None else bascom)
         return v, "int", end, False
     neg = c == "-"
     if c and c in "+-":
@@ -233,17 +242,18 @@ def _scale(v, kind, count, tenth=False):
     return v, over
 
 
-def parse_constant(text: str, pos: int = 0):
+def parse_constant(text: str, pos: int = 0, bascom: bool = False):
     """A numeric constant of program text at ``pos`` (as the cruncher reads it).
 
     Returns ``(value, kind, endpos)`` with kind 'int', 'sng' or 'dbl'; ``endpos`` is
     just after the last character of the number (trailing blanks not included).
     Leading '+'/'-' are accepted (the cruncher sends the sign as an operator).
     Raises Overflow(None) for a bad &H/&O or a ``%`` constant out of range,
-    ValueError for an 8 or 9 in an octal constant, Overflow(max) (soft, with
-    ``.result``) when the value overflowed while being scaled.
+    BadOctal for an 8 or 9 in an octal constant (not ``bascom``: BASCOM's compiler
+    ends the constant there), Overflow(max) (soft, with ``.result``) when the value
+    overflowed while being scaled.
     """
-    v, kind, end, over = _fin(text, pos, False)
+    v, kind, end, over = _fin(text, pos, False, bascom=bascom)
     if over:
         err = Overflow(v)
         err.result = (v, kind, end)

@@ -1,0 +1,3 @@
+10 PRINT "A"
+20 PRINT 1.E5; 1.; .E5
+30 PRINT "B"

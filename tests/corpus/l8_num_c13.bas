@@ -1,0 +1,3 @@
+10 PRINT "A"
+20 PRINT -0; +0; - 5
+30 PRINT "B"

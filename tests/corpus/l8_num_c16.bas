@@ -1,0 +1,3 @@
+10 PRINT "A"
+20 PRINT 2.5%
+30 PRINT "B"

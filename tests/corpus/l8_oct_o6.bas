@@ -1,0 +1,3 @@
+10 PRINT "A"
+20 PRINT &O 7
+30 PRINT "B"

@@ -1,0 +1,3 @@
+10 PRINT "A"
+20 X=&O9+1: PRINT X
+30 PRINT "B"

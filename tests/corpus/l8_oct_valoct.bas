@@ -1,0 +1,3 @@
+10 PRINT VAL("&O17"); VAL("&O 7"); VAL("&H 1F")
+20 PRINT VAL("&O8")
+30 PRINT "B"
