@@ -71,6 +71,35 @@ def cina_by_value():
     return _CinaByValue().__getitem__
 
 
+class _JumpByValue(dict):
+    """``sng_compare_jump(x, c, ne)`` of each ``x`` seen for one ``c`` and ``ne`` (a
+    function of the value alone), at most 4,096 kept."""
+
+    __slots__ = ("c", "ne")
+
+    def __missing__(self, x):
+        k = sng_compare_jump(x, self.c, self.ne)
+        if len(self) < 4096:
+            self[x] = k
+        return k
+
+
+class _Jumps(dict):
+    """A run's ``SCJM_``: ``SCJM_[c, ne]`` is the ``__getitem__`` of that pair's
+    ``_JumpByValue``, so each ``IF X = c`` costs two lookups, not a Python call (TEACH
+    makes 34,257)."""
+
+    def __missing__(self, key):
+        d = _JumpByValue()
+        d.c, d.ne = key
+        get = self[key] = d.__getitem__
+        return get
+
+
+def jumps_by_value() -> dict:
+    return _Jumps()
+
+
 def abi(v: int) -> int:
     """$ABI (CALL and RET included): ABS of the integer ``v``."""
     return ABI_POS if v >= 0 else ABI_NEG
@@ -248,7 +277,8 @@ def _modelled(c, s: m.If, expr_cost=None):
             and c.resolve(cond.left.name)[1] == "sng" and isinstance(s.then, int)
             and s.orelse is None):
         x = c.exprs.compile(cond.left).code
-        return 0, [f"SCJ_({x}, {float(k)!r}, {cond.op == '<>'})"]
+        # SCJM_[c, ne](x) is SCJ_(x, c, ne), kept by value (jumps_by_value)
+        return 0, [f"SCJM_[{float(k)!r}, {cond.op == '<>'}]({x})"]
     if (cond.op == "<" and k is not None and isinstance(s.then, int) and s.orelse is None
             and _sng_side(c, cond.left)):
         if isinstance(cond.left, m.Var):

@@ -169,7 +169,8 @@ class Run(Statements):
             from . import bascomcost, sngcost, sngio
             from .exprcost import SC, one_pass_names
             ns.update(one_pass_names())
-            ns.update(CINA_=bascomcost.cina_by_value(), SCJ_=bascomcost.sng_compare_jump, SC_=SC,
+            ns.update(CINA_=bascomcost.cina_by_value(), SCJ_=bascomcost.sng_compare_jump,
+                      SCJM_=bascomcost.jumps_by_value(), SC_=SC,
                       SCL_=bascomcost.sng_less_jump, FORX_=bascomcost.for_entry,
                       CSNG_=sngcost.csng, CINT_=sngcost.cint,
                       STRCMP_=sngio.string_compare)
