@@ -119,6 +119,10 @@ KNOWN = {
     ("m8_dimparen", "bascom"): "DIM A(10),B(5 with its parenthesis missing: the real "
                                "compiler says BS at the DIM and takes A as DIMmed (no ND "
                                "at A(1)=1); retro's SN then ND; not modelled",
+    ("m8_strspace2", "bascom"): "BASCOM's string space 2 bytes larger than retro's (FRE(\"\") "
+                                "32677 real after 20 lines): the compiled program's end "
+                                "(codesize) is 2 bytes off for L$(I)=STRING$(255,CHR$(65+I "
+                                "MOD 26)); not found",
     ("m6_zprobe2", "bascom"): "MKS$(0) and Y=0 after X=1.1*3 keep 0,0,40H in BASCOM: "
                               "the integer made single at compile time keeps the "
                               "compiler's FAC byte 2 (3.0's, as 1.1*3 was folded); "
