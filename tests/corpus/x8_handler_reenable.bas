@@ -1,0 +1,12 @@
+10 REM ON ERROR GOTO a second handler from inside the first
+20 ON ERROR GOTO 100
+30 X=1/0
+40 PRINT "back in main"
+50 Y=SQR(-1)
+60 PRINT "end"
+70 END
+100 PRINT "handler 1:";ERR
+110 ON ERROR GOTO 200
+120 RESUME NEXT
+200 PRINT "handler 2:";ERR
+210 RESUME NEXT
