@@ -44,6 +44,11 @@ STACK_BYTES = {"bascom": (1, 0, 19334)}
 _CP_M_RETURN = -1
 
 
+def _frames(stack) -> int:
+    """The GOSUB entries on retro's stack list (BASCOM's CP/M return aside)."""
+    return sum(1 for e in stack if type(e) is int and e != _CP_M_RETURN)
+
+
 class ForState(Record):
     _fields = ("key", "var", "lim", "step", "sgn", "body", "type")
 
@@ -247,6 +252,12 @@ class Statements:
         stack = self.ns[STACK]
         while stack and type(stack[-1]) is not int:
             stack.pop()                 # loops begun in the subroutine end with it
+        counted = self.dialect == "bascom" and not {"E", "X"}.isdisjoint(self.compiled.switches)
+        if counted and (not stack or len(stack) >= 256 and _frames(stack) % 256 == 0):
+            # under /E the runtime's GOSUB counts its levels in one byte, and RETURN
+            # with the count at 0 is RETURN without GOSUB: after 256 GOSUBs the first
+            # RETURN, after 300 the 45th (measured: m8_gsub255/256/257/300, m8_recdepth)
+            raise BasicError("RG")
         if not stack:
             if self.dialect == "bascom" and "D" not in self.compiled.switches:
                 # no check without /D: the RET takes the start-up's return into CP/M
