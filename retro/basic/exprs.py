@@ -461,6 +461,9 @@ class ExprCompiler:
             compiled.append(c)
         if name == "INSTR" and (compiled[0].type == "str") != (len(compiled) == 2):
             raise CompileFault("TM")
+        if name == "INP" and self.prog.dialect == "bascom" and \
+                type(compiled[0].const) is int and not 0 <= compiled[0].const <= 255:
+            raise CompileFault("OV")        # measured: INP(256), INP(-1) (l8_port_*)
         if name == "FRE" and self.prog.dialect == "mbasic":
             # the variables met so far in the text, as those the run has made by now
             made = "None" if self.prog.track_made else sum(

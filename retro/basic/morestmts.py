@@ -119,6 +119,9 @@ def _write(c, s: m.Write):
 
 def _wait(c, s: m.Wait):
     """WAIT port, and[, xor]: read the port until (value XOR xor) AND and is not 0."""
+    k = c.exprs.compile(s.port).const
+    if c.dialect == "bascom" and type(k) is int and not 0 <= k <= 255:
+        raise CompileFault("OV")        # measured: WAIT 256,1 is refused (l8_port_i5)
     charge(c, "WAIT", s.port, s.mask, s.xor)
     xor = c.exprs.as_type(s.xor, "int") if s.xor is not None else "0"
     c.em.flush()

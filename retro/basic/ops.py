@@ -81,6 +81,25 @@ class Arith:
         op.__name__ = fn.__name__
         return op
 
+    def to_s_soft(self):
+        """MBASIC's FRCSNG: a double too big for a single is a soft Overflow, the
+        largest single (measured: CSNG(1D38*3) and Y!=X# print Overflow and go on,
+        tests/corpus/l8_csng_soft)."""
+        report, d2s = self.report, mbf.d2s
+
+        def TO_S(x):
+            t = type(x)
+            if t is float or t is SZero:
+                return x
+            if t is int:
+                return float(x)
+            try:
+                return d2s(x)
+            except MathError as e:
+                report(e)
+                return e.value
+        return TO_S
+
     def namespace(self) -> dict:
         """Names the generated code uses: each faulting operation twice, ``SADD``
         (reports a soft fault and goes on) and ``RSADD`` (raw: the fault propagates),
@@ -107,6 +126,7 @@ class Arith:
         })
         sadd, ssub, smul = ns["SADD"], ns["SSUB"], ns["SMUL"]
         if self.dialect == "mbasic":
+            ns["TO_S"] = self.to_s_soft()
             ns.update(_mbasic_int_ops(sadd, ssub, smul))
             ns.update(("R" + k, v) for k, v in
                       _mbasic_int_ops(mbf.sadd, mbf.ssub, mbf.smul).items())

@@ -1,0 +1,2 @@
+10 DEF SEG = 0
+20 PRINT "SEG"

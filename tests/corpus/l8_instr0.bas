@@ -1,0 +1,1 @@
+10 PRINT INSTR(0,"ABC","B")

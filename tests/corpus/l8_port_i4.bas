@@ -1,0 +1,1 @@
+10 X=INP(255):PRINT "OK"

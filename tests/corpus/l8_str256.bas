@@ -1,0 +1,1 @@
+10 PRINT STRING$(0,"A");"|";STRING$(256,"A")

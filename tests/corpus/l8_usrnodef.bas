@@ -1,0 +1,2 @@
+10 X = USR(5)
+20 PRINT X
