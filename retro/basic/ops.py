@@ -84,7 +84,7 @@ class Arith:
     def to_s_soft(self):
         """MBASIC's FRCSNG: a double too big for a single is a soft Overflow, the
         largest single (measured: CSNG(1D38*3) and Y!=X# print Overflow and go on,
-        tests/corpus/l8_csng_soft)."""
+        tests/corpus/l8_cs1, l8_fixbig)."""
         report, d2s = self.report, mbf.d2s
 
         def TO_S(x):
