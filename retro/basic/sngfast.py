@@ -225,14 +225,21 @@ def add(reg: float, fac: float, sub: bool = False):
 
 
 def _table(coeffs: tuple) -> tuple | None:
-    """POLY's coefficients as (sign, exponent, mantissa), None if one is zero."""
+    """POLY's coefficients split once: the first as (sign, exponent, mantissa), each
+    later one as (sign, exponent, mantissa, mantissa << 8, glue), the glue of the add
+    ``c + p`` by the product's sign and the swap (``glue[pn][swapped]``: by the result's
+    sign); None if one is zero."""
     out = []
     for c in coeffs:
         if not c:
             return None
         f, e = frexp(c)
-        out.append((f < 0, e, int(abs(f) * 16777216.0)))
-    return tuple(out)
+        cn = f < 0
+        m = int(abs(f) * 16777216.0)
+        out.append((cn, e, m, m << 8,
+                    tuple(tuple((_UNLIKE if cn != pn else _LIKE)[w] for w in (0, 1))
+                          for pn in (False, True))))
+    return out[0][:3], tuple(out[1:])
 
 
 def poly(x: float, coeffs: tuple):
@@ -255,55 +262,57 @@ def poly(x: float, coeffs: tuple):
     xm = int(xx)
     if xm != xx:
         return None                             # not a single (24 bits)
-    an, ae, am = tab[0]
-    t = 0
+    (an, ae, am), rest = tab
+    xe1 = xe - 1
+    sg = (_M_NEG, _M_LEFTNEG) if xneg else (0, _M_LEFTNEG + _M_NEG)    # by acc's sign
+    nbits = 0                                   # the set bits looped over, all steps
+    t = len(rest) * _M_BYTE3
     # fmul and fadd written out (a call and a tuple less per step: POLY is most of the
     # costed functions' time), the same steps and sums
-    for i in range(1, len(tab)):
+    for cn, ce, cm, cm8, glue in rest:
         # the multiply, acc the left operand (its bytes looped over), x the right
         p = am * xm
-        t += (_M_BYTE3 if am & 0xFF else _M_BYTE2) + _M_BIT * am.bit_count()
+        nbits += am.bit_count()
+        if not am & 0xFF:
+            t -= _M_BYTE
         if not am & 0xFF00:
             t -= _M_BYTE
+        t += sg[an]
         if p < 0x800000000000:
+            q = p >> 22
+            pe = ae + xe1
             t += _M_NORM
-            pm = p >> 23
-            pe = ae + xe - 1
-            g = (p >> 22) & 1
         else:
-            pm = p >> 24
+            q = p >> 23
             pe = ae + xe
-            g = (p >> 23) & 1
-        if g:
+        if q & 1:                               # ROUND
             t += _M_ROUND
-            pm += 1
-            if pm >> 24:
+            pm = (q >> 1) + 1
+            if pm == 0x1000000:
                 pm = 0x800000
                 pe += 1
-        if an:
-            t += _M_LEFTNEG
-            if not xneg:
-                t += _M_NEG
-        elif xneg:
-            t += _M_NEG
+        else:
+            pm = q >> 1
         if not _LO < pe < _HI:
             return None
-        # the add, the coefficient in the registers
-        cn, ce, cm = tab[i]
         pn = an != xneg
-        unlike = cn != pn
+        # the add, the coefficient in the registers unless the product's exponent is
+        # below its own
         if pe < ce:
-            path = (_UNLIKE if unlike else _LIKE)[1]
-            rm, n, fn, fe, fm = pm, ce - pe, cn, ce, cm
+            path = glue[pn][1]
+            n = ce - pe
+            v = (pm << 8) >> n
+            fn, fe, fm = cn, ce, cm
         else:
-            path = (_UNLIKE if unlike else _LIKE)[0]
-            rm, n, fn, fe, fm = cm, pe - ce, pn, pe, pm
+            path = glue[pn][0]
+            n = pe - ce
+            v = cm8 >> n
+            fn, fe, fm = pn, pe, pm
         if n >= 25:
             t += path[fn] + _FAR
             an, ae, am = fn, fe, fm
             continue
-        v = (rm << 8) >> n
-        if not unlike:
+        if cn == pn:
             s = fm + (v >> 8)
             if s >> 24:
                 t += _LIKE1
@@ -355,11 +364,11 @@ def poly(x: float, coeffs: tuple):
             if m >> 24:
                 m = 0x800000
                 e += 1
-        if unlike and fe > e:
+        if fe > e and cn != pn:
             t += _A_NORM * (fe - e) + _A_SHIFTED
         t += path[neg] + _ALIGN7[n]
         an, ae, am = neg, e, m
         if not _LO < ae < _HI:
             return None
     r = ldexp(am, ae - 24)
-    return (-r if an else r), t
+    return (-r if an else r), t + _M_BIT * nbits
