@@ -252,8 +252,7 @@ class Statements:
         stack = self.ns[STACK]
         while stack and type(stack[-1]) is not int:
             stack.pop()                 # loops begun in the subroutine end with it
-        counted = self.dialect == "bascom" and not {"E", "X"}.isdisjoint(self.compiled.switches)
-        if counted and (not stack or len(stack) >= 256 and _frames(stack) % 256 == 0):
+        if self.gosub_counted and (not stack or len(stack) >= 256 and _frames(stack) % 256 == 0):
             # under /E the runtime's GOSUB counts its levels in one byte, and RETURN
             # with the count at 0 is RETURN without GOSUB: after 256 GOSUBs the first
             # RETURN, after 300 the 45th (measured: m8_gsub255/256/257/300, m8_recdepth)

@@ -99,6 +99,10 @@ class Run(Statements):
         self.option_base_set = False
         self.files = files if files is not None else Files(drive, dialect)
         self.start = compiled.start_label   # where the run starts (CHAIN's line)
+        # BASCOM under /E or /X counts GOSUB levels in a byte (Statements._ret): known
+        # once here, not on each RETURN (TEACH makes 25,476)
+        self.gosub_counted = dialect == "bascom" and not {"E", "X"}.isdisjoint(
+            compiled.switches)
         self.source_text: str | None = None   # the BASIC text, for CHAIN MERGE
         # MBASIC's CLEAR ,top,stack: memory.MBASIC_TOP and _STACK moved by mem_shift bytes
         self.mem_top, self.mem_stack, self.mem_shift = memory.MBASIC_TOP, memory.MBASIC_STACK, 0
