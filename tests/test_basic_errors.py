@@ -96,11 +96,14 @@ def test_bascom_integer_arithmetic_wraps_mbasic_overflows(tmp_path):
     assert (status, out) == (1, "Overflow in 20\n")
 
 
-def test_no_line_number_is_a_usage_error(tmp_path, capsys):
+def test_a_line_without_a_number_is_the_dialects_error(tmp_path, capsys):
+    # measured (tests/corpus/l8_ll_direct): MBASIC's load stops with Direct statement
+    # in file and nothing runs; BASCOM lists the line, with no number, as SN
     path = tmp_path / "direct.bas"
     path.write_text('10 PRINT "A"\nPRINT "B"\n')
+    assert run_basic(path, "mbasic") == (1, "Direct statement in file\n")
     status, out = run_basic(path, "bascom")
-    assert status == 2 and "line 2" in capsys.readouterr().err
+    assert (status, out) == (1, "") and "^ SN" in capsys.readouterr().err
 
 
 def test_chain_runs_the_other_program(tmp_path, monkeypatch, capsys):

@@ -56,6 +56,8 @@ def test_the_compiler_declares_all_its_state_in_init_and_its_code_names_exist(di
                     if isinstance(t, ast.Name)}
         defined |= {n.id for n in ast.walk(tree) if isinstance(n, ast.Name)
                     and isinstance(n.ctx, ast.Store)}
+        defined |= {n.name for n in ast.walk(tree)      # except ... as _e (DEF FN's body)
+                    if isinstance(n, ast.ExceptHandler) and n.name}
         program_names = (set(compiled.scalars) | set(compiled.arrays) | set(compiled.constants)
                          | {f.pyname for f in compiled.functions.values()}
                          | {n for fl in compiled.for_loops.values()
