@@ -85,16 +85,11 @@ class Arith:
         """MBASIC's FRCSNG: a double too big for a single is a soft Overflow, the
         largest single (measured: CSNG(1D38*3) and Y!=X# print Overflow and go on,
         tests/corpus/l8_cs1, l8_fixbig)."""
-        report, d2s = self.report, mbf.d2s
+        report = self.report
 
         def TO_S(x):
-            t = type(x)
-            if t is float or t is SZero:
-                return x
-            if t is int:
-                return float(x)
             try:
-                return d2s(x)
+                return to_s(x)
             except MathError as e:
                 report(e)
                 return e.value
