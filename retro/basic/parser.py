@@ -54,7 +54,7 @@ class ParseError(Exception):
 
 def parse_statements(text: str, bascom: bool = False) -> list:
     """The statements of one line's text; a syntax error gives a trailing ``Bad``;
-    ``bascom``: tokenised as BASCOM reads GO TO (tokens.go_word)."""
+    ``bascom``: tokenised as BASCOM reads GO TO and octal constants (tokens.tokenize)."""
     try:
         toks = tokenize(text, bascom)
     except TokenizeError as exc:
@@ -112,8 +112,9 @@ BASCOM_LINE_MAX = 252
 def parse_program(source: str, name: str = "<program>", lex451: bool = False,
                   bascom: bool = False) -> m.Program:
     """Parse a whole program text (LF or CRLF, optional ^Z end); ``lex451``: with
-    BASIC-80 4.51's lexical conventions (BASCOM's /4: lex451.py); ``bascom``: GO TO
-    read as BASCOM reads it (tokens.go_word)."""
+    BASIC-80 4.51's lexical conventions (BASCOM's /4: lex451.py); ``bascom``: read as
+    BASCOM reads it (GO TO, octal constants: tokens.tokenize; a line without a number,
+    an overlong one, a number past 65529), else as MBASIC loads it."""
     if lex451:
         from .lex451 import respell
     else:

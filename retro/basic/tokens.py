@@ -172,7 +172,7 @@ def _match_keyword(text: str, i: int, bascom: bool = False) -> str | None:
 
 def tokenize(text: str, bascom: bool = False) -> list[Tok]:
     """Tokens of one program line's statement text (the line number already removed);
-    ``bascom``: GO TO and GO SUB as BASCOM reads them (go_word).
+    ``bascom``: GO TO, GO SUB (go_word) and octal constants (fin) as BASCOM reads them.
 
     One pass over the text, as MBASIC's CRUNCH makes it; its cases share the position and
     the line-number state, so it stays one function."""
