@@ -6,7 +6,7 @@ from . import exprcost, memory
 from . import model as m
 from .exprs import CompileFault, ExprCompiler
 from .names import CLOCK
-from .statements import assign, charge
+from .statements import assign, byte_constant, charge
 
 
 def collect_data(program: m.Program, dialect: str = "mbasic") -> list[tuple[int, str, bool]]:
@@ -289,18 +289,8 @@ def _call(c, s: m.Call):
             assign(c, a, lambda _t, i=i: f"_r[{i}]", c.current_line)
 
 
-def _byte_constant(c, *exprs) -> None:
-    """BASCOM: a constant port or byte outside 0..255 is an Overflow at compile time."""
-    if c.dialect != "bascom":
-        return
-    for e in exprs:
-        v = c.exprs.compile(e).const
-        if type(v) is int and not 0 <= v <= 255:
-            raise CompileFault("OV")
-
-
 def _out(c, s: m.Out):
-    _byte_constant(c, s.port, s.value)
+    byte_constant(c, s.port, s.value)
     charge(c, "OUT", s.port, s.value)
     port = c.exprs.as_type(s.port, "int")
     value = c.exprs.as_type(s.value, "int")
@@ -309,7 +299,7 @@ def _out(c, s: m.Out):
 
 
 def _poke(c, s: m.Poke):
-    _byte_constant(c, s.value)
+    byte_constant(c, s.value)
     charge(c, "other", s.addr, s.value)
     addr = c.exprs.compile(s.addr)
     if addr.type == "str":

@@ -6,7 +6,7 @@ from __future__ import annotations
 from . import model as m
 from .exprs import CompileFault
 from .names import END
-from .statements import assign, charge, file_number, jump_to_line
+from .statements import assign, byte_constant, charge, file_number, jump_to_line
 
 
 def _mid_assign(c, s: m.MidAssign):
@@ -119,9 +119,7 @@ def _write(c, s: m.Write):
 
 def _wait(c, s: m.Wait):
     """WAIT port, and[, xor]: read the port until (value XOR xor) AND and is not 0."""
-    k = c.exprs.compile(s.port).const
-    if c.dialect == "bascom" and type(k) is int and not 0 <= k <= 255:
-        raise CompileFault("OV")        # measured: WAIT 256,1 is refused (l8_port_i5)
+    byte_constant(c, s.port)            # measured: WAIT 256,1 is refused (l8_port_i5)
     charge(c, "WAIT", s.port, s.mask, s.xor)
     xor = c.exprs.as_type(s.xor, "int") if s.xor is not None else "0"
     c.em.flush()

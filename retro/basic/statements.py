@@ -215,6 +215,17 @@ def file_number(c, e) -> str:
     return c.exprs.as_type(e, "int")
 
 
+def byte_constant(c, *exprs) -> None:
+    """BASCOM: a constant port or byte outside 0..255 is an Overflow at compile time
+    (OUT, POKE's value, WAIT's port, measured)."""
+    if c.dialect != "bascom":
+        return
+    for e in exprs:
+        v = c.exprs.compile(e).const
+        if type(v) is int and not 0 <= v <= 255:
+            raise CompileFault("OV")
+
+
 def charge(c, key: str, *exprs) -> None:
     total = c.profile[key] + sum(expr_cost(c, e)[0] for e in exprs if e is not None)
     for e in exprs:                 # BASCOM's single operations by value (exprcost.py)
