@@ -228,11 +228,9 @@ class Statements:
         for v in self.ns.values():
             if isinstance(v, arrays.BasicArray) and v.bounds is not None and v.made < arr.made:
                 addr += v.nbytes
-        flat = arr.slot(subs)           # checked: Subscript out of range
-        offset = arr._offset(subs)
-        del flat
+        arr.slot(subs)                  # checked: Subscript out of range
         return (addr + 7 + memory.name_extra(arr.name) + 2 * len(arr.bounds)
-                + offset * SIZE[type_])
+                + arr._offset(subs) * SIZE[type_])
 
     def _end(self, past_last_line: bool = False):
         if past_last_line and self.in_trap and self.dialect == "mbasic":
