@@ -136,8 +136,9 @@ class Machine:
         pair = plan[4]
         if self._hle is not None and pair is not None and pair[0] != pair[1] and \
                 name in ("AXIS", "ADC08"):
-            make = sites.axis if name == "AXIS" else sites.adc08
-            return make(self, self._hle[name], *pair, slow)
+            if name == "AXIS":          # a path not taken yet goes the slow way
+                return sites.axis(self, self._hle[name], *pair, slow)
+            return sites.adc08(self, self._hle[name], *pair)
         return slow
 
     def call(self, name: str, values: tuple, keys: tuple, types: tuple, run) -> tuple:

@@ -34,7 +34,7 @@ def general(machine, name: str, keys: tuple, types: tuple, run, fault):
     return go
 
 
-def adc08(machine, adc, a: int, b: int, slow):
+def adc08(machine, adc, a: int, b: int):
     """ADC08(channel%, value%): Adc08HLE.ADC08 on the two variables' bytes at ``a`` and
     ``b`` (HL and DE): the channel's low byte picks the port; the byte read is the low
     byte of the value, whose high byte stays.  The IN is ``IOBus.read`` written out,
